@@ -1,0 +1,1 @@
+"""Claims of kms2007."""

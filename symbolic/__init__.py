@@ -1,0 +1,1 @@
+"""Symbolic mathematics (SymPy, python-flint): the sound proof methods. Never imports numeric."""
