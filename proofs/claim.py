@@ -1,0 +1,188 @@
+"""The claim model: what a claim of a source document is, and the verdicts it can get.
+
+A :class:`Claim` reads like the lecture: an id ``key:label``, its :class:`Source`, its
+:class:`Kind`, the statement **as printed** (SymPy objects, rendered to LaTeX), the domains of its
+symbols, the claims it uses, the strategy that proves it, an independent numeric encoding of
+both sides (``numeric``), and the verdict it is expected to get.  A printed formula known to be
+false is expected ``REFUTED`` and names the claim that corrects it.
+"""
+
+from __future__ import annotations
+
+import enum
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import sympy as sp
+
+
+class Kind(enum.StrEnum):
+    IDENTITY = "identity"
+    SET_EQUALITY = "set equality"
+    INEQUALITY = "inequality"
+    EQUIVALENCE = "equivalence"
+    DEFINITION = "definition"
+    LIMIT = "limit"
+    CLASSIFICATION = "classification"
+    ALGORITHM = "algorithm equivalence"
+
+
+class Verdict(enum.StrEnum):
+    """Verdicts, strongest first; ``rank`` orders the proved ones (never inflated)."""
+
+    PROVED_GENERAL = "PROVED_GENERAL"
+    PROVED_FIXED = "PROVED_FIXED"
+    REFUTED = "REFUTED"
+    NUMERIC_ONLY = "NUMERIC_ONLY"
+    UNKNOWN = "UNKNOWN"
+    CONFLICT = "CONFLICT"
+    TIMEOUT = "TIMEOUT"
+    ERROR = "ERROR"
+
+    @property
+    def rank(self) -> int:
+        return {"PROVED_GENERAL": 4, "PROVED_FIXED": 3, "REFUTED": 3, "NUMERIC_ONLY": 2,
+                "UNKNOWN": 1}.get(self.value, 0)
+
+
+@dataclass(frozen=True)
+class Source:
+    """Where a claim stands: citation key, section, the printed label, a short location text."""
+
+    key: str
+    section: str
+    label: str
+    where: str
+
+    def __str__(self) -> str:
+        return f"{self.key} {self.section} {self.label}: {self.where}"
+
+
+# -- symbol domains ------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Natural:
+    """A degree or count ``n >= lo`` (integers)."""
+
+    lo: int = 0
+
+    def __str__(self) -> str:
+        return f"integer >= {self.lo}"
+
+
+@dataclass(frozen=True)
+class IndexRange:
+    """An index ``lo <= i <= hi`` with bounds affine in other index symbols."""
+
+    lo: Any
+    hi: Any
+
+    def __str__(self) -> str:
+        return f"integer in [{self.lo}, {self.hi}]"
+
+
+@dataclass(frozen=True)
+class Interval:
+    """A real parameter in ``[lo, hi]``."""
+
+    lo: Any = 0
+    hi: Any = 1
+
+    def __str__(self) -> str:
+        return f"real in [{self.lo}, {self.hi}]"
+
+
+@dataclass(frozen=True)
+class Points:
+    """Indexed control points: independent symbolic points of R^dim."""
+
+    dim: int = 3
+
+    def __str__(self) -> str:
+        return f"independent points of R^{self.dim}"
+
+
+@dataclass(frozen=True)
+class Triangle:
+    """A pair ``(x, y)`` with ``x, y >= 0, x + y <= 1`` (the domain Delta)."""
+
+    def __str__(self) -> str:
+        return "(x, y) in the triangle x, y >= 0, x + y <= 1"
+
+
+@dataclass(frozen=True)
+class Derived:
+    """Parameters defined by relations from others (e.g. ``(s, t)`` by (6) from ``(u, v)``)."""
+
+    text: str
+
+    def __str__(self) -> str:
+        return self.text
+
+
+@dataclass
+class Claim:
+    id: str
+    title: str
+    source: Source
+    kind: Kind
+    statement: Any
+    symbols: dict[Any, Any]
+    strategy: Any
+    numeric: Callable[..., Any] | None = None
+    uses: tuple[str, ...] = ()
+    expect: Verdict = Verdict.PROVED_GENERAL
+    corrected_by: str | None = None
+    corrects: str | None = None
+    latex: str | None = None
+    note: str = ""
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def doc(self) -> str:
+        return self.id.split(":", 1)[0]
+
+    @property
+    def label(self) -> str:
+        return self.id.split(":", 1)[1]
+
+    def statement_latex(self) -> str:
+        if self.latex:
+            return self.latex
+        st = self.statement
+        if isinstance(st, (list, tuple)):
+            return r" \\ ".join(sp.latex(s) for s in st)
+        if hasattr(st, "latex"):
+            return st.latex()
+        return sp.latex(st)
+
+    def canonical(self) -> str:
+        """A canonical text of the statement and of what the strategy proves (regression key).
+
+        SymPy objects are written with ``srepr``; callables (numeric encodings) are left out, so
+        the text is the same in every process and run.
+        """
+        return _canon(self.statement) + " || " + self.statement_latex() + " || " + _canon(
+            self.strategy)
+
+
+def _canon(obj: Any) -> str:
+    import dataclasses
+
+    if isinstance(obj, sp.Basic):
+        return sp.srepr(obj)
+    if isinstance(obj, (list, tuple)):
+        return "(" + ", ".join(_canon(o) for o in obj) + ")"
+    if isinstance(obj, dict):
+        return "{" + ", ".join(f"{_canon(k)}: {_canon(v)}" for k, v in sorted(
+            obj.items(), key=lambda kv: str(kv[0]))) + "}"
+    if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
+        parts = [f"{f.name}={_canon(getattr(obj, f.name))}" for f in dataclasses.fields(obj)
+                 if not callable(getattr(obj, f.name)) or dataclasses.is_dataclass(
+                     getattr(obj, f.name))]
+        return f"{type(obj).__name__}(" + ", ".join(parts) + ")"
+    if callable(obj):
+        return "<fn>"
+    return repr(obj)

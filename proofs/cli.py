@@ -1,0 +1,268 @@
+"""The ``casteljau`` command: ``run``, ``list`` and ``show``.
+
+Bad input (an unknown document or claim id, a bad option value) gets one error line
+``casteljau: error: ...`` and exit status 2, and nothing is written.
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime as _dt
+import json
+import os
+import platform
+import sys
+import tempfile
+from collections import Counter
+from typing import Any
+
+from . import ENGINE_VERSION, __version__
+from .claim import Verdict
+from .engine import Config, run_claims
+from .registry import DOCUMENTS, UnknownClaim, by_id, select
+
+SCHEMA_VERSION = 1
+SHOWN = (Verdict.REFUTED, Verdict.CONFLICT, Verdict.TIMEOUT, Verdict.ERROR)
+
+
+class UsageError(Exception):
+    pass
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # one line, exit 2
+        raise UsageError(message)
+
+
+def _positive_int(lo: int, hi: int):
+    def conv(text: str) -> int:
+        try:
+            val = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
+        if not lo <= val <= hi:
+            raise argparse.ArgumentTypeError(f"expected {lo}..{hi}, got {val}")
+        return val
+
+    return conv
+
+
+def _positive_float(text: str) -> float:
+    try:
+        val = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number of seconds, got {text!r}") from None
+    if not val > 0:
+        raise argparse.ArgumentTypeError(f"expected a positive number of seconds, got {text}")
+    return val
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="casteljau", description="Verify every claim of the source documents.")
+    p.add_argument("--version", action="version", version=f"casteljau {__version__}")
+    sub = p.add_subparsers(dest="command", parser_class=_Parser)
+    sub.required = True
+
+    def filters(q: argparse.ArgumentParser) -> None:
+        q.add_argument("--doc", action="append", metavar="KEY",
+                       help=f"document key ({', '.join(DOCUMENTS)}); repeatable")
+        q.add_argument("--claim", action="append", metavar="ID",
+                       help="claim id or glob, e.g. 'kms2007:prop2*'; repeatable")
+
+    def knobs(q: argparse.ArgumentParser) -> None:
+        q.add_argument("--digits", type=_positive_int(15, 2000), default=50,
+                       help="digits of the numeric cross-check (default 50)")
+        q.add_argument("--max-n", type=_positive_int(0, 200), default=12, dest="max_n",
+                       help="exact fixed-degree checks for n = 0..N (default 12)")
+        q.add_argument("--seed", type=_positive_int(0, 2**63), default=20070310)
+        q.add_argument("--timeout", type=_positive_float, default=600.0,
+                       help="seconds per claim (default 600)")
+        q.add_argument("--jobs", type=_positive_int(1, 256), default=1, help="processes")
+
+    run = sub.add_parser("run", help="run the claims and print a summary")
+    filters(run)
+    knobs(run)
+    run.add_argument("--json", metavar="PATH", help="write the results as JSON")
+    run.add_argument("--quiet", action="store_true", help="no progress bar")
+
+    lst = sub.add_parser("list", help="list claim ids, kinds and locations")
+    filters(lst)
+
+    show = sub.add_parser("show", help="run one claim and print its statement and evidence")
+    show.add_argument("id", help="claim id")
+    knobs(show)
+    return p
+
+
+def _versions() -> dict[str, str]:
+    import flint
+    import mpmath
+    import numpy
+    import sympy
+
+    return {"casteljau": __version__, "engine": ENGINE_VERSION, "python": platform.python_version(),
+            "sympy": sympy.__version__, "mpmath": mpmath.__version__,
+            "python-flint": flint.__version__, "numpy": numpy.__version__}
+
+
+def header(cfg: Config, argv: list[str]) -> dict[str, Any]:
+    return {"schema_version": SCHEMA_VERSION, "versions": _versions(), "seed": cfg.seed,
+            "digits": cfg.digits, "max_n": cfg.max_n,
+            "date": _dt.datetime.now(_dt.UTC).replace(microsecond=0).isoformat(),
+            "command": ["casteljau", *argv]}
+
+
+def write_json_atomic(path: str, data: Any) -> None:
+    """Write to a temporary file in the target folder, then rename: never half a file."""
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder):
+        raise UsageError(f"--json: folder {folder} does not exist")
+    fd, tmp = tempfile.mkstemp(prefix=".casteljau-", suffix=".json", dir=folder)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            json.dump(data, fh, indent=1, ensure_ascii=False)
+            fh.write("\n")
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def summarize(records: list[dict[str, Any]]) -> dict[str, Any]:
+    per_doc: dict[str, Counter] = {}
+    seconds: Counter = Counter()
+    for r in records:
+        per_doc.setdefault(r["doc"], Counter())[r["verdict"]] += 1
+        seconds[r["doc"]] += r["seconds"]
+    return {"documents": {d: dict(c) for d, c in per_doc.items()},
+            "seconds": {d: round(s, 3) for d, s in seconds.items()},
+            "unexpected": [r["id"] for r in records if not r["ok"]],
+            "total": len(records)}
+
+
+def _print_summary(records: list[dict[str, Any]]) -> None:
+    from rich.console import Console
+    from rich.table import Table
+
+    console = Console(width=None if sys.stdout.isatty() else 120)
+    table = Table(title="casteljau: verdicts per document (proved: general, fixed)")
+    table.add_column("document")
+    short = {"PROVED_GENERAL": "general", "PROVED_FIXED": "fixed", "NUMERIC_ONLY": "numeric"}
+    for v in Verdict:
+        table.add_column(short.get(v.value, v.value.lower()), justify="right")
+    table.add_column("s", justify="right")
+    summ = summarize(records)
+    for doc, counts in summ["documents"].items():
+        table.add_row(doc, *[str(counts.get(v.value, 0) or "") for v in Verdict],
+                      f"{summ['seconds'][doc]:.1f}")
+    console.print(table)
+    for r in records:
+        if r["verdict"] in {v.value for v in SHOWN} or not r["ok"]:
+            mark = "" if r["ok"] else f"  (expected {r['expected_verdict']})"
+            why = r.get("reason") or ""
+            if r["counterexample"]:
+                why = "counterexample " + json.dumps(r["counterexample"], ensure_ascii=False)
+            console.print(f"{r['verdict']:<14} {r['id']}: {why[:160]}{mark}", markup=False,
+                          highlight=False)
+    bad = summ["unexpected"]
+    console.print(f"{len(records) - len(bad)} of {len(records)} claims got their expected "
+                  f"verdict" + (f"; unexpected: {', '.join(bad)}" if bad else ""),
+                  markup=False, highlight=False)
+
+
+def cmd_run(args: argparse.Namespace, argv: list[str]) -> int:
+    claims = select(args.doc, args.claim)
+    cfg = Config(digits=args.digits, max_n=args.max_n, seed=args.seed, timeout=args.timeout,
+                 jobs=args.jobs)
+    if args.json:
+        folder = os.path.dirname(os.path.abspath(args.json))
+        if not os.path.isdir(folder):
+            raise UsageError(f"--json: folder {folder} does not exist")
+    progress = None
+    show_bar = not args.quiet and sys.stderr.isatty()
+    if show_bar:
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
+
+        bar = Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
+                       transient=True)
+        task = bar.add_task("proving", total=len(claims))
+        bar.start()
+
+        def progress(rec: dict[str, Any]) -> None:
+            bar.update(task, advance=1, description=rec["id"][:40])
+    try:
+        records = run_claims(claims, cfg, progress)
+    finally:
+        if show_bar:
+            bar.stop()
+    if args.json:
+        write_json_atomic(args.json, {"header": header(cfg, argv), "summary": summarize(records),
+                                      "claims": records})
+    _print_summary(records)
+    return 0 if all(r["ok"] for r in records) else 1
+
+
+def cmd_list(args: argparse.Namespace) -> int:
+    import signal
+
+    signal.signal(signal.SIGPIPE, signal.SIG_DFL)  # `casteljau list | head` is fine
+    for c in select(args.doc, args.claim):
+        print(f"{c.id:<28} {c.kind.value:<22} {c.source.section} {c.source.label}: "
+              f"{c.source.where}  [{c.title}]")
+    return 0
+
+
+def cmd_show(args: argparse.Namespace) -> int:
+    claim = by_id(args.id)
+    cfg = Config(digits=args.digits, max_n=args.max_n, seed=args.seed, timeout=args.timeout)
+    rec = run_claims([claim], cfg)[0]
+    print(f"{claim.id}  [{claim.kind.value}]  {claim.title}")
+    print(f"source:     {claim.source}")
+    print(f"statement:  {rec['statement_latex']}")
+    print("symbols:    " + "; ".join(f"{k}: {d}" for k, d in claim.symbols.items()))
+    if claim.uses:
+        print(f"uses:       {', '.join(claim.uses)}")
+    print(f"verdict:    {rec['verdict']} (expected {rec['expected_verdict']})"
+          + (f" -- {rec['reason']}" if rec["reason"] else ""))
+    print(f"method:     {rec['method']}")
+    if rec["certificate"]:
+        print("certificate:\n  " + rec["certificate"].replace("\n", "\n  "))
+    ev = rec["evidence"]
+    for name in ("general", "exact"):
+        if name in ev and ev[name]:
+            e = ev[name]
+            print(f"{name}: {e['status']} -- {e['method']}; {e['certificate']}")
+            if e.get("detail"):
+                print("  " + e["detail"].replace("\n", "\n  "))
+    if rec["numeric"]:
+        nmr = rec["numeric"]
+        print(f"numeric:    max error {nmr['max_error']} at {nmr['digits']} digits over "
+              f"{nmr['points']} points (tolerance {nmr['tolerance']})"
+              + (f"; sampled Hausdorff distance {nmr['hausdorff']}" if nmr["hausdorff"] else ""))
+    if rec["counterexample"]:
+        print(f"counterexample: {json.dumps(rec['counterexample'], ensure_ascii=False)}")
+    for err in ev.get("errors", []):
+        print("error: " + err)
+    if claim.note:
+        print(f"note:       {claim.note}")
+    return 0 if rec["ok"] else 1
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    try:
+        args = build_parser().parse_args(argv)
+        if args.command == "run":
+            return cmd_run(args, argv)
+        if args.command == "list":
+            return cmd_list(args)
+        return cmd_show(args)
+    except (UsageError, UnknownClaim) as exc:
+        msg = str(exc).strip().splitlines()[0] if str(exc).strip() else "bad usage"
+        print(f"casteljau: error: {msg}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

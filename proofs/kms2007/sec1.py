@@ -1,0 +1,37 @@
+"""kms2007 §1°: the triangular Bézier patch (1).
+
+Claims: ``kms2007:eq1`` (the definition of B0 as an affine combination of the poles).
+"""
+
+from __future__ import annotations
+
+from casteljau import numeric as nm
+
+from ..claim import Claim, Kind, Verdict
+from ..strategies import Definition
+from .common import B0, NET, TRI, P, src, vsum, x, y
+
+__all__ = ["CLAIMS"]
+
+
+def _eq1(S):
+    lhs = vsum(S, lambda a, b: nm.tri_bernstein(a, b, S.n, S.x, S.y))
+    return lhs, nm.B0_casteljau(S.P_exact, S.exact["x"], S.exact["y"])
+
+
+CLAIMS = [
+    Claim(
+        id="kms2007:eq1",
+        title="(1) defines the triangular Bézier patch B0 (weights sum to 1)",
+        source=src("1°", "(1)", "definition of B0(x, y) on the triangle"),
+        kind=Kind.DEFINITION,
+        statement=B0,
+        latex=r"B_0(x,y) = " + __import__("sympy").latex(B0),
+        symbols={**NET, **TRI},
+        strategy=Definition(B0, (x, y), P),
+        numeric=_eq1,
+        expect=Verdict.PROVED_FIXED,
+        note="A definition has no truth value; checked: the weights sum to 1 for each n <= max_n "
+             "exactly, and the sum (1) agrees with the triangular de Casteljau algorithm.",
+    ),
+]

@@ -1,0 +1,274 @@
+"""kms2007 §4°: the form B3, Proposition 3 (7) and the relations (8).
+
+Claims, in the order of the text:
+
+* ``def-B3``; ``prop3`` Proposition 3: {B1(u, v) : Q} = {B3(s, t) : Q};
+* ``prop3/step1`` with v' = 1 - v, (8) becomes (6); ``step2``/``step3`` hence (8) sends Q into
+  Q and back (``step2b``, ``step3b``: the relations hold on each piece);
+* ``step4``..``step6`` (1-u)v = 1-u-s = 1-s-(1-s)t = (1-s)(1-t) under (8);
+  ``binom-C3`` C_n^i C_{n-i}^j = C_{i+j}^i C_n^{i+j};
+* ``step7`` (4) under (8); ``step8`` regrouped; ``step9`` re-indexed by k = n - i - j;
+  ``step10`` Bernstein form; ``step11`` summation order swapped; ``step12`` renamed: B3(s, t).
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from casteljau import numeric as nm
+from casteljau.symbolic.linear import LinearDomain
+
+from ..claim import Claim, Derived, IndexRange, Kind, Natural, Verdict
+from ..strategies import (
+    Box,
+    Definition,
+    Inclusion,
+    MapsInto,
+    Piece,
+    PolyIdentity,
+    SetEquality,
+    TermIdentity,
+)
+from .common import (
+    B1,
+    B3,
+    EQ4,
+    NET,
+    REL6,
+    REL8,
+    PARAM8,
+    SQ_ST,
+    SQ_UV,
+    C,
+    P,
+    bern,
+    bn,
+    cb,
+    exact_on,
+    i,
+    inclusion_numeric,
+    j,
+    k,
+    n,
+    on8,
+    s,
+    set_numeric,
+    square_sample,
+    src,
+    sum_claim,
+    t,
+    u,
+    v,
+    vsum,
+)
+
+__all__ = ["CLAIMS"]
+
+SEC = "4°"
+UV, ST = Box((u, v)), Box((s, t))
+REL = {(s, t): Derived("(s, t) from (u, v) by (8)")}
+vp = sp.Symbol("v'", real=True)
+T8 = u / (u + (1 - u) * v)
+ALPHA8 = (Piece(((1 - u) * (1 - v), T8), nonzero=u, text="u > 0: s = (1-u)(1-v), t = u/(1-s)"),
+          Piece((1 - v, sp.Integer(0)), zero={u: sp.Integer(0)}, text="u = 0: s = 1-v, t = 0"))
+V8 = (1 - s) * (1 - t) / (s + (1 - s) * (1 - t))
+BETA8 = (Piece(((1 - s) * t, V8), nonzero=s, text="s > 0: u = (1-s)t, v = 1 - s/(1-u)"),
+         Piece((t, sp.Integer(1)), zero={s: sp.Integer(0)}, text="s = 0: u = t, v = 1"))
+
+PROP3 = SetEquality(
+    forward=Inclusion(B1, UV, B3, ST, ALPHA8, text="B1(Q) in B3(Q) by (8), u = 0 apart"),
+    backward=Inclusion(B3, ST, B1, UV, BETA8,
+                       text="B3(Q) in B1(Q) by the other direction of (8), s = 0 apart"),
+    numeric_check=set_numeric(
+        inclusion_numeric(nm.B1, nm.B3, lambda r, a, b: nm.map8(a, b), square_sample,
+                          nm.in_square),
+        inclusion_numeric(nm.B3, nm.B1, lambda r, a, b: nm.map8_inverse(a, b), square_sample,
+                          nm.in_square),
+        lambda net, m: [nm.B1(net, *p) for p in nm.grid_square(m)],
+        lambda net, m: [nm.B3(net, *p) for p in nm.grid_square(m)],
+    ),
+)
+
+
+def _mp(z):
+    return nm.to_mpf(z)
+
+
+def _on8_sides(lhs, rhs):
+    def f(S):
+        ss, tt = (_mp(z) for z in on8(S))
+        return lhs(S.u, S.v, ss, tt), rhs(S.u, S.v, ss, tt)
+
+    return f
+
+
+EXACT8 = exact_on(nm.map8)
+SYM_ST = {**NET, **SQ_ST}
+SYM_UV8 = {**NET, **SQ_UV, **REL}
+STEP7 = sp.Sum(sp.Sum(P[i, j] * C(i + j, i) * C(n, i + j) * ((1 - s) * t) ** i
+                      * ((1 - s) * (1 - t)) ** j * s ** (n - i - j), (j, 0, n - i)), (i, 0, n))
+STEP8 = sp.Sum(sp.Sum(P[i, j] * C(n, i + j) * s ** (n - i - j) * (1 - s) ** (i + j) * C(i + j, i)
+                      * t**i * (1 - t) ** j, (j, 0, n - i)), (i, 0, n))
+STEP9 = sp.Sum(sp.Sum(P[i, n - i - k] * C(n, k) * s**k * (1 - s) ** (n - k) * C(n - k, i) * t**i
+                      * (1 - t) ** (n - i - k), (k, 0, n - i)), (i, 0, n))
+STEP10 = sp.Sum(sp.Sum(P[i, n - i - k] * bern(k, n, s) * bern(i, n - k, t), (k, 0, n - i)),
+                (i, 0, n))
+STEP11 = sp.Sum(sp.Sum(P[i, n - k - i] * bern(k, n, s) * bern(i, n - k, t), (i, 0, n - k)),
+                (k, 0, n))
+
+
+def _w7(S, ss, tt):
+    return lambda a, b: (cb(a + b, a) * cb(S.n, a + b) * ((1 - ss) * tt) ** a
+                         * ((1 - ss) * (1 - tt)) ** b * ss ** (S.n - a - b))
+
+
+def _step7(S):
+    ss, tt = (_mp(z) for z in on8(S))
+    return (vsum(S, lambda a, b: cb(S.n, a) * cb(S.n - a, b) * S.u**a * ((1 - S.u) * S.v) ** b
+                 * ((1 - S.u) * (1 - S.v)) ** (S.n - a - b)), vsum(S, _w7(S, ss, tt)))
+
+
+def _w8(S):
+    return lambda a, b: (cb(S.n, a + b) * S.s ** (S.n - a - b) * (1 - S.s) ** (a + b)
+                         * cb(a + b, a) * S.t**a * (1 - S.t) ** b)
+
+
+def _w9(S):
+    return lambda a, kk: (cb(S.n, kk) * S.s**kk * (1 - S.s) ** (S.n - kk) * cb(S.n - kk, a)
+                          * S.t**a * (1 - S.t) ** (S.n - a - kk))
+
+
+def _w10(S):
+    return lambda a, kk: bn(kk, S.n, S.s) * bn(a, S.n - kk, S.t)
+
+
+def _idx9(S):
+    return lambda a, kk: (a, S.n - a - kk)
+
+
+CLAIMS: list[Claim] = [
+    Claim(
+        id="kms2007:def-B3",
+        title="B3(s, t) = sum sum P_{j,n-i-j} b_i^n(s) b_j^{n-i}(t) (weights sum to 1)",
+        source=src(SEC, "def. B3", "the form on the right-to-left slanted rows"),
+        kind=Kind.DEFINITION, statement=B3, latex=r"B_3(s,t) = " + sp.latex(B3),
+        symbols=SYM_ST, strategy=Definition(B3, (s, t), P),
+        numeric=lambda S: (vsum(S, lambda a, b: bn(a, S.n, S.s) * bn(b, S.n - a, S.t),
+                                lambda a, b: (b, S.n - a - b)),
+                           nm.B3(S.P_exact, S.exact["s"], S.exact["t"])),
+        expect=Verdict.PROVED_FIXED,
+        note="A definition: weights sum to 1 exactly for n <= max_n; agrees with the evaluator.",
+    ),
+    Claim(
+        id="kms2007:prop3", title="Proposition 3: B1(Q) = B3(Q)",
+        source=src(SEC, "Proposition 3, (7)", "the set equality (7)"), kind=Kind.SET_EQUALITY,
+        statement=sp.Eq(sp.Symbol(r"\{B_1(u,v) \mid (u,v)\in Q\}"),
+                        sp.Symbol(r"\{B_3(s,t) \mid (s,t)\in Q\}")),
+        latex=r"\{B_1(u, v) \mid (u, v) \in Q\} = \{B_3(s, t) \mid (s, t) \in Q\}",
+        symbols=NET, strategy=PROP3,
+        uses=("kms2007:prop3/step2", "kms2007:prop3/step3", "kms2007:prop3/step12"),
+    ),
+    Claim(
+        id="kms2007:prop3/step1", title="with v' = 1 - v, (8) becomes (6)",
+        source=src(SEC, "proof of Prop. 3", "Если обозначить v' = 1 - v, то (8) и (6) идентичны"),
+        kind=Kind.IDENTITY, statement=sp.Eq(REL8[0].subs(v, 1 - vp), REL6[0].subs(v, vp)),
+        symbols={u: SQ_UV[u], vp: SQ_UV[v], s: SQ_ST[s]},
+        strategy=PolyIdentity(REL8[0].subs(v, 1 - vp), REL6[0].subs(v, vp), (u, vp, s)),
+        numeric=lambda S: (S.s - (1 - S.u) * (1 - (1 - getattr(S, "v'"))),
+                           S.s - (1 - S.u) * getattr(S, "v'")),
+    ),
+    Claim(
+        id="kms2007:prop3/step2", title="(8) sends Q into Q (u = 0: s = 1 - v, t = 0)",
+        source=src(SEC, "proof of Prop. 3", "каждой паре (u, v) ... пару (s, t)"),
+        kind=Kind.INEQUALITY, latex=r"(u,v)\in Q \Rightarrow (s,t) = \left((1-u)(1-v),\ "
+        + sp.latex(T8) + r"\right) \in Q", statement=sp.Le(T8, 1), symbols=SQ_UV,
+        strategy=MapsInto(UV, ST, ALPHA8), numeric=lambda S: (int(nm.in_square(*on8(S))), 1),
+    ),
+    Claim(
+        id="kms2007:prop3/step2b", title="the pieces of (8) satisfy (8): 1 - s = u + (1-u)v",
+        source=src(SEC, "proof of Prop. 3", "... такую, что выполняются соотношения (8)"),
+        kind=Kind.IDENTITY, statement=sp.Eq(1 - s, u + (1 - u) * v).subs(s, (1 - u) * (1 - v)),
+        symbols=SQ_UV,
+        strategy=PolyIdentity(1 - s, u + (1 - u) * v, (u, v), subs={s: (1 - u) * (1 - v)}),
+        numeric=lambda S: (1 - on8(S)[0], S.u + (1 - S.u) * S.v),
+    ),
+    Claim(
+        id="kms2007:prop3/step3", title="and back: (s, t) in Q gives (u, v) in Q (s = 0: u = t, v = 1)",
+        source=src(SEC, "proof of Prop. 3", "... и наоборот"), kind=Kind.INEQUALITY,
+        latex=r"(s,t)\in Q \Rightarrow (u,v) = \left((1-s)t,\ " + sp.latex(V8)
+        + r"\right) \in Q", statement=sp.Le(V8, 1), symbols=SQ_ST,
+        strategy=MapsInto(ST, UV, BETA8),
+        numeric=lambda S: (int(nm.in_square(*nm.map8_inverse(S.exact["s"], S.exact["t"]))), 1),
+    ),
+    Claim(
+        id="kms2007:prop3/step3b", title="the backward direction satisfies (8)",
+        source=src(SEC, "proof of Prop. 3", "... и наоборот"), kind=Kind.IDENTITY,
+        latex=r"s = (1-u)(1-v),\ (1-s)t = u \text{ at } u = (1-s)t,\ v = " + sp.latex(V8),
+        statement=sp.Tuple(*REL8).subs({u: (1 - s) * t, v: V8}, simultaneous=True), symbols=SQ_ST,
+        strategy=PolyIdentity(REL8[0] ** 2 + REL8[1] ** 2, sp.Integer(0), (s, t),
+                              subs={u: (1 - s) * t, v: V8}),
+        numeric=lambda S: (nm.map8(*nm.map8_inverse(S.exact["s"], S.exact["t"]))[0], S.s),
+    ),
+    Claim(
+        id="kms2007:prop3/step4", title="under (8): (1-u)v = 1 - u - s",
+        source=src(SEC, "proof of Prop. 3", "Учитывая, что (1-u)v = 1-u-s"), kind=Kind.IDENTITY,
+        statement=sp.Eq((1 - u) * v, 1 - u - s, evaluate=False), symbols={**SQ_UV, **REL},
+        strategy=PolyIdentity((1 - u) * v, 1 - u - s, (u, v, s, t), relations=REL8,
+                              exact_points=EXACT8),
+        numeric=_on8_sides(lambda a, b, c, d: (1 - a) * b, lambda a, b, c, d: 1 - a - c),
+    ),
+    Claim(
+        id="kms2007:prop3/step5", title="under (8): 1 - u - s = 1 - s - (1-s)t",
+        source=src(SEC, "proof of Prop. 3", "= 1 - s - (1-s)t"), kind=Kind.IDENTITY,
+        statement=sp.Eq(1 - u - s, 1 - s - (1 - s) * t, evaluate=False), symbols={**SQ_UV, **REL},
+        strategy=PolyIdentity(1 - u - s, 1 - s - (1 - s) * t, (u, v, s, t), relations=REL8,
+                              exact_points=EXACT8),
+        numeric=_on8_sides(lambda a, b, c, d: 1 - a - c, lambda a, b, c, d: 1 - c - (1 - c) * d),
+    ),
+    Claim(
+        id="kms2007:prop3/step6", title="1 - s - (1-s)t = (1-s)(1-t) (again)",
+        source=src(SEC, "proof of Prop. 3", "= (1-s)(1-t)"), kind=Kind.IDENTITY,
+        statement=sp.Eq(1 - s - (1 - s) * t, (1 - s) * (1 - t), evaluate=False), symbols=SQ_ST,
+        strategy=PolyIdentity(1 - s - (1 - s) * t, (1 - s) * (1 - t), (s, t)),
+        numeric=lambda S: (1 - S.s - (1 - S.s) * S.t, (1 - S.s) * (1 - S.t)),
+    ),
+    Claim(
+        id="kms2007:binom-C3", title="C_n^i C_{n-i}^j = C_{i+j}^i C_n^{i+j}",
+        source=src(SEC, "proof of Prop. 3", "и C_n^i C_{n-i}^j = C_{i+j}^i C_n^{i+j}"),
+        kind=Kind.IDENTITY, statement=sp.Eq(C(n, i) * C(n - i, j), C(i + j, i) * C(n, i + j)),
+        symbols={n: Natural(0), i: IndexRange(0, n), j: IndexRange(0, n - i)},
+        strategy=TermIdentity(C(n, i) * C(n - i, j), C(i + j, i) * C(n, i + j),
+                              LinearDomain((n, i, j), [n, i, n - i, j, n - i - j])),
+        numeric=lambda S: (nm.to_mpf(cb(S.n, S.i) * cb(S.n - S.i, S.j)),
+                           nm.to_mpf(cb(S.i + S.j, S.i) * cb(S.n, S.i + S.j))),
+    ),
+    sum_claim(
+        "prop3/step7", "(4) under (8)", SEC, "proof of Prop. 3", "получаем P = ... (first line)",
+        EQ4, STEP7, (u, v, s, t), _step7, SYM_UV8,
+        uses=("kms2007:prop3/step4", "kms2007:prop3/step6", "kms2007:binom-C3"),
+        relations=REL8, exact_points=EXACT8, **PARAM8),
+    sum_claim(
+        "prop3/step8", "regrouped: C_n^{i+j} s^{n-i-j} (1-s)^{i+j} C_{i+j}^i t^i (1-t)^j", SEC,
+        "proof of Prop. 3", "second line", STEP7, STEP8, (s, t),
+        lambda S: (vsum(S, _w7(S, S.s, S.t)), vsum(S, _w8(S))), SYM_ST),
+    sum_claim(
+        "prop3/step9", "re-indexed by k = n - i - j", SEC, "proof of Prop. 3",
+        "После замены индекса j на k = n - i - j", STEP8, STEP9, (s, t),
+        lambda S: (vsum(S, _w8(S)), vsum(S, _w9(S), _idx9(S))), SYM_ST),
+    sum_claim(
+        "prop3/step10", "= sum sum P_{i,n-i-k} b_k^n(s) b_i^{n-k}(t)", SEC, "proof of Prop. 3",
+        "fourth line, first equality", STEP9, STEP10, (s, t),
+        lambda S: (vsum(S, _w9(S), _idx9(S)), vsum(S, _w10(S), _idx9(S))), SYM_ST),
+    sum_claim(
+        "prop3/step11", "swap the order of summation", SEC, "proof of Prop. 3",
+        "fourth line, second equality", STEP10, STEP11, (s, t),
+        lambda S: (vsum(S, _w10(S), _idx9(S)),
+                   vsum(S, lambda kk, a: bn(kk, S.n, S.s) * bn(a, S.n - kk, S.t),
+                        lambda kk, a: (a, S.n - kk - a))), SYM_ST),
+    sum_claim(
+        "prop3/step12", "renamed: = sum sum P_{j,n-i-j} b_i^n(s) b_j^{n-i}(t) = B3(s, t)", SEC,
+        "proof of Prop. 3", "last line", STEP11, B3, (s, t),
+        lambda S: (vsum(S, lambda kk, a: bn(kk, S.n, S.s) * bn(a, S.n - kk, S.t),
+                        lambda kk, a: (a, S.n - kk - a)),
+                   nm.B3(S.P_exact, S.exact["s"], S.exact["t"])), SYM_ST),
+]

@@ -1,0 +1,52 @@
+"""What each method of the engine reports: a general proof, an exact check, a numeric check."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+PROVED, REFUTED, FAILED, NA = "proved", "refuted", "failed", "n/a"
+
+
+@dataclass
+class Outcome:
+    """Result of one method: ``status`` is proved / refuted / failed / n/a."""
+
+    status: str
+    method: str
+    certificate: str = ""
+    detail: str = ""
+    counterexample: dict[str, Any] | None = None
+    checked: list[Any] = field(default_factory=list)
+
+    def to_json(self) -> dict[str, Any]:
+        return {"status": self.status, "method": self.method, "certificate": self.certificate,
+                "detail": self.detail, "counterexample": self.counterexample,
+                "checked": [str(c) for c in self.checked]}
+
+
+@dataclass
+class NumericOutcome:
+    ok: bool
+    digits: int
+    max_error: Any
+    points: int
+    tolerance: Any
+    method: str = "mpmath"
+    hausdorff: Any = None
+    worst: dict[str, Any] | None = None
+
+    def to_json(self) -> dict[str, Any]:
+        return {"ok": self.ok, "digits": self.digits, "max_error": _num(self.max_error),
+                "points": self.points, "tolerance": _num(self.tolerance), "method": self.method,
+                "hausdorff": None if self.hausdorff is None else _num(self.hausdorff),
+                "worst": self.worst}
+
+
+def _num(x: Any) -> str:
+    try:
+        import mpmath
+
+        return mpmath.nstr(x, 6) if not isinstance(x, str) else x
+    except Exception:  # noqa: BLE001
+        return str(x)

@@ -1,0 +1,754 @@
+"""Proof strategies: each says how a kind of statement is proved, checked exactly, and sampled.
+
+Every strategy has three methods, run by the engine independently of each other:
+
+* ``prove(claim)`` -- the symbolic argument (for symbolic ``n`` where the claim is
+  index-general), built from :mod:`casteljau.symbolic`;
+* ``exact(claim, max_n, rng)`` -- exact arithmetic for each fixed degree ``n <= max_n`` (or at
+  exact rational points for a claim without indices), returning a counterexample if one exists;
+* ``numeric(claim, digits, seed)`` -- the independent mpmath encoding of the claim.
+"""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from fractions import Fraction
+from typing import Any
+
+import flint
+import mpmath
+import sympy as sp
+
+from casteljau import numeric as nm
+from casteljau.symbolic.exact import Affine, Exact, NotExact
+from casteljau.symbolic.linear import LinearDomain
+from casteljau.symbolic.positivity import nonneg_box, nonneg_triangle
+from casteljau.symbolic.sums import prove_sum_identity
+from casteljau.symbolic.terms import prove_term_identity
+
+from . import numcheck
+from .outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
+
+N = sp.Symbol("n", integer=True)
+
+
+def naturals(*params: sp.Symbol) -> LinearDomain:
+    return LinearDomain(tuple(params), list(params))
+
+
+def _fr(x: Any) -> sp.Rational:
+    return sp.Rational(str(x)) if not isinstance(x, Fraction) else sp.Rational(x.numerator,
+                                                                               x.denominator)
+
+
+def _rand_point(cont: tuple[sp.Symbol, ...], rng: random.Random) -> dict[sp.Symbol, sp.Rational]:
+    return {c: sp.Rational(rng.randint(1, 96), 97) for c in cont}
+
+
+def _split_rational(expr: sp.Expr, den: sp.Expr | None) -> tuple[sp.Expr, tuple[int, ...]]:
+    """``expr = num / den^k`` exactly; returns ``(num, (k,))`` (or ``(expr, ())`` without den)."""
+    num, d = sp.fraction(sp.together(expr))
+    if den is None:
+        if d.free_symbols:
+            raise NotExact(f"{expr} is not polynomial")
+        return sp.expand(num / d), ()
+    for k in range(0, 8):
+        c = sp.cancel(d / den**k)
+        if c.is_Rational:
+            return sp.expand(num / c), (k,)
+    raise NotExact(f"denominator of {expr} is not a power of {den}")
+
+
+def _eval_affine(E: Exact, a: Affine, key: Any, point: dict[sp.Symbol, sp.Rational]) -> sp.Rational:
+    poly = a.parts.get(key)
+    if poly is None:
+        return sp.S.Zero
+    args = [flint.fmpq(int(point[c].p), int(point[c].q)) for c in E.cont] if E.cont else []
+    val = poly(*args) if E.cont else poly.leading_coefficient() if not poly.is_zero() else 0
+    out = sp.Rational(str(val))
+    for d, e in zip(E.dens, a.dexp, strict=True):
+        dv = sp.Rational(str(d(*args)))
+        out /= dv**e
+    return out
+
+
+def _fmt_key(key: Any) -> str:
+    if key is None:
+        return "the point-free part"
+    return f"{key[0]}[{', '.join(map(str, key[1:]))}]"
+
+
+# ---------------------------------------------------------------------------------------------
+@dataclass
+class SumIdentity:
+    """``lhs == rhs`` for sums over independent indexed points, for all ``n`` in ``params``.
+
+    ``subs`` substitutes a (possibly rational, with denominator ``den``) map into ``lhs``;
+    ``relations`` are polynomial relations among ``cont`` under which the identity is claimed
+    (ideal membership, Groebner basis); ``nonzero`` lists polynomials known nonzero.
+    """
+
+    lhs: sp.Expr
+    rhs: sp.Expr
+    cont: tuple[sp.Symbol, ...]
+    params: tuple[sp.Symbol, ...] = (N,)
+    param_domain: LinearDomain | None = None
+    subs: dict[sp.Symbol, sp.Expr] = field(default_factory=dict)
+    den: sp.Expr | None = None
+    nonzero: tuple[sp.Expr, ...] = ()
+    relations: tuple[sp.Expr, ...] = ()
+    exact_points: Callable[[random.Random], dict[sp.Symbol, sp.Rational]] | None = None
+    min_n: int = 0
+    general: bool = True
+    #: for a fixed-n check under ``relations``: the relations solved on their generic part
+    #: (``{s: ..., t: ...}`` in the other variables, with one denominator ``param_den``) and the
+    #: points of the relations where ``param_den`` vanishes (each verified before use)
+    param: dict[sp.Symbol, sp.Expr] = field(default_factory=dict)
+    param_den: sp.Expr | None = None
+    degenerate: tuple[dict[sp.Symbol, sp.Expr], ...] = ()
+
+    def _pd(self) -> LinearDomain:
+        return self.param_domain or naturals(*self.params)
+
+    def _ideal(self) -> sp.GroebnerBasis | None:
+        if not self.relations:
+            return None
+        return sp.groebner([sp.expand(r) for r in self.relations], *self.cont, order="grevlex")
+
+    def prove(self, claim: Any) -> Outcome:
+        if not self.general:
+            return Outcome(NA, "no general proof attempted")
+        lhs = self.lhs.subs(self.subs, simultaneous=True) if self.subs else self.lhs
+        nonzero = set()
+        for p in self.nonzero:
+            _, factors = sp.factor_list(sp.Poly(p, *self.cont))
+            nonzero |= {f.as_expr() for f, _ in factors}
+        proof = prove_sum_identity(lhs, self.rhs, self.params, self._pd(), self.cont,
+                                   frozenset(nonzero), self._ideal())
+        method = "sum algebra: re-index by subscripts, compare ranges, term identities"
+        if self.relations:
+            method += " modulo the relations (Groebner basis)"
+        cert = (f"{len(proof.terms)} coefficient identities, "
+                f"{proof.boundary_cases()} boundary case(s), "
+                f"{len(proof.cases)} parameter case(s)")
+        return Outcome(PROVED if proof.proved else FAILED, method, cert, proof.summary(),
+                       checked=[f"all {', '.join(map(str, self.params))} >= 0"])
+
+    def _check_param(self) -> None:
+        """The parametrization satisfies the relations, and the relations with
+        ``param_den = 0`` force one of the degenerate points (ideal membership)."""
+        for r in self.relations:
+            if sp.cancel(sp.sympify(r).subs(self.param, simultaneous=True)) != 0:
+                raise NotExact(f"parametrization does not satisfy {r} = 0")
+        den = self.param_den
+        gb = sp.groebner([*self.relations, den], *self.cont, order="grevlex")
+        for piece in self.degenerate:
+            for var, val in piece.items():
+                if sp.expand(gb.reduce(sp.expand(var - val))[1]) != 0:
+                    raise NotExact(f"degenerate piece {piece} does not cover {den} = 0")
+        if not self.degenerate and not gb.exprs == [1]:
+            raise NotExact(f"{den} = 0 on the relations is not covered")
+
+    def _exact_param(self, n: int) -> tuple[bool, dict | None]:
+        env = {p: n for p in self.params}
+        free = tuple(c for c in self.cont if c not in self.param)
+        values = {sym: _split_rational(val, self.param_den) for sym, val in self.param.items()}
+        E = Exact(free, values, (self.param_den,))
+        if not E.equal(E.evaluate(self.lhs, env), E.evaluate(self.rhs, env)):
+            return False, {"n": n, "note": "differs on the generic part of the relations"}
+        for piece in self.degenerate:
+            rest = tuple(c for c in self.cont if c not in piece)
+            E2 = Exact(rest)
+            lhs, rhs = self.lhs.subs(piece), self.rhs.subs(piece)
+            if not E2.equal(E2.evaluate(lhs, env), E2.evaluate(rhs, env)):
+                return False, {"n": n, **{str(k): str(v) for k, v in piece.items()},
+                               "note": "differs on a degenerate point of the relations"}
+        return True, None
+
+    def _exact_at(self, n: int, rng: random.Random) -> tuple[bool, dict | None]:
+        if self.relations and self.param:
+            return self._exact_param(n)
+        values = {}
+        dens: tuple[sp.Expr, ...] = ()
+        if self.subs:
+            dens = (self.den,) if self.den is not None else ()
+            for sym, val in self.subs.items():
+                values[sym] = _split_rational(val, self.den)
+        E = Exact(self.cont, values, dens)
+        env = {p: n for p in self.params}
+        a, b = E.evaluate(self.lhs, env), E.evaluate(self.rhs, env)
+        diff = E.difference(a, b)
+        if not diff:
+            return True, None
+        if self.relations:
+            G = self._ideal()
+            gens = tuple(sp.Symbol(s) for s in E.ctx.names())
+            bad = {}
+            for key, poly in diff.items():
+                expr = sp.Add(*[sp.Rational(str(c)) * sp.Mul(*[g**m for g, m in zip(gens, mon,
+                                                                                 strict=True)])
+                                for mon, c in poly.to_dict().items()])
+                expr = expr.subs(dict(zip(gens, self.cont, strict=True)))
+                _, rem = G.reduce(sp.expand(expr))
+                if sp.expand(rem) != 0:
+                    bad[key] = poly
+            if not bad:
+                return True, None
+            diff = bad
+        key = sorted(diff, key=str)[0]
+        for _ in range(50):
+            pt = self.exact_points(rng) if self.exact_points else _rand_point(self.cont, rng)
+            lv, rv = _eval_affine(E, a, key, pt), _eval_affine(E, b, key, pt)
+            if lv != rv:
+                return False, {"n": n, **{str(k): str(v) for k, v in pt.items()},
+                               "points": f"{_fmt_key(key)} = 1, every other point 0",
+                               "lhs": str(lv), "rhs": str(rv)}
+        return False, {"n": n, "points": _fmt_key(key), "note": "difference nonzero as a polynomial"}
+
+    def exact(self, claim: Any, max_n: int, rng: random.Random) -> Outcome:
+        checked = []
+        if self.relations and self.param:
+            self._check_param()
+        for n in range(self.min_n, max_n + 1):
+            ok, cex = self._exact_at(n, rng)
+            if not ok:
+                return Outcome(REFUTED, "exact expansion (python-flint fmpq_mpoly)",
+                               f"differs at n = {n}", counterexample=cex, checked=checked + [n])
+            checked.append(n)
+        return Outcome(PROVED, "exact expansion over Q (python-flint fmpq_mpoly)",
+                       f"equal for n = {self.min_n}..{max_n}", checked=checked)
+
+    def numeric(self, claim: Any, digits: int, seed: int) -> NumericOutcome:
+        return numcheck.check(claim, digits, seed)
+
+
+# ---------------------------------------------------------------------------------------------
+@dataclass
+class TermIdentity:
+    """``lhs == rhs`` between hypergeometric terms on an integer index domain."""
+
+    lhs: sp.Expr
+    rhs: sp.Expr
+    domain: LinearDomain
+    cont: tuple[sp.Symbol, ...] = ()
+    nonzero: tuple[sp.Expr, ...] = ()
+    enumerate_indices: Callable[[int], list[dict[sp.Symbol, int]]] | None = None
+
+    def prove(self, claim: Any) -> Outcome:
+        proof = prove_term_identity(self.lhs, self.rhs, self.domain, self.cont,
+                                    frozenset(self.nonzero))
+        return Outcome(PROVED if proof.proved else FAILED,
+                       "hypergeometric term quotient with boundary cases",
+                       f"{proof.count_cases()} case(s); quotient exactly 1 in each",
+                       proof.summary(), checked=[str(self.domain)])
+
+    def _points(self, max_n: int) -> list[dict[sp.Symbol, int]]:
+        if self.enumerate_indices:
+            return self.enumerate_indices(max_n)
+        vs = self.domain.variables
+        out = []
+
+        def rec(k: int, env: dict) -> None:
+            if k == len(vs):
+                if all(sp.sympify(g).subs(env) >= 0 for g in self.domain.ineqs):
+                    out.append(dict(env))
+                return
+            for val in range(-1, max_n + 2):
+                env[vs[k]] = val
+                rec(k + 1, env)
+            del env[vs[k]]
+
+        rec(0, {})
+        return out
+
+    def exact(self, claim: Any, max_n: int, rng: random.Random) -> Outcome:
+        E = Exact(self.cont)
+        pts = self._points(max_n)
+        for env in pts:
+            a, b = E.evaluate(self.lhs, env), E.evaluate(self.rhs, env)
+            if not E.equal(a, b):
+                pt = _rand_point(self.cont, rng)
+                return Outcome(REFUTED, "exact evaluation", f"differs at {env}",
+                               counterexample={**{str(k): v for k, v in env.items()},
+                                               **{str(k): str(v) for k, v in pt.items()},
+                                               "lhs": str(_eval_affine(E, a, None, pt)),
+                                               "rhs": str(_eval_affine(E, b, None, pt))},
+                               checked=[str(env)])
+        return Outcome(PROVED, "exact evaluation over Q",
+                       f"equal at all {len(pts)} index points with n <= {max_n}",
+                       checked=[f"n <= {max_n}"])
+
+    def numeric(self, claim: Any, digits: int, seed: int) -> NumericOutcome:
+        return numcheck.check(claim, digits, seed)
+
+
+# ---------------------------------------------------------------------------------------------
+@dataclass
+class PolyIdentity:
+    """``lhs == rhs`` as rational functions of continuous variables (no indices), possibly after
+    a substitution ``subs`` or under polynomial ``relations``."""
+
+    lhs: sp.Expr
+    rhs: sp.Expr
+    cont: tuple[sp.Symbol, ...]
+    subs: dict[sp.Symbol, sp.Expr] = field(default_factory=dict)
+    relations: tuple[sp.Expr, ...] = ()
+    exact_points: Callable[[random.Random], dict[sp.Symbol, sp.Rational]] | None = None
+
+    def _diff(self) -> sp.Expr:
+        d = self.lhs - self.rhs
+        return d.subs(self.subs, simultaneous=True) if self.subs else d
+
+    def prove(self, claim: Any) -> Outcome:
+        num, _ = sp.fraction(sp.together(self._diff()))
+        num = sp.expand(num)
+        if self.relations:
+            G = sp.groebner([sp.expand(r) for r in self.relations], *self.cont, order="grevlex")
+            _, rem = G.reduce(num)
+            ok = sp.expand(rem) == 0
+            return Outcome(PROVED if ok else FAILED,
+                           "ideal membership: numerator of lhs - rhs reduces to 0 modulo a "
+                           "Groebner basis of the relations",
+                           f"basis {list(G.exprs)}", f"remainder {rem}")
+        ok = num == 0
+        return Outcome(PROVED if ok else FAILED,
+                       "exact rational-function identity (numerator of lhs - rhs expands to 0)",
+                       "numerator = 0" if ok else f"numerator = {sp.factor(num)}")
+
+    def exact(self, claim: Any, max_n: int, rng: random.Random) -> Outcome:
+        d = self._diff()
+        for k in range(24):
+            pt = self.exact_points(rng) if self.exact_points else _rand_point(self.cont, rng)
+            l_, r_ = self.lhs, self.rhs
+            if self.subs:
+                l_ = l_.subs(self.subs, simultaneous=True)
+                r_ = r_.subs(self.subs, simultaneous=True)
+            lv, rv = sp.together(l_.subs(pt)), sp.together(r_.subs(pt))
+            if not (lv.is_Rational and rv.is_Rational):
+                if sp.expand(sp.radsimp(lv - rv)) == 0:
+                    continue  # exactly equal in an algebraic extension
+                return Outcome(FAILED, "exact evaluation at rational points",
+                               f"values {lv}, {rv} are not rational; not compared")
+            if lv != rv:
+                return Outcome(REFUTED, "exact evaluation at rational points",
+                               counterexample={**{str(a): str(b) for a, b in pt.items()},
+                                               "lhs": str(lv), "rhs": str(rv)}, checked=[k])
+        del d
+        return Outcome(PROVED, "exact evaluation at 24 rational points", "equal at every point",
+                       checked=["24 points"])
+
+    def numeric(self, claim: Any, digits: int, seed: int) -> NumericOutcome:
+        return numcheck.check(claim, digits, seed)
+
+
+# ---------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Box:
+    """The box ``[0, 1]^k`` in the given variables."""
+
+    variables: tuple[sp.Symbol, ...]
+
+    def constraints(self) -> list[sp.Expr]:
+        return [g for v in self.variables for g in (v, 1 - v)]
+
+    def certify(self, p: sp.Expr, positive: tuple = ()) -> Any:
+        return nonneg_box(p, self.variables, positive)
+
+    def __str__(self) -> str:
+        return "[0,1]^%d in (%s)" % (len(self.variables), ", ".join(map(str, self.variables)))
+
+
+@dataclass(frozen=True)
+class Simplex:
+    """The triangle ``x, y >= 0, x + y <= 1``."""
+
+    x: sp.Symbol
+    y: sp.Symbol
+
+    @property
+    def variables(self) -> tuple[sp.Symbol, ...]:
+        return (self.x, self.y)
+
+    def constraints(self) -> list[sp.Expr]:
+        return [self.x, self.y, 1 - self.x - self.y]
+
+    def certify(self, p: sp.Expr, positive: tuple = ()) -> Any:
+        return nonneg_triangle(p, self.x, self.y, positive)
+
+    def __str__(self) -> str:
+        return f"the triangle {self.x}, {self.y} >= 0, {self.x} + {self.y} <= 1"
+
+
+@dataclass
+class Nonnegative:
+    """Every expression in ``exprs`` is ``>= 0`` on ``region`` (after ``subs``)."""
+
+    exprs: tuple[sp.Expr, ...]
+    region: Box | Simplex
+    subs: dict[sp.Symbol, sp.Expr] = field(default_factory=dict)
+
+    def _items(self) -> list[sp.Expr]:
+        return [sp.expand(e.subs(self.subs, simultaneous=True)) for e in self.exprs]
+
+    def prove(self, claim: Any) -> Outcome:
+        certs = [self.region.certify(e) for e in self._items()]
+        ok = all(c.ok for c in certs)
+        return Outcome(PROVED if ok else FAILED, f"Bernstein-coefficient certificate on {self.region}",
+                       "; ".join(str(c) for c in certs))
+
+    def exact(self, claim: Any, max_n: int, rng: random.Random) -> Outcome:
+        pts = []
+        for _ in range(40):
+            if isinstance(self.region, Simplex):
+                x, y = nm.random_point_triangle(rng)
+                pts.append({self.region.x: _fr(x), self.region.y: _fr(y)})
+            else:
+                pts.append({v: _fr(nm.random_rational(rng)) for v in self.region.variables})
+        for pt in pts:
+            for e in self._items():
+                val = e.subs(pt)
+                if val < 0:
+                    return Outcome(REFUTED, "exact evaluation", counterexample={
+                        **{str(a): str(b) for a, b in pt.items()}, "value": str(val)})
+        return Outcome(PROVED, "exact evaluation at 40 rational points", "all >= 0")
+
+    def numeric(self, claim: Any, digits: int, seed: int) -> NumericOutcome:
+        return numcheck.check(claim, digits, seed)
+
+
+# ---------------------------------------------------------------------------------------------
+@dataclass
+class Piece:
+    """One piece of a piecewise map ``A -> B``.
+
+    ``nonzero``: the piece where this polynomial (>= 0 on the region) does not vanish;
+    ``zero``: the piece where the substitution ``zero`` holds (e.g. ``{u: 0}``), with values
+    ``forced`` by the region's linear constraints; ``free`` symbols range over ``[0, 1]``
+    (the text's "any v").
+    """
+
+    value: tuple[sp.Expr, ...]
+    nonzero: sp.Expr | None = None
+    zero: dict[sp.Symbol, sp.Expr] = field(default_factory=dict)
+    forced: dict[sp.Symbol, sp.Expr] = field(default_factory=dict)
+    free: tuple[sp.Symbol, ...] = ()
+    text: str = ""
+
+    def describe(self) -> str:
+        if self.zero:
+            cond = ", ".join(f"{k} = {v}" for k, v in {**self.zero, **self.forced}.items())
+            extra = f", any {', '.join(map(str, self.free))} in [0,1]" if self.free else ""
+            return f"on {cond}{extra}: {self.value}"
+        if self.nonzero is not None:
+            return f"where {self.nonzero} != 0: {self.value}"
+        return f"everywhere: {self.value}"
+
+
+@dataclass
+class Inclusion:
+    """``{F(a) : a in A} subset {G(b) : b in B}`` by a piecewise map ``m : A -> B`` with
+    ``m(A) subset B`` and ``G(m(a)) = F(a)`` on every piece (for all ``n``)."""
+
+    F: sp.Expr
+    A: Box | Simplex
+    G: sp.Expr
+    B: Box | Simplex
+    pieces: tuple[Piece, ...]
+    text: str = ""
+
+    def _den(self, piece: Piece) -> sp.Expr | None:
+        dens = set()
+        for val in piece.value:
+            _, d = sp.fraction(sp.together(val))
+            if d.free_symbols:
+                dens.add(sp.expand(d))
+        if len(dens) > 1:
+            raise NotExact("more than one denominator in a piece")
+        return dens.pop() if dens else None
+
+    def _identity(self, piece: Piece) -> SumIdentity:
+        Bv = self.B.variables
+        if piece.zero:
+            fix = {**piece.zero, **piece.forced}
+            cont = tuple(v for v in self.A.variables if v not in fix) + tuple(piece.free)
+            value = tuple(sp.sympify(c).subs(fix) for c in piece.value)
+            return SumIdentity(self.G, self.F.subs(fix), cont,
+                               subs=dict(zip(Bv, value, strict=True)))
+        den = self._den(piece)
+        return SumIdentity(self.G, self.F, self.A.variables,
+                           subs=dict(zip(Bv, piece.value, strict=True)), den=den,
+                           nonzero=(den,) if den is not None else ())
+
+    def _maps_into(self, piece: Piece) -> tuple[bool, list[str]]:
+        notes: list[str] = []
+        if piece.zero:
+            fix = {**piece.zero, **piece.forced}
+            if piece.forced:
+                lin = LinearDomain(self.A.variables, self.A.constraints())
+                for var, val in piece.zero.items():
+                    lin = lin.with_eq(var - val)
+                for var, val in piece.forced.items():
+                    if not lin.implies_eq(var - val):
+                        return False, [f"{var} = {val} is not forced on the piece"]
+                    notes.append(f"{var} = {val} is forced by the constraints (Farkas)")
+            rest = tuple(v for v in self.A.variables if v not in fix) + tuple(piece.free)
+            region = Box(rest)
+            for g in self.B.constraints():
+                val = sp.expand(g.subs(dict(zip(self.B.variables, piece.value, strict=True)),
+                                       simultaneous=True).subs(fix))
+                if rest:
+                    cert = region.certify(val)
+                    ok = cert.ok
+                else:
+                    ok, cert = val.is_Rational and val >= 0, f"value {val}"
+                if not ok:
+                    return False, notes + [f"{g} >= 0 fails: {cert}"]
+                notes.append(f"{g} >= 0: {cert}")
+            return True, notes
+        den = self._den(piece)
+        if den is not None:
+            g = piece.nonzero
+            if g is None:
+                return False, ["a rational piece needs a nonvanishing condition"]
+            c1 = self.A.certify(g)
+            c2 = self.A.certify(sp.expand(den - g))
+            if not (c1.ok and c2.ok):
+                return False, [f"cannot show {den} > 0 where {g} != 0"]
+            notes.append(f"{den} >= {g} > 0 on the piece ({c2})")
+        for g in self.B.constraints():
+            val = sp.together(g.subs(dict(zip(self.B.variables, piece.value, strict=True)),
+                                     simultaneous=True))
+            num, d = sp.fraction(val)
+            if d.free_symbols and den is not None:
+                k = sp.degree(sp.Poly(d, *self.A.variables)) // max(
+                    sp.degree(sp.Poly(den, *self.A.variables)), 1)
+                if sp.cancel(d / den**k).is_Rational and sp.cancel(d / den**k) > 0:
+                    pass
+                else:
+                    return False, [f"denominator {d} of a constraint has unknown sign"]
+            elif not d.is_Rational or d < 0:
+                num = -num if d.is_Rational and d < 0 else num
+            cert = self.A.certify(sp.expand(num))
+            if not cert.ok:
+                return False, notes + [f"{g} >= 0 fails: {cert}"]
+            notes.append(f"{g} >= 0: {cert}")
+        return True, notes
+
+    def prove(self) -> tuple[bool, list[str], list[str]]:
+        ok, lines, details = True, [], []
+        for piece in self.pieces:
+            inside, notes = self._maps_into(piece)
+            ok = ok and inside
+            lines.append(f"map {piece.describe()} sends into {self.B}: "
+                         f"{'yes' if inside else 'NOT SHOWN'}")
+            details += notes
+            out = self._identity(piece).prove(None)
+            ok = ok and out.status == PROVED
+            lines.append(f"  G(m(a)) = F(a) for all n: {out.status} ({out.certificate})")
+            details.append(out.detail)
+        return ok, lines, details
+
+    def exact(self, max_n: int, rng: random.Random) -> tuple[bool, dict | None, list[str]]:
+        lines = []
+        for piece in self.pieces:
+            ident = self._identity(piece)
+            out = ident.exact(None, max_n, rng)
+            lines.append(f"{piece.describe()}: {out.certificate}")
+            if out.status != PROVED:
+                return False, out.counterexample, lines
+        return True, None, lines
+
+
+@dataclass
+class SetEquality:
+    """``{F(a) : a in A} = {G(b) : b in B}`` by two :class:`Inclusion` s, as the text proves it."""
+
+    forward: Inclusion
+    backward: Inclusion
+    numeric_check: Callable[[int, int], NumericOutcome] | None = None
+
+    def prove(self, claim: Any) -> Outcome:
+        ok1, l1, d1 = self.forward.prove()
+        ok2, l2, d2 = self.backward.prove()
+        ok = ok1 and ok2
+        cert = ["(subset) " + self.forward.text, *l1, "(superset) " + self.backward.text, *l2]
+        return Outcome(PROVED if ok else FAILED,
+                       "set equality: two piecewise maps into the other domain (Bernstein "
+                       "certificates) and the sum identity G(m(a)) = F(a) on every piece",
+                       "\n".join(cert), "\n".join(d1 + d2))
+
+    def exact(self, claim: Any, max_n: int, rng: random.Random) -> Outcome:
+        lines = []
+        for inc in (self.forward, self.backward):
+            ok, cex, ls = inc.exact(max_n, rng)
+            lines += ls
+            if not ok:
+                return Outcome(REFUTED, "exact expansion", "\n".join(lines), counterexample=cex)
+        return Outcome(PROVED, "exact expansion over Q (python-flint) on every piece",
+                       f"G(m(a)) = F(a) for n = 0..{max_n}", "\n".join(lines),
+                       checked=list(range(max_n + 1)))
+
+    def numeric(self, claim: Any, digits: int, seed: int) -> NumericOutcome:
+        if self.numeric_check is None:
+            return numcheck.check(claim, digits, seed)
+        return self.numeric_check(digits, seed)
+
+
+# ---------------------------------------------------------------------------------------------
+@dataclass
+class Definition:
+    """A definition has no truth value: what is checked is its encoding.  The symbolic
+    definition must be an affine combination of the points (weights summing to 1, exactly, for
+    each fixed degree) and agree with the evaluator's independent implementation."""
+
+    expr: sp.Expr
+    cont: tuple[sp.Symbol, ...]
+    base: sp.IndexedBase
+    params: tuple[sp.Symbol, ...] = (N,)
+
+    def prove(self, claim: Any) -> Outcome:
+        return Outcome(NA, "definition: nothing to prove for symbolic n")
+
+    def exact(self, claim: Any, max_n: int, rng: random.Random) -> Outcome:
+        weights = self.expr.replace(lambda e: isinstance(e, sp.Indexed) and e.base == self.base,
+                                    lambda e: sp.S.One)
+        E = Exact(self.cont)
+        one = E.evaluate(sp.S.One, {})
+        for n in range(max_n + 1):
+            if not E.equal(E.evaluate(weights, {p: n for p in self.params}), one):
+                return Outcome(REFUTED, "exact expansion", f"weights do not sum to 1 at n = {n}",
+                               counterexample={"n": n})
+        return Outcome(PROVED, "exact expansion over Q (python-flint)",
+                       f"weights sum to 1 exactly for n = 0..{max_n}",
+                       checked=list(range(max_n + 1)))
+
+    def numeric(self, claim: Any, digits: int, seed: int) -> NumericOutcome:
+        return numcheck.check(claim, digits, seed)
+
+
+def mp_points(points: list[tuple[Any, ...]]) -> list[tuple[mpmath.mpf, ...]]:
+    return [tuple(nm.to_mpf(c) for c in p) for p in points]
+
+
+# ---------------------------------------------------------------------------------------------
+@dataclass
+class MapsInto:
+    """A piecewise map sends region ``A`` into region ``B`` (each piece as in :class:`Piece`)."""
+
+    A: Box | Simplex
+    B: Box | Simplex
+    pieces: tuple[Piece, ...]
+
+    def prove(self, claim: Any) -> Outcome:
+        inc = Inclusion(sp.S.Zero, self.A, sp.S.Zero, self.B, self.pieces)
+        lines, ok = [], True
+        for piece in self.pieces:
+            inside, notes = inc._maps_into(piece)
+            ok = ok and inside
+            lines.append(f"{piece.describe()}: " + "; ".join(notes))
+        return Outcome(PROVED if ok else FAILED,
+                       "the region's constraints at the map are >= 0: Bernstein certificates "
+                       "(rational pieces: numerator >= 0, denominator > 0 on the piece)",
+                       "\n".join(lines))
+
+    def exact(self, claim: Any, max_n: int, rng: random.Random) -> Outcome:
+        count = 0
+        for piece in self.pieces:
+            for _ in range(30):
+                if isinstance(self.A, Simplex):
+                    a = dict(zip(self.A.variables, map(_fr, nm.random_point_triangle(rng)),
+                                 strict=True))
+                else:
+                    a = {w: _fr(nm.random_rational(rng)) for w in self.A.variables}
+                a.update({w: _fr(nm.random_rational(rng)) for w in piece.free})
+                a.update(piece.zero)
+                a.update(piece.forced)
+                if isinstance(self.A, Simplex) and sum(a[w] for w in self.A.variables) > 1:
+                    continue
+                if piece.nonzero is not None and piece.nonzero.subs(a) == 0:
+                    continue
+                b = [sp.sympify(c).subs(a) for c in piece.value]
+                env = dict(zip(self.B.variables, b, strict=True))
+                for g in self.B.constraints():
+                    if g.subs(env) < 0:
+                        return Outcome(REFUTED, "exact evaluation", counterexample={
+                            **{str(kk): str(vv) for kk, vv in a.items()},
+                            "image": str(b), "violated": f"{g} >= 0"})
+                count += 1
+        return Outcome(PROVED, f"exact evaluation at {count} rational points",
+                       "every image satisfies the target's constraints")
+
+    def numeric(self, claim: Any, digits: int, seed: int) -> NumericOutcome:
+        return numcheck.check(claim, digits, seed)
+
+
+@dataclass
+class LinearFact:
+    """On the polytope ``constraints >= 0`` (real variables), the hypotheses ``== 0`` imply the
+    conclusions ``== 0`` -- a verified Farkas certificate for each direction."""
+
+    variables: tuple[sp.Symbol, ...]
+    constraints: tuple[sp.Expr, ...]
+    hypotheses: tuple[sp.Expr, ...]
+    conclusions: tuple[sp.Expr, ...]
+
+    def prove(self, claim: Any) -> Outcome:
+        dom = LinearDomain(self.variables, list(self.constraints), list(self.hypotheses))
+        certs = []
+        for c in self.conclusions:
+            c1, c2 = dom.implies(c), dom.implies(-c)
+            if c1 is None or c2 is None:
+                return Outcome(FAILED, "Farkas certificate", f"cannot show {c} = 0")
+            certs += [str(c1), str(c2)]
+        return Outcome(PROVED, "linear implication by verified Farkas certificates",
+                       "; ".join(certs))
+
+    def exact(self, claim: Any, max_n: int, rng: random.Random) -> Outcome:
+        hits = 0
+        for _ in range(400):
+            pt = {w: sp.Rational(rng.randint(-4, 8), 4) for w in self.variables}
+            if all(h.subs(pt) == 0 for h in self.hypotheses) and all(
+                    g.subs(pt) >= 0 for g in self.constraints):
+                hits += 1
+                for c in self.conclusions:
+                    if c.subs(pt) != 0:
+                        return Outcome(REFUTED, "exact enumeration", counterexample={
+                            str(kk): str(vv) for kk, vv in pt.items()})
+        return Outcome(PROVED, "exact enumeration of a rational grid",
+                       f"{hits} grid points satisfy the hypotheses, all satisfy the conclusion")
+
+    def numeric(self, claim: Any, digits: int, seed: int) -> NumericOutcome:
+        return numcheck.check(claim, digits, seed)
+
+
+@dataclass
+class AtDegree:
+    """A statement about one fixed degree (e.g. the n = 3 net of a figure): the inclusions are
+    checked exactly at that degree only; there is nothing index-general to prove."""
+
+    inclusions: tuple[Inclusion, ...]
+    degree: int
+    numeric_check: Callable[[int, int], NumericOutcome] | None = None
+
+    def prove(self, claim: Any) -> Outcome:
+        return Outcome(NA, f"a statement about n = {self.degree} only")
+
+    def exact(self, claim: Any, max_n: int, rng: random.Random) -> Outcome:
+        lines = []
+        for inc in self.inclusions:
+            for piece in inc.pieces:
+                ok, cex = inc._identity(piece)._exact_at(self.degree, rng)
+                lines.append(f"{inc.text}; {piece.describe()}: {'equal' if ok else 'DIFFERENT'}")
+                if not ok:
+                    return Outcome(REFUTED, "exact expansion", "\n".join(lines),
+                                   counterexample=cex, checked=[self.degree])
+        return Outcome(PROVED, "exact expansion over Q (python-flint)",
+                       f"every inclusion piece exact at n = {self.degree}", "\n".join(lines),
+                       checked=[self.degree])
+
+    def numeric(self, claim: Any, digits: int, seed: int) -> NumericOutcome:
+        if self.numeric_check is None:
+            return numcheck.check(claim, digits, seed)
+        return self.numeric_check(digits, seed)
