@@ -112,6 +112,19 @@ def header(cfg: Config, argv: list[str]) -> dict[str, Any]:
             "command": ["casteljau", *argv]}
 
 
+def check_output_path(path: str, option: str) -> None:
+    """Reject an output path before any work is done (nothing is written on bad input)."""
+    if not path.strip():
+        raise UsageError(f"{option}: empty path")
+    if os.path.isdir(path):
+        raise UsageError(f"{option}: {path} is a folder, not a file")
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder):
+        raise UsageError(f"{option}: folder {folder} does not exist")
+    if not os.access(folder, os.W_OK):
+        raise UsageError(f"{option}: folder {folder} is not writable")
+
+
 def write_json_atomic(path: str, data: Any) -> None:
     """Write to a temporary file in the target folder, then rename: never half a file."""
     folder = os.path.dirname(os.path.abspath(path))
@@ -175,10 +188,8 @@ def cmd_run(args: argparse.Namespace, argv: list[str]) -> int:
     claims = select(args.doc, args.claim)
     cfg = Config(digits=args.digits, max_n=args.max_n, seed=args.seed, timeout=args.timeout,
                  jobs=args.jobs)
-    if args.json:
-        folder = os.path.dirname(os.path.abspath(args.json))
-        if not os.path.isdir(folder):
-            raise UsageError(f"--json: folder {folder} does not exist")
+    if args.json is not None:
+        check_output_path(args.json, "--json")
     progress = None
     show_bar = not args.quiet and sys.stderr.isatty()
     if show_bar:
@@ -196,7 +207,7 @@ def cmd_run(args: argparse.Namespace, argv: list[str]) -> int:
     finally:
         if show_bar:
             bar.stop()
-    if args.json:
+    if args.json is not None:
         write_json_atomic(args.json, {"header": header(cfg, argv), "summary": summarize(records),
                                       "claims": records})
     _print_summary(records)

@@ -44,7 +44,9 @@ class Config:
 
 
 def combine(general: Outcome, exact: Outcome, numeric: NumericOutcome | None) -> tuple[Verdict, str]:
+    # a missing numeric encoding neither agrees nor disagrees: it only weakens the evidence
     num_ok = numeric is None or numeric.ok
+    num_bad = numeric is not None and not numeric.ok
     if general.status == PROVED:
         if exact.status == REFUTED:
             return Verdict.CONFLICT, "general proof succeeded but an exact check refutes"
@@ -56,9 +58,10 @@ def combine(general: Outcome, exact: Outcome, numeric: NumericOutcome | None) ->
             return Verdict.CONFLICT, "exact check passed but the numeric check disagrees"
         return Verdict.PROVED_FIXED, ""
     if exact.status == REFUTED:
-        if num_ok:
+        if numeric is not None and not num_bad:
             return Verdict.CONFLICT, "exact counterexample, but the numeric check agrees"
-        return Verdict.REFUTED, ""
+        return Verdict.REFUTED, "" if numeric is not None else "no numeric encoding"
+    del num_bad
     if num_ok and numeric is not None:
         return Verdict.NUMERIC_ONLY, "no exact method applies or succeeded"
     return Verdict.UNKNOWN, "no method succeeded"

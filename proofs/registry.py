@@ -41,7 +41,8 @@ def all_claims() -> list[Claim]:
 
 def select(docs: list[str] | None = None, patterns: list[str] | None = None) -> list[Claim]:
     """Claims of the given documents whose id matches one of the patterns (exact id or glob)."""
-    pool = [c for key in (docs or list(DOCUMENTS)) for c in document_claims(key)]
+    keys = list(dict.fromkeys(docs or list(DOCUMENTS)))  # a repeated --doc counts once
+    pool = [c for key in keys for c in document_claims(key)]
     if not patterns:
         return pool
     chosen: list[Claim] = []

@@ -357,7 +357,7 @@ class Box:
         return nonneg_box(p, self.variables, positive)
 
     def __str__(self) -> str:
-        return "[0,1]^%d in (%s)" % (len(self.variables), ", ".join(map(str, self.variables)))
+        return f"[0,1]^{len(self.variables)} in ({', '.join(map(str, self.variables))})"
 
 
 @dataclass(frozen=True)
@@ -590,9 +590,9 @@ class SetEquality:
                        f"G(m(a)) = F(a) for n = 0..{max_n}", "\n".join(lines),
                        checked=list(range(max_n + 1)))
 
-    def numeric(self, claim: Any, digits: int, seed: int) -> NumericOutcome:
+    def numeric(self, claim: Any, digits: int, seed: int) -> NumericOutcome | None:
         if self.numeric_check is None:
-            return numcheck.check(claim, digits, seed)
+            return numcheck.check(claim, digits, seed) if claim.numeric else None
         return self.numeric_check(digits, seed)
 
 

@@ -49,7 +49,7 @@ class binom(Binomial):  # noqa: N801 - named as printed
 
     def _latex(self, printer):
         m, k = (printer._print(a) for a in self.args)
-        return r"\binom{%s}{%s}" % (m, k)
+        return rf"\binom{{{m}}}{{{k}}}"
 
 
 class C(Binomial):  # noqa: N801 - the Russian notation C_m^k
@@ -57,7 +57,7 @@ class C(Binomial):  # noqa: N801 - the Russian notation C_m^k
 
     def _latex(self, printer):
         m, k = (printer._print(a) for a in self.args)
-        return r"C_{%s}^{%s}" % (m, k)
+        return rf"C_{{{m}}}^{{{k}}}"
 
 
 class bern(sp.Function):  # noqa: N801 - named as printed
@@ -81,7 +81,7 @@ class bern(sp.Function):  # noqa: N801 - named as printed
 
     def _latex(self, printer):
         k, m, x = (printer._print(a) for a in self.args)
-        return r"b_{%s}^{%s}\left(%s\right)" % (k, m, x)
+        return rf"b_{{{k}}}^{{{m}}}\left({x}\right)"
 
 
 def unfold(expr: sp.Expr) -> sp.Expr:

@@ -81,7 +81,7 @@ def nonneg_box(p: sp.Expr, xs: tuple[sp.Symbol, ...], positive: tuple[sp.Symbol,
             if sp.expand(back - p) != 0:
                 return PositivityCertificate(False, "box Bernstein (verification failed)")
             least = min((c for c in coeffs.values() if c.is_Rational), default=None)
-            return PositivityCertificate(True, "tensor Bernstein coefficients on [0,1]^%d" % len(xs),
+            return PositivityCertificate(True, f"tensor Bernstein coefficients on [0,1]^{len(xs)}",
                                          deg, len(coeffs), least)
     return PositivityCertificate(False, "box Bernstein coefficients not all >= 0")
 

@@ -14,6 +14,7 @@ from pathlib import Path
 
 import mpmath
 import pytest
+
 from casteljau.numeric import (
     B0,
     B1,

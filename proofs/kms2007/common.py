@@ -151,8 +151,8 @@ def inclusion_numeric(F: Callable, G: Callable, m: Callable, sample: Callable, i
 def set_numeric(forward: Callable, backward: Callable, image_a: Callable, image_b: Callable,
                 ) -> Callable[[int, int], Any]:
     """Both inclusions pointwise, plus the sampled Hausdorff distance of the two images (n = 3)."""
-    from ..outcome import NumericOutcome
     from ..numcheck import tolerance
+    from ..outcome import NumericOutcome
 
     def check(digits: int, seed: int) -> NumericOutcome:
         rng = random.Random(seed)
