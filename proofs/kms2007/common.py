@@ -28,7 +28,7 @@ from casteljau import numeric as nm
 from casteljau.symbolic.functions import C, bern
 
 from ..claim import Claim, Interval, Kind, Natural, Points, Source, Triangle, Verdict
-from ..strategies import N, SumIdentity
+from ..strategies import Box, Inclusion, N, Piece, SetEquality, SumIdentity
 
 KEY = "kms2007"
 n = N
@@ -181,3 +181,35 @@ def square_sample(rng: random.Random, r: int) -> tuple[Fraction, Fraction]:
 def triangle_sample(rng: random.Random, r: int) -> tuple[Fraction, Fraction]:
     pts = nm.boundary_points_triangle()
     return pts[r % len(pts)] if r % 3 == 0 else nm.random_point_triangle(rng)
+
+
+def square_equality(G: sp.Expr, G_num: Callable, alpha: tuple[Piece, ...], beta: tuple[Piece, ...],
+                    num_map: Callable, num_inverse: Callable, forward: str, backward: str,
+                    ) -> SetEquality:
+    """{B1(u, v) : Q} = {G(s, t) : Q} by a piecewise map of Q onto Q each way (Props. 2, 3)."""
+    uv, st = Box((u, v)), Box((s, t))
+    return SetEquality(
+        forward=Inclusion(B1, uv, G, st, alpha, text=forward),
+        backward=Inclusion(G, st, B1, uv, beta, text=backward),
+        numeric_check=set_numeric(
+            inclusion_numeric(nm.B1, G_num, lambda r, a, b: num_map(a, b), square_sample,
+                              nm.in_square),
+            inclusion_numeric(G_num, nm.B1, lambda r, a, b: num_inverse(a, b), square_sample,
+                              nm.in_square),
+            lambda net, m: [nm.B1(net, *p) for p in nm.grid_square(m)],
+            lambda net, m: [G_num(net, *p) for p in nm.grid_square(m)],
+        ),
+    )
+
+
+def relation_sides(rel: Callable[[Any], tuple[Any, Any]]) -> Callable:
+    """Numeric encodings over (u, v, s, t), with (s, t) from (u, v) by the evaluator's map."""
+
+    def sides(lhs: Callable, rhs: Callable) -> Callable:
+        def f(S: Any) -> tuple[Any, Any]:
+            ss, tt = (nm.to_mpf(z) for z in rel(S))
+            return lhs(S.u, S.v, ss, tt), rhs(S.u, S.v, ss, tt)
+
+        return f
+
+    return sides

@@ -77,10 +77,6 @@ def _b1(S):
                  * S.v**b * (1 - S.v) ** (S.n - a - b)), nm.B1(S.P_exact, S.exact["u"], S.exact["v"]))
 
 
-def _mp(q):
-    return nm.to_mpf(q)
-
-
 # Proposition 1 as a set equality: both inclusions, as the text proves them.
 PROP1 = SetEquality(
     forward=Inclusion(B1, SQ, B0, TR, (Piece((u, (1 - u) * v), text="(3)"),),

@@ -24,16 +24,13 @@ from ..claim import Claim, Derived, IndexRange, Kind, Natural, Verdict
 from ..strategies import (
     Box,
     Definition,
-    Inclusion,
     MapsInto,
     Nonnegative,
     Piece,
     PolyIdentity,
-    SetEquality,
     TermIdentity,
 )
 from .common import (
-    B1,
     B2,
     EQ4,
     NET,
@@ -48,13 +45,12 @@ from .common import (
     cb,
     exact_on,
     i,
-    inclusion_numeric,
     j,
     n,
     on6,
+    relation_sides,
     s,
-    set_numeric,
-    square_sample,
+    square_equality,
     src,
     sum_claim,
     t,
@@ -75,33 +71,10 @@ V6 = s / (s + (1 - s) * (1 - t))
 BETA6 = (Piece(((1 - s) * t, V6), nonzero=s, text="s > 0: u = (1-s)t, v = s/(1-u)"),
          Piece((t, sp.Integer(0)), zero={s: sp.Integer(0)}, text="s = 0: u = t, v = 0"))
 
-PROP2 = SetEquality(
-    forward=Inclusion(B1, UV, B2, ST, ALPHA6, text="B1(Q) in B2(Q) by (6), u = 0 apart"),
-    backward=Inclusion(B2, ST, B1, UV, BETA6,
-                       text="B2(Q) in B1(Q) by the symmetric direction of (6), s = 0 apart"),
-    numeric_check=set_numeric(
-        inclusion_numeric(nm.B1, nm.B2, lambda r, a, b: nm.map6(a, b), square_sample,
-                          nm.in_square),
-        inclusion_numeric(nm.B2, nm.B1, lambda r, a, b: nm.map6_inverse(a, b), square_sample,
-                          nm.in_square),
-        lambda net, m: [nm.B1(net, *p) for p in nm.grid_square(m)],
-        lambda net, m: [nm.B2(net, *p) for p in nm.grid_square(m)],
-    ),
-)
-
-
-def _mp(z):
-    return nm.to_mpf(z)
-
-
-def _on6_sides(lhs, rhs):
-    """A numeric encoding over (u, v, s, t) with (s, t) from (u, v) by the evaluator's (6)."""
-
-    def f(S):
-        ss, tt = (_mp(z) for z in on6(S))
-        return lhs(S.u, S.v, ss, tt), rhs(S.u, S.v, ss, tt)
-
-    return f
+PROP2 = square_equality(B2, nm.B2, ALPHA6, BETA6, nm.map6, nm.map6_inverse,
+                        "B1(Q) in B2(Q) by (6), u = 0 apart",
+                        "B2(Q) in B1(Q) by the symmetric direction of (6), s = 0 apart")
+_on6_sides = relation_sides(on6)
 
 
 EXACT6 = exact_on(nm.map6)
@@ -110,7 +83,7 @@ SYM_UV6 = {**NET, **SQ_UV, **REL}
 
 
 def _step9(S):
-    ss, tt = (_mp(z) for z in on6(S))
+    ss, tt = (nm.to_mpf(z) for z in on6(S))
     return (vsum(S, lambda a, b: cb(S.n, a) * cb(S.n - a, b) * S.u**a * ((1 - S.u) * S.v) ** b
                  * ((1 - S.u) * (1 - S.v)) ** (S.n - a - b)),
             vsum(S, lambda a, b: cb(S.n, b) * cb(S.n - b, a) * ((1 - ss) * tt) ** a * ss**b

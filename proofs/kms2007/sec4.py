@@ -22,15 +22,12 @@ from ..claim import Claim, Derived, IndexRange, Kind, Natural, Verdict
 from ..strategies import (
     Box,
     Definition,
-    Inclusion,
     MapsInto,
     Piece,
     PolyIdentity,
-    SetEquality,
     TermIdentity,
 )
 from .common import (
-    B1,
     B3,
     EQ4,
     NET,
@@ -46,14 +43,13 @@ from .common import (
     cb,
     exact_on,
     i,
-    inclusion_numeric,
     j,
     k,
     n,
     on8,
+    relation_sides,
     s,
-    set_numeric,
-    square_sample,
+    square_equality,
     src,
     sum_claim,
     t,
@@ -75,31 +71,10 @@ V8 = (1 - s) * (1 - t) / (s + (1 - s) * (1 - t))
 BETA8 = (Piece(((1 - s) * t, V8), nonzero=s, text="s > 0: u = (1-s)t, v = 1 - s/(1-u)"),
          Piece((t, sp.Integer(1)), zero={s: sp.Integer(0)}, text="s = 0: u = t, v = 1"))
 
-PROP3 = SetEquality(
-    forward=Inclusion(B1, UV, B3, ST, ALPHA8, text="B1(Q) in B3(Q) by (8), u = 0 apart"),
-    backward=Inclusion(B3, ST, B1, UV, BETA8,
-                       text="B3(Q) in B1(Q) by the other direction of (8), s = 0 apart"),
-    numeric_check=set_numeric(
-        inclusion_numeric(nm.B1, nm.B3, lambda r, a, b: nm.map8(a, b), square_sample,
-                          nm.in_square),
-        inclusion_numeric(nm.B3, nm.B1, lambda r, a, b: nm.map8_inverse(a, b), square_sample,
-                          nm.in_square),
-        lambda net, m: [nm.B1(net, *p) for p in nm.grid_square(m)],
-        lambda net, m: [nm.B3(net, *p) for p in nm.grid_square(m)],
-    ),
-)
-
-
-def _mp(z):
-    return nm.to_mpf(z)
-
-
-def _on8_sides(lhs, rhs):
-    def f(S):
-        ss, tt = (_mp(z) for z in on8(S))
-        return lhs(S.u, S.v, ss, tt), rhs(S.u, S.v, ss, tt)
-
-    return f
+PROP3 = square_equality(B3, nm.B3, ALPHA8, BETA8, nm.map8, nm.map8_inverse,
+                        "B1(Q) in B3(Q) by (8), u = 0 apart",
+                        "B3(Q) in B1(Q) by the other direction of (8), s = 0 apart")
+_on8_sides = relation_sides(on8)
 
 
 EXACT8 = exact_on(nm.map8)
@@ -123,7 +98,7 @@ def _w7(S, ss, tt):
 
 
 def _step7(S):
-    ss, tt = (_mp(z) for z in on8(S))
+    ss, tt = (nm.to_mpf(z) for z in on8(S))
     return (vsum(S, lambda a, b: cb(S.n, a) * cb(S.n - a, b) * S.u**a * ((1 - S.u) * S.v) ** b
                  * ((1 - S.u) * (1 - S.v)) ** (S.n - a - b)), vsum(S, _w7(S, ss, tt)))
 
