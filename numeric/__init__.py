@@ -5,6 +5,7 @@ Layers (each imports only the ones above it, plus stdlib, mpmath and numpy):
 """
 
 from .bernstein import bernstein, bernstein_basis, binom, multinomial, tri_bernstein
+from .conics import classify_conic, conic_invariants, conic_value, fit_conic
 from .maps import (
     in_square,
     in_triangle,
@@ -17,6 +18,16 @@ from .maps import (
 )
 from .patches import B0, B1, B2, B3, B0_casteljau, Net, degree, random_net
 from .precision import one_minus, rel_diff, to_mpf, workdps
+from .rational import (
+    barycentric_weights2,
+    homogeneous_lift,
+    mu,
+    project,
+    rational_bezier,
+    rational_casteljau,
+    rational_derivative,
+    solve_parameter,
+)
 from .sampling import (
     EXACT_PAIRS_LIMIT,
     boundary_points_square,
@@ -64,4 +75,16 @@ __all__ = [
     "grid_square",
     "grid_triangle",
     "hausdorff",
+    "rational_bezier",
+    "rational_casteljau",
+    "homogeneous_lift",
+    "project",
+    "barycentric_weights2",
+    "mu",
+    "rational_derivative",
+    "solve_parameter",
+    "conic_value",
+    "fit_conic",
+    "conic_invariants",
+    "classify_conic",
 ]

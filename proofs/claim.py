@@ -95,6 +95,22 @@ class Interval:
 
 
 @dataclass(frozen=True)
+class Positive:
+    """A real parameter ``> 0`` (a weight, a length)."""
+
+    def __str__(self) -> str:
+        return "real > 0"
+
+
+@dataclass(frozen=True)
+class Real:
+    """Any real number."""
+
+    def __str__(self) -> str:
+        return "real"
+
+
+@dataclass(frozen=True)
 class Points:
     """Indexed control points: independent symbolic points of R^dim."""
 

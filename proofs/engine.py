@@ -97,7 +97,11 @@ def run_claim(claim: Claim, cfg: Config) -> dict[str, Any]:
     main = general if general.status == PROVED else exact
     if verdict is Verdict.REFUTED:
         main = exact
+    cited = list(getattr(strat, "cited", ()) or ())
+    if cited and verdict in (Verdict.PROVED_GENERAL, Verdict.PROVED_FIXED) and not why:
+        why = "conditional on a cited theorem: " + "; ".join(cited)
     record = base_record(claim)
+    record["cited"] = cited
     record.update({
         "verdict": verdict.value,
         "ok": verdict.value == claim.expect.value,

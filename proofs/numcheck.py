@@ -19,7 +19,7 @@ import sympy as sp
 
 from casteljau import numeric as nm
 
-from .claim import Derived, IndexRange, Interval, Natural, Points, Triangle
+from .claim import Derived, IndexRange, Interval, Natural, Points, Positive, Real, Triangle
 from .outcome import NumericOutcome
 
 
@@ -65,6 +65,10 @@ def samples(symbols: dict[Any, Any], rng: random.Random, count: int, max_n: int 
                 pt = pts[k % len(pts)] if k % 3 == 0 else nm.random_point_triangle(rng)
                 for s, val in zip(sym, pt, strict=True):
                     env[str(s)] = val
+            elif isinstance(dom, Positive):
+                env[name] = Fraction(rng.randint(1, 400), rng.randint(1, 97))
+            elif isinstance(dom, Real):
+                env[name] = Fraction(rng.randint(-400, 400), rng.randint(1, 97))
             elif isinstance(dom, Points):
                 env[name] = ("points", dom.dim)
             elif isinstance(dom, Derived):

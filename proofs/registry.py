@@ -14,6 +14,10 @@ DOCUMENTS: dict[str, tuple[str, tuple[str, ...]]] = {
         "Kapelyukhin, Malozemov, Sergeev: Bézier surfaces on a triangle. Reparametrization (2007)",
         ("sec1", "sec2", "sec3", "sec4", "sec5"),
     ),
+    "gms2006": (
+        "Grigoriev, Malozemov, Sergeev: Can a circle be built with Bézier curves? (2006)",
+        ("sec1", "sec2", "sec3", "sec4"),
+    ),
 }
 
 

@@ -318,13 +318,19 @@ class PolyIdentity:
                        "numerator = 0" if ok else f"numerator = {sp.factor(num)}")
 
     def exact(self, claim: Any, max_n: int, rng: random.Random) -> Outcome:
-        d = self._diff()
+        from .strategies_rational import exact_point
+
+        if self.relations and self.exact_points is None:
+            return Outcome(NA, "no exact sampler of points satisfying the relations")
+        l0, r0 = sp.sympify(self.lhs), sp.sympify(self.rhs)
+        if self.subs:
+            l0, r0 = l0.subs(self.subs, simultaneous=True), r0.subs(self.subs, simultaneous=True)
+        free = l0.free_symbols | r0.free_symbols
+        doms = claim.symbols if claim is not None else {}
         for k in range(24):
-            pt = self.exact_points(rng) if self.exact_points else _rand_point(self.cont, rng)
-            l_, r_ = self.lhs, self.rhs
-            if self.subs:
-                l_ = l_.subs(self.subs, simultaneous=True)
-                r_ = r_.subs(self.subs, simultaneous=True)
+            pt = self.exact_points(rng) if self.exact_points else {}
+            pt.update(exact_point(doms, free - set(pt), rng))
+            l_, r_ = l0, r0
             lv, rv = sp.together(l_.subs(pt)), sp.together(r_.subs(pt))
             if not (lv.is_Rational and rv.is_Rational):
                 if sp.expand(sp.radsimp(lv - rv)) == 0:
@@ -335,7 +341,6 @@ class PolyIdentity:
                 return Outcome(REFUTED, "exact evaluation at rational points",
                                counterexample={**{str(a): str(b) for a, b in pt.items()},
                                                "lhs": str(lv), "rhs": str(rv)}, checked=[k])
-        del d
         return Outcome(PROVED, "exact evaluation at 24 rational points", "equal at every point",
                        checked=["24 points"])
 

@@ -1,0 +1,354 @@
+"""gms2006 §1°: the rational quadratic curve (1), the barycentric form (2), equation (3) and
+Proposition 1 (the curve is the set B of points whose barycentric coordinates satisfy (3)).
+
+Claims, in the order of the text: ``eq1`` (w > 0, so (1) is defined), ``eq2``, ``lam-sum``,
+``lam-nonneg``, ``ends``, ``convex``, ``lam-positive``, ``ratio01``, ``ratio12``,
+``ratio-combined``, ``eq3``, ``eq3/ends``; the converse inclusion: ``conv/lam0-zero``,
+``conv/lam2-zero``, ``f-ends``, ``eq4``, ``w-prime``, ``2w-uw'/line1``, ``2w-uw'/line2``,
+``fprime-positive``, ``u-unique``, ``eq5``, ``phi-prime``, ``phi-at-0``, ``phi-root-unique``,
+``check/line1``, ``check/line2``, ``lam1-is``, ``lam0-final``; and ``prop1``.
+"""
+
+from __future__ import annotations
+
+import random
+
+import mpmath
+import sympy as sp
+
+from casteljau import numeric as nm
+
+from ..claim import Claim, Interval, Kind, Positive
+from ..strategies import PolyIdentity
+from ..strategies_rational import AllOf, Deduction, Sign
+from .common import (
+    LAM,
+    MU,
+    P0,
+    P1,
+    P2,
+    SYM,
+    SYM_OPEN,
+    WEIGHTS,
+    R,
+    W,
+    identity,
+    l0,
+    l1,
+    l2,
+    lam,
+    lam_num,
+    src,
+    u,
+    w0,
+    w1,
+    w2,
+)
+
+__all__ = ["CLAIMS"]
+
+SEC = "1°"
+m = sp.Symbol("mu", positive=True)
+F = w2 * u**2 / W
+Wp = 2 * ((w1 - w0) * (1 - u) + (w2 - w1) * u)  # the printed w'
+PHI = lam**2 - 4 * m * l2 * ((1 - l2) - lam)
+B_REL = (l0 + l1 + l2 - 1, 4 * m * l0 * l2 - l1**2)
+SYM_B = {l0: Interval(0, 1), l1: Interval(0, 1), l2: Interval("1/97", "96/97"), m: Positive()}
+
+
+def _curve(S):
+    return nm.rational_bezier([(S.P0,), (S.P1,), (S.P2,)], (S.w0, S.w1, S.w2), S.u)[0]
+
+
+def _w(S):
+    return S.w0 * (1 - S.u) ** 2 + 2 * S.w1 * (1 - S.u) * S.u + S.w2 * S.u**2
+
+
+def _b_point(rng: random.Random) -> dict:
+    """An exact rational point of B: lam0, lam2 > 0 with lam1 = 1 - lam0 - lam2 > 0, mu by (3)."""
+    a, c = sp.Rational(rng.randint(1, 40), 97), sp.Rational(rng.randint(1, 40), 97)
+    b = 1 - a - c
+    return {l0: a, l1: b, l2: c, m: b**2 / (4 * a * c)}
+
+
+def _edge_point(zero: sp.Symbol, one: sp.Symbol):
+    def pick(rng: random.Random) -> dict:
+        return {zero: sp.S.Zero, l1: sp.S.Zero, one: sp.S.One,
+                m: sp.Rational(rng.randint(1, 90), 7)}
+
+    return pick
+
+
+def _sign(value):
+    """Numeric encoding of a claim ``value >= 0``: (min(value, 0), 0)."""
+    return min(value, 0), 0
+
+
+def _on_B(S):
+    """A point of B: lam2 from the sample, lam1 the positive root of (5), lam0 = 1 - lam1 - lam2."""
+    mu_, a = S.mu, S.lambda2
+    c = 4 * mu_ * a
+    lam1 = (-c + mpmath.sqrt(c * c + 4 * c * (1 - a))) / 2
+    return 1 - lam1 - a, lam1, a
+
+
+def _unique_root_check(rng: random.Random):
+    """Exact: for rational weights and lam2 in (0,1), w2 u^2 - lam2 w(u) has exactly one root
+    in (0, 1) (real-root counting by Sturm sequences over Q)."""
+    for _ in range(20):
+        ws = {w0: sp.Rational(rng.randint(1, 50), 7), w1: sp.Rational(rng.randint(1, 50), 7),
+              w2: sp.Rational(rng.randint(1, 50), 7)}
+        a = sp.Rational(rng.randint(1, 96), 97)
+        poly = sp.Poly(sp.expand((w2 * u**2 - a * W).subs(ws)), u)
+        roots = poly.count_roots(0, 1)
+        if roots != 1 or poly.eval(0) == 0 or poly.eval(1) == 0:
+            return False, {**{str(k): str(v) for k, v in ws.items()}, "lambda2": str(a),
+                           "roots in (0,1)": roots}, ""
+    return True, None, "exactly one root in (0, 1) at 20 rational (weights, lambda2)"
+
+
+def _phi_root_check(rng: random.Random):
+    for _ in range(20):
+        mv, a = sp.Rational(rng.randint(1, 80), 9), sp.Rational(rng.randint(1, 96), 97)
+        poly = sp.Poly(PHI.subs({m: mv, l2: a}), lam)
+        pos = poly.count_roots(0, None) - (1 if poly.eval(0) == 0 else 0)
+        if pos != 1:
+            return False, {"mu": str(mv), "lambda2": str(a), "positive roots": pos}, ""
+    return True, None, "exactly one positive root at 20 rational (mu, lambda2)"
+
+
+def _prop1_numeric(S):
+    """Both inclusions pointwise: u -> lam(u) lies in B; a point of B is lam(u) for the u solved."""
+    lam_u = lam_num(S)
+    mu_ = nm.mu(S.w0, S.w1, S.w2)
+    err1 = abs(4 * mu_ * lam_u[0] * lam_u[2] - lam_u[1] ** 2) + abs(sum(lam_u) - 1)
+    a = nm.barycentric_weights2(S.w0, S.w1, S.w2, S.u)[2]
+    uu = nm.solve_parameter(S.w0, S.w1, S.w2, a)
+    back = nm.barycentric_weights2(S.w0, S.w1, S.w2, uu)
+    c = 4 * mu_ * a
+    lam1 = (-c + mpmath.sqrt(c * c + 4 * c * (1 - a))) / 2
+    return (err1, *back), (0, 1 - lam1 - a, lam1, a)
+
+
+CLAIMS: list[Claim] = [
+    Claim(id="gms2006:eq1", title="(1) is defined: w > 0 on [0, 1] for positive weights",
+          source=src(SEC, "(1)", "the rational quadratic Bézier curve"), kind=Kind.DEFINITION,
+          statement=sp.Gt(W, 0), latex=r"\mathfrak{R}(u) = " + sp.latex(R) + r",\quad w > 0",
+          symbols=SYM, strategy=Sign(W, u, WEIGHTS, strict=True),
+          numeric=lambda S: _sign(_w(S))),
+    identity("eq2", "(2): R(u) = lam0 P0 + lam1 P1 + lam2 P2", SEC, "(2)", "Тогда (1) можно "
+             "переписать в виде", R, LAM[0] * P0 + LAM[1] * P1 + LAM[2] * P2,
+             lambda S: (_curve(S), sum(a * b for a, b in zip(lam_num(S), (S.P0, S.P1, S.P2),
+                                                                 strict=True)))),
+    identity("lam-sum", "lam0 + lam1 + lam2 = 1", SEC, "after (2)", "в сумме равны единице",
+             sum(LAM), sp.Integer(1), lambda S: (sum(lam_num(S)), 1)),
+    Claim(id="gms2006:lam-nonneg", title="lam0, lam1, lam2 >= 0 on [0, 1]",
+          source=src(SEC, "after (2)", "они неотрицательны"), kind=Kind.INEQUALITY,
+          statement=sp.And(*[sp.Ge(x, 0) for x in LAM]), symbols=SYM,
+          strategy=AllOf(tuple(Sign(x, u, WEIGHTS) for x in LAM)),
+          numeric=lambda S: (min(0, *lam_num(S)), 0)),
+    Claim(id="gms2006:ends", title="R(0) = P0, R(1) = P2",
+          source=src(SEC, "after (2)", "В частности, R(0) = P0, R(1) = P2"), kind=Kind.IDENTITY,
+          statement=sp.And(sp.Eq(R.subs(u, 0), P0), sp.Eq(R.subs(u, 1), P2)), symbols=SYM,
+          strategy=AllOf((PolyIdentity(R, P0, (), subs={u: sp.Integer(0)}),
+                          PolyIdentity(R, P2, (), subs={u: sp.Integer(1)}))),
+          numeric=lambda S: ((nm.rational_bezier([(S.P0,), (S.P1,), (S.P2,)], (S.w0, S.w1, S.w2),
+                                                 0)[0],
+                              nm.rational_bezier([(S.P0,), (S.P1,), (S.P2,)], (S.w0, S.w1, S.w2),
+                                                 1)[0]), (S.P0, S.P2))),
+    Claim(id="gms2006:convex", title="the curve lies in the triangle P0 P1 P2",
+          source=src(SEC, "after (2)", "Вся кривая R лежит в треугольнике"), kind=Kind.INEQUALITY,
+          statement=sp.Symbol(r"\mathfrak{R}\subset\triangle P_0P_1P_2"),
+          latex=r"\mathfrak{R} \subset \operatorname{conv}\{P_0, P_1, P_2\}", symbols=SYM,
+          strategy=Deduction(("gms2006:lam-sum", "gms2006:lam-nonneg"),
+                             "each R(u) is a convex combination of P0, P1, P2 by (2)"),
+          uses=("gms2006:lam-sum", "gms2006:lam-nonneg"),
+          numeric=lambda S: (min(0, *lam_num(S)), 0)),
+    Claim(id="gms2006:lam-positive", title="for u in (0, 1) all lam_i > 0",
+          source=src(SEC, "before the ratios", "все коэффициенты λ_i положительны"),
+          kind=Kind.INEQUALITY, statement=sp.And(*[sp.Gt(x, 0) for x in LAM]), symbols=SYM_OPEN,
+          strategy=AllOf(tuple(Sign(x, u, WEIGHTS, strict=True, open=True) for x in LAM)),
+          numeric=lambda S: (min(0, *lam_num(S)), 0)),
+    identity("ratio01", "lam0/lam1 = (w0/(2 w1)) (1-u)/u", SEC, "ratios", "В силу определения λ_i",
+             LAM[0] / LAM[1], w0 / (2 * w1) * (1 - u) / u,
+             lambda S: (lam_num(S)[0] / lam_num(S)[1], S.w0 / (2 * S.w1) * (1 - S.u) / S.u),
+             symbols=SYM_OPEN),
+    identity("ratio12", "lam1/lam2 = (2 w1/w2) (1-u)/u", SEC, "ratios", "В силу определения λ_i",
+             LAM[1] / LAM[2], 2 * w1 / w2 * (1 - u) / u,
+             lambda S: (lam_num(S)[1] / lam_num(S)[2], 2 * S.w1 / S.w2 * (1 - S.u) / S.u),
+             symbols=SYM_OPEN),
+    identity("ratio-combined", "(2w1/w0) lam0/lam1 = (w2/(2w1)) lam1/lam2", SEC, "ratios",
+             "так что", 2 * w1 / w0 * l0 / l1, w2 / (2 * w1) * l1 / l2,
+             lambda S: (2 * S.w1 / S.w0 * lam_num(S)[0] / lam_num(S)[1],
+                        S.w2 / (2 * S.w1) * lam_num(S)[1] / lam_num(S)[2]),
+             symbols=SYM_OPEN, subs={l0: LAM[0], l1: LAM[1], l2: LAM[2]}),
+    identity("eq3", "(3): 4 mu lam0 lam2 = lam1^2 with mu = w1^2/(w0 w2)", SEC, "(3)",
+             "Обозначив μ = w1²/(w0 w2), получим", 4 * m * l0 * l2, l1**2,
+             lambda S: (4 * nm.mu(S.w0, S.w1, S.w2) * lam_num(S)[0] * lam_num(S)[2],
+                        lam_num(S)[1] ** 2), subs={m: MU, l0: LAM[0], l1: LAM[1], l2: LAM[2]}),
+    Claim(id="gms2006:eq3/ends", title="(3) also holds at u = 0 and u = 1",
+          source=src(SEC, "after (3)", "выполняется и при граничных значениях u = 0, u = 1"),
+          kind=Kind.IDENTITY, statement=sp.Eq(4 * m * l0 * l2, l1**2), symbols=SYM,
+          strategy=AllOf(tuple(PolyIdentity(4 * MU * LAM[0] * LAM[2], LAM[1] ** 2, (),
+                                            subs={u: sp.Integer(e)}) for e in (0, 1))),
+          numeric=lambda S: (4 * nm.mu(S.w0, S.w1, S.w2) * lam_num(S)[0] * lam_num(S)[2],
+                             lam_num(S)[1] ** 2)),
+    Claim(id="gms2006:conv/lam0-zero", title="lam0 = 0 gives lam1 = 0 by (3), lam2 = 1, P = P2",
+          source=src(SEC, "converse", "Если λ0 = 0, то, согласно (3), λ1 = 0"), kind=Kind.IDENTITY,
+          latex=r"\lambda_0 = 0 \Rightarrow \lambda_1^2 = 0 \Rightarrow \lambda_1 = 0,\ "
+          r"\lambda_2 = 1,\ P = P_2 = \mathfrak{R}(1)",
+          statement=sp.Implies(sp.Eq(l0, 0), sp.Eq(l1, 0)), symbols=SYM_B,
+          strategy=AllOf((
+              PolyIdentity(l1**2, sp.Integer(0), (l0, l1, l2), relations=(l0, *B_REL),
+                           exact_points=_edge_point(l0, l2)),
+              PolyIdentity(l2, sp.Integer(1), (l0, l1, l2), relations=(l0, l1, *B_REL),
+                           exact_points=_edge_point(l0, l2)))),
+          note="lambda1^2 = 0 gives lambda1 = 0 for a real lambda1; the second part uses it.",
+          numeric=lambda S: (0, 0)),
+    Claim(id="gms2006:conv/lam2-zero", title="lam2 = 0 gives lam1 = 0, lam0 = 1, P = P0",
+          source=src(SEC, "converse", "При λ2 = 0 будет λ1 = 0, λ0 = 1"), kind=Kind.IDENTITY,
+          latex=r"\lambda_2 = 0 \Rightarrow \lambda_1 = 0,\ \lambda_0 = 1,\ P = P_0 = "
+          r"\mathfrak{R}(0)", statement=sp.Implies(sp.Eq(l2, 0), sp.Eq(l1, 0)), symbols=SYM_B,
+          strategy=AllOf((
+              PolyIdentity(l1**2, sp.Integer(0), (l0, l1, l2), relations=(l2, *B_REL),
+                           exact_points=_edge_point(l2, l0)),
+              PolyIdentity(l0, sp.Integer(1), (l0, l1, l2), relations=(l2, l1, *B_REL),
+                           exact_points=_edge_point(l2, l0)))),
+          numeric=lambda S: (0, 0)),
+    Claim(id="gms2006:f-ends", title="f(0) = 0, f(1) = 1", source=src(SEC, "converse",
+          "Ясно, что f(0) = 0, f(1) = 1"), kind=Kind.IDENTITY,
+          statement=sp.And(sp.Eq(F.subs(u, 0), 0), sp.Eq(F.subs(u, 1), 1)), symbols=SYM,
+          strategy=AllOf((PolyIdentity(F, sp.Integer(0), (), subs={u: sp.Integer(0)}),
+                          PolyIdentity(F, sp.Integer(1), (), subs={u: sp.Integer(1)}))),
+          numeric=lambda S: ((nm.barycentric_weights2(S.w0, S.w1, S.w2, 0)[2],
+                              nm.barycentric_weights2(S.w0, S.w1, S.w2, 1)[2]), (0, 1))),
+    identity("eq4", "(4): f'(u) = w2 u (2w - u w')/w^2", SEC, "(4)", "Запишем", sp.diff(F, u),
+             w2 * u * (2 * W - u * sp.diff(W, u)) / W**2,
+             lambda S: (mpmath.diff(lambda z: nm.barycentric_weights2(S.w0, S.w1, S.w2, z)[2],
+                                    S.u),
+                        S.w2 * S.u * (2 * _w(S) - S.u * mpmath.diff(
+                            lambda z: S.w0 * (1 - z) ** 2 + 2 * S.w1 * (1 - z) * z + S.w2 * z**2,
+                            S.u)) / _w(S) ** 2)),
+    identity("w-prime", "w' = 2[(w1 - w0)(1-u) + (w2 - w1)u]", SEC, "before (4)",
+             "Поскольку w' = ...", sp.diff(W, u), Wp,
+             lambda S: (mpmath.diff(lambda z: S.w0 * (1 - z) ** 2 + 2 * S.w1 * (1 - z) * z
+                                    + S.w2 * z**2, S.u),
+                        2 * ((S.w1 - S.w0) * (1 - S.u) + (S.w2 - S.w1) * S.u))),
+    identity("2w-uw'/line1", "2w - u w' = 2[w0(1-u)^2 + 2w1(1-u)u + w2u^2 - (w1-w0)(1-u)u - "
+             "(w2-w1)u^2]", SEC, "display after (4)", "first line", 2 * W - u * Wp,
+             2 * (w0 * (1 - u) ** 2 + 2 * w1 * (1 - u) * u + w2 * u**2 - (w1 - w0) * (1 - u) * u
+                  - (w2 - w1) * u**2),
+             lambda S: (2 * _w(S) - S.u * 2 * ((S.w1 - S.w0) * (1 - S.u) + (S.w2 - S.w1) * S.u),
+                        2 * (_w(S) - (S.w1 - S.w0) * (1 - S.u) * S.u - (S.w2 - S.w1) * S.u**2))),
+    identity("2w-uw'/line2", "= 2[w0(1-u)^2 + (w1 + w0)(1-u)u + w1 u^2]", SEC,
+             "display after (4)", "second line",
+             2 * (w0 * (1 - u) ** 2 + 2 * w1 * (1 - u) * u + w2 * u**2 - (w1 - w0) * (1 - u) * u
+                  - (w2 - w1) * u**2),
+             2 * (w0 * (1 - u) ** 2 + (w1 + w0) * (1 - u) * u + w1 * u**2),
+             lambda S: (2 * (_w(S) - (S.w1 - S.w0) * (1 - S.u) * S.u - (S.w2 - S.w1) * S.u**2),
+                        2 * (S.w0 * (1 - S.u) ** 2 + (S.w1 + S.w0) * (1 - S.u) * S.u
+                             + S.w1 * S.u**2))),
+    Claim(id="gms2006:fprime-positive", title="f'(u) > 0 on (0, 1) for all positive weights",
+          source=src(SEC, "after (4)", "Отсюда и из (4) следует, что f'(u) > 0"),
+          kind=Kind.INEQUALITY, statement=sp.Gt(sp.diff(F, u), 0), symbols=SYM_OPEN,
+          strategy=Sign(sp.diff(F, u), u, WEIGHTS, strict=True, open=True),
+          uses=("gms2006:eq4", "gms2006:2w-uw'/line2"),
+          numeric=lambda S: _sign(mpmath.diff(
+              lambda z: nm.barycentric_weights2(S.w0, S.w1, S.w2, z)[2], S.u))),
+    Claim(id="gms2006:u-unique", title="f(u) = lam2 has exactly one solution u in (0, 1)",
+          source=src(SEC, "after (4)", "существует единственное u ∈ (0, 1)"), kind=Kind.IDENTITY,
+          statement=sp.Symbol(r"\exists!\,u\in(0,1):\ f(u)=\lambda_2"),
+          latex=r"\lambda_2\in(0,1) \Rightarrow \exists!\, u \in (0,1):\ f(u) = \lambda_2",
+          symbols=SYM, uses=("gms2006:f-ends", "gms2006:fprime-positive"),
+          strategy=Deduction(("gms2006:f-ends", "gms2006:fprime-positive"),
+                             "f is continuous on [0,1], f(0) = 0, f(1) = 1 and f' > 0 on (0,1)",
+                             cited=("intermediate value theorem; a function with positive "
+                                    "derivative is strictly increasing",),
+                             exact_check=_unique_root_check),
+          numeric=lambda S: (nm.barycentric_weights2(
+              S.w0, S.w1, S.w2, nm.solve_parameter(S.w0, S.w1, S.w2, lam_num(S)[2]))[2],
+              lam_num(S)[2])),
+    identity("eq5", "(5): lam1 is a root of phi(lam) = lam^2 - 4 mu lam2 ((1 - lam2) - lam)", SEC,
+             "(5)", "Согласно (3), λ1 ... является корнем", PHI.subs(lam, l1), sp.Integer(0),
+             lambda S: (_on_B(S)[1] ** 2 - 4 * S.mu * S.lambda2 * ((1 - S.lambda2) - _on_B(S)[1]),
+                        0), symbols=SYM_B, cont=(l0, l1, l2, m), relations=B_REL,
+             exact_points=_b_point),
+    Claim(id="gms2006:phi-prime", title="phi'(lam) = 2 lam + 4 mu lam2, zero at lam = -2 mu lam2",
+          source=src(SEC, "after (5)", "Производная φ'(λ) = 2λ + 4μλ2 равна нулю при λ = -2μλ2"),
+          kind=Kind.IDENTITY, statement=sp.Eq(sp.diff(PHI, lam), 2 * lam + 4 * m * l2),
+          symbols=SYM_B,
+          strategy=AllOf((PolyIdentity(sp.diff(PHI, lam), 2 * lam + 4 * m * l2, (lam, m, l2)),
+                          PolyIdentity(sp.diff(PHI, lam), sp.Integer(0), (m, l2),
+                                       subs={lam: -2 * m * l2}))),
+          numeric=lambda S: (2 * (-2 * S.mu * S.lambda2) + 4 * S.mu * S.lambda2, 0)),
+    Claim(id="gms2006:phi-at-0", title="phi(0) = -4 mu lam2 (1 - lam2) < 0 for lam2 in (0, 1)",
+          source=src(SEC, "after (5)", "(the step the uniqueness of the positive root needs)"),
+          kind=Kind.INEQUALITY, statement=sp.Lt(PHI.subs(lam, 0), 0), symbols=SYM_B,
+          strategy=Sign(-PHI.subs(lam, 0), l2, (m,), strict=True, open=True),
+          numeric=lambda S: _sign(4 * S.mu * S.lambda2 * (1 - S.lambda2))),
+    Claim(id="gms2006:phi-root-unique", title="(5) has exactly one positive root",
+          source=src(SEC, "after (5)", "квадратное уравнение (5) имеет единственный положительный "
+                     "корень"), kind=Kind.IDENTITY,
+          statement=sp.Symbol(r"\exists!\,\lambda>0:\ \varphi(\lambda)=0"),
+          latex=r"\exists!\,\lambda > 0:\ \varphi(\lambda) = 0", symbols=SYM_B,
+          uses=("gms2006:phi-prime", "gms2006:phi-at-0"),
+          strategy=Deduction(("gms2006:phi-prime", "gms2006:phi-at-0"),
+                             "phi is a monic quadratic, decreasing on (-inf, -2 mu lam2] and "
+                             "increasing after, with phi(0) < 0: one root on each side of 0",
+                             cited=("a monic quadratic with a negative value at 0 has one "
+                                    "positive and one negative root",),
+                             exact_check=_phi_root_check),
+          numeric=lambda S: (min(0, _on_B(S)[1]), 0)),
+    identity("check/line1", "4 mu lam2 (1 - lam2 - 2w1(1-u)u/w) = 4 (w1^2/(w0w2)) (w2u^2/w) "
+             "(w0(1-u)^2/w)", SEC, "the check", "Действительно, (first equality)",
+             4 * m * l2 * (1 - l2 - 2 * w1 * (1 - u) * u / W),
+             4 * (w1**2 / (w0 * w2)) * (w2 * u**2 / W) * (w0 * (1 - u) ** 2 / W),
+             lambda S: (4 * nm.mu(S.w0, S.w1, S.w2) * lam_num(S)[2] * (1 - lam_num(S)[2]
+                        - lam_num(S)[1]), 4 * nm.mu(S.w0, S.w1, S.w2) * lam_num(S)[2]
+                        * lam_num(S)[0]), subs={m: MU, l2: LAM[2]}),
+    identity("check/line2", "= (2 w1 (1-u) u / w)^2", SEC, "the check", "second equality",
+             4 * (w1**2 / (w0 * w2)) * (w2 * u**2 / W) * (w0 * (1 - u) ** 2 / W),
+             (2 * w1 * (1 - u) * u / W) ** 2,
+             lambda S: (4 * nm.mu(S.w0, S.w1, S.w2) * lam_num(S)[2] * lam_num(S)[0],
+                        lam_num(S)[1] ** 2)),
+    Claim(id="gms2006:lam1-is", title="hence lam1 = 2 w1 (1-u) u / w",
+          source=src(SEC, "the check", "Значит, λ1 = 2w1(1-u)u/w"), kind=Kind.IDENTITY,
+          statement=sp.Eq(l1, LAM[1]), symbols=SYM,
+          uses=("gms2006:eq5", "gms2006:phi-root-unique", "gms2006:check/line2",
+                "gms2006:lam-positive"),
+          strategy=Deduction(("gms2006:eq5", "gms2006:phi-root-unique", "gms2006:check/line1",
+                              "gms2006:check/line2", "gms2006:lam-positive"),
+                             "both lam1 and 2w1(1-u)u/w are positive roots of (5), which has one"),
+          numeric=lambda S: (_on_B_from_u(S), lam_num(S)[1])),
+    identity("lam0-final", "lam0 = 1 - lam1 - lam2 = w0 (1-u)^2 / w", SEC, "end of proof",
+             "Остаётся отметить, что", 1 - l1 - l2, w0 * (1 - u) ** 2 / W,
+             lambda S: (1 - lam_num(S)[1] - lam_num(S)[2], lam_num(S)[0]),
+             subs={l1: LAM[1], l2: LAM[2]}),
+    Claim(id="gms2006:prop1", title="Proposition 1: the curve (1) is the set B given by (3)",
+          source=src(SEC, "Proposition 1", "в барицентрических координатах определяется (3)"),
+          kind=Kind.SET_EQUALITY,
+          statement=sp.Eq(sp.Symbol(r"\mathfrak{R}"), sp.Symbol(r"\mathfrak{B}")),
+          latex=r"\{\mathfrak{R}(u) \mid u\in[0,1]\} = \{\lambda_0P_0+\lambda_1P_1+\lambda_2P_2"
+          r" \mid \lambda_i \ge 0,\ \textstyle\sum\lambda_i = 1,\ 4\mu\lambda_0\lambda_2 = "
+          r"\lambda_1^2\}", symbols=SYM,
+          uses=("gms2006:eq3", "gms2006:eq3/ends", "gms2006:lam-nonneg", "gms2006:u-unique",
+                "gms2006:lam1-is", "gms2006:lam0-final"),
+          strategy=Deduction(
+              ("gms2006:lam-sum", "gms2006:lam-nonneg", "gms2006:eq3", "gms2006:eq3/ends",
+               "gms2006:conv/lam0-zero", "gms2006:conv/lam2-zero", "gms2006:u-unique",
+               "gms2006:lam1-is", "gms2006:lam0-final"),
+              "R in B: (2), lam >= 0, sum 1, (3) on [0,1]. B in R: the cases lam0 = 0, lam2 = 0; "
+              "otherwise the unique u with f(u) = lam2 gives lam1 and lam0 as printed",
+              cited=("intermediate value theorem (through gms2006:u-unique)",)),
+          numeric=_prop1_numeric),
+]
+
+
+def _on_B_from_u(S):
+    """lam1 as the positive root of (5) for lam2 = lam2(u) (evaluator, mpmath)."""
+    a = lam_num(S)[2]
+    c = 4 * nm.mu(S.w0, S.w1, S.w2) * a
+    return (-c + mpmath.sqrt(c * c + 4 * c * (1 - a))) / 2
+
+
+
