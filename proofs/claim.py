@@ -169,7 +169,7 @@ class Claim:
             return self.latex
         st = self.statement
         if isinstance(st, (list, tuple)):
-            return r" \\ ".join(sp.latex(s) for s in st)
+            return r",\quad ".join(sp.latex(s) for s in st)
         if hasattr(st, "latex"):
             return st.latex()
         return sp.latex(st)
@@ -201,4 +201,6 @@ def _canon(obj: Any) -> str:
         return f"{type(obj).__name__}(" + ", ".join(parts) + ")"
     if callable(obj):
         return "<fn>"
-    return repr(obj)
+    if obj is None or isinstance(obj, (str, int, float, bool)):
+        return repr(obj)
+    return f"<{type(obj).__name__}>"  # no addresses: the text is the same in every process

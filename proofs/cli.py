@@ -20,8 +20,8 @@ from . import ENGINE_VERSION, __version__
 from .claim import Verdict
 from .engine import Config, run_claims
 from .registry import DOCUMENTS, UnknownClaim, by_id, select
+from .regression import SCHEMA_VERSION, BaselineError
 
-SCHEMA_VERSION = 1
 SHOWN = (Verdict.REFUTED, Verdict.CONFLICT, Verdict.TIMEOUT, Verdict.ERROR)
 
 
@@ -83,7 +83,21 @@ def build_parser() -> argparse.ArgumentParser:
     filters(run)
     knobs(run)
     run.add_argument("--json", metavar="PATH", help="write the results as JSON")
+    run.add_argument("--baseline", metavar="FILE",
+                     help="compare with a saved run; a weakened, flipped or missing verdict, or a "
+                          "changed statement, is a regression (exit 1)")
+    run.add_argument("--update-baseline", metavar="FILE", dest="update_baseline",
+                     help="write this run as the new baseline (atomically)")
     run.add_argument("--quiet", action="store_true", help="no progress bar")
+
+    rep = sub.add_parser("report", help="write the LaTeX report (and the PDF where latexmk exists)")
+    filters(rep)
+    knobs(rep)
+    rep.add_argument("--out", metavar="DIR", default="build/report", help="default build/report")
+    rep.add_argument("--no-pdf", action="store_true", dest="no_pdf", help="write the .tex only")
+    rep.add_argument("--from-json", metavar="RESULTS", dest="from_json",
+                     help="render a saved run (from run --json) without re-proving")
+    rep.add_argument("--quiet", action="store_true", help="no progress bar")
 
     lst = sub.add_parser("list", help="list claim ids, kinds and locations")
     filters(lst)
@@ -131,6 +145,9 @@ def write_json_atomic(path: str, data: Any) -> None:
     if not os.path.isdir(folder):
         raise UsageError(f"--json: folder {folder} does not exist")
     fd, tmp = tempfile.mkstemp(prefix=".casteljau-", suffix=".json", dir=folder)
+    umask = os.umask(0)
+    os.umask(umask)
+    os.fchmod(fd, 0o666 & ~umask)
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as fh:
             json.dump(data, fh, indent=1, ensure_ascii=False)
@@ -184,12 +201,23 @@ def _print_summary(records: list[dict[str, Any]]) -> None:
                   markup=False, highlight=False)
 
 
-def cmd_run(args: argparse.Namespace, argv: list[str]) -> int:
-    claims = select(args.doc, args.claim)
+def _scope(args: argparse.Namespace, baseline: dict[str, Any], claims: list) -> set[str]:
+    """Baseline ids this run covers: the selected claims and vanished ids of the same filter."""
+    import fnmatch
+
+    ids = {c.id for c in claims}
+    docs = set(args.doc or DOCUMENTS)
+    for old in baseline["claims"]:
+        cid = old["id"]
+        if cid.split(":", 1)[0] in docs and (not args.claim or any(
+                cid == p or fnmatch.fnmatchcase(cid, p) for p in args.claim)):
+            ids.add(cid)
+    return ids
+
+
+def _execute(args: argparse.Namespace, claims: list) -> list[dict[str, Any]]:
     cfg = Config(digits=args.digits, max_n=args.max_n, seed=args.seed, timeout=args.timeout,
                  jobs=args.jobs)
-    if args.json is not None:
-        check_output_path(args.json, "--json")
     progress = None
     show_bar = not args.quiet and sys.stderr.isatty()
     if show_bar:
@@ -203,15 +231,70 @@ def cmd_run(args: argparse.Namespace, argv: list[str]) -> int:
         def progress(rec: dict[str, Any]) -> None:
             bar.update(task, advance=1, description=rec["id"][:40])
     try:
-        records = run_claims(claims, cfg, progress)
+        return run_claims(claims, cfg, progress)
     finally:
         if show_bar:
             bar.stop()
+
+
+def _config(args: argparse.Namespace) -> Config:
+    return Config(digits=args.digits, max_n=args.max_n, seed=args.seed, timeout=args.timeout,
+                  jobs=args.jobs)
+
+
+def cmd_run(args: argparse.Namespace, argv: list[str]) -> int:
+    from .regression import compare, improvements, load_baseline
+
+    claims = select(args.doc, args.claim)
+    for path, opt in ((args.json, "--json"), (args.update_baseline, "--update-baseline")):
+        if path is not None:
+            check_output_path(path, opt)
+    baseline = load_baseline(args.baseline) if args.baseline is not None else None
+    records = _execute(args, claims)
+    results = {"header": header(_config(args), argv), "summary": summarize(records),
+               "claims": records}
     if args.json is not None:
-        write_json_atomic(args.json, {"header": header(cfg, argv), "summary": summarize(records),
-                                      "claims": records})
+        write_json_atomic(args.json, results)
     _print_summary(records)
-    return 0 if all(r["ok"] for r in records) else 1
+    status = 0 if all(r["ok"] for r in records) else 1
+    if baseline is not None:
+        regs = compare(baseline, records, _scope(args, baseline, claims))
+        for note in improvements(baseline, records):
+            print(f"baseline: {note}")
+        for reg in regs:
+            print(f"REGRESSION {reg}")
+        print(f"baseline {args.baseline}: {len(regs)} regression(s)")
+        if regs:
+            status = 1
+    if args.update_baseline is not None:
+        write_json_atomic(args.update_baseline, results)
+        print(f"baseline written: {args.update_baseline}")
+    return status
+
+
+def cmd_report(args: argparse.Namespace, argv: list[str]) -> int:
+    from pathlib import Path
+
+    from casteljau.report.build import build, load_results
+
+    out = Path(args.out)
+    if out.exists() and not out.is_dir():
+        raise UsageError(f"--out: {out} is not a folder")
+    if args.from_json is not None:
+        results = load_results(args.from_json)
+        if args.doc or args.claim:
+            keep = {c.id for c in select(args.doc, args.claim)}
+            results = {**results, "claims": [r for r in results["claims"] if r["id"] in keep]}
+            results["summary"] = summarize(results["claims"])
+    else:
+        claims = select(args.doc, args.claim)
+        records = _execute(args, claims)
+        results = {"header": header(_config(args), argv), "summary": summarize(records),
+                   "claims": records}
+    titles = {k: v[0] for k, v in DOCUMENTS.items()}
+    tex_path, msg = build(results, out, pdf=not args.no_pdf, titles=titles)
+    print(msg)
+    return 1 if msg.startswith("latexmk failed") else 0
 
 
 def cmd_list(args: argparse.Namespace) -> int:
@@ -268,8 +351,10 @@ def main(argv: list[str] | None = None) -> int:
             return cmd_run(args, argv)
         if args.command == "list":
             return cmd_list(args)
+        if args.command == "report":
+            return cmd_report(args, argv)
         return cmd_show(args)
-    except (UsageError, UnknownClaim) as exc:
+    except (UsageError, UnknownClaim, BaselineError) as exc:
         msg = str(exc).strip().splitlines()[0] if str(exc).strip() else "bad usage"
         print(f"casteljau: error: {msg}", file=sys.stderr)
         return 2

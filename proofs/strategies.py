@@ -297,8 +297,13 @@ class PolyIdentity:
     relations: tuple[sp.Expr, ...] = ()
     exact_points: Callable[[random.Random], dict[sp.Symbol, sp.Rational]] | None = None
 
+    @staticmethod
+    def _derive(e: sp.Expr) -> sp.Expr:
+        """Carry out printed derivatives (differentiation of rational functions is exact)."""
+        return sp.sympify(e).replace(lambda z: isinstance(z, sp.Derivative), lambda z: z.doit())
+
     def _diff(self) -> sp.Expr:
-        d = self.lhs - self.rhs
+        d = self._derive(self.lhs) - self._derive(self.rhs)
         return d.subs(self.subs, simultaneous=True) if self.subs else d
 
     def prove(self, claim: Any) -> Outcome:
@@ -322,7 +327,7 @@ class PolyIdentity:
 
         if self.relations and self.exact_points is None:
             return Outcome(NA, "no exact sampler of points satisfying the relations")
-        l0, r0 = sp.sympify(self.lhs), sp.sympify(self.rhs)
+        l0, r0 = self._derive(self.lhs), self._derive(self.rhs)
         if self.subs:
             l0, r0 = l0.subs(self.subs, simultaneous=True), r0.subs(self.subs, simultaneous=True)
         free = l0.free_symbols | r0.free_symbols

@@ -53,8 +53,14 @@ def identity(label: str, title: str, section: str, printed: str, where: str, lhs
              corrects: str | None = None, uses: tuple[str, ...] = (), note: str = "",
              **kw: Any) -> Claim:
     """An identity of rational functions (no indices): proved for all parameter values."""
+    latex = sp.latex(sp.Eq(lhs, rhs, evaluate=False))
+    for key, word in (("subs", "where"), ("relations", "on")):
+        if kw.get(key):
+            items = kw[key].items() if key == "subs" else ((r, 0) for r in kw[key])
+            latex += rf"\quad\text{{{word} }} " + ",\\ ".join(
+                f"{sp.latex(a)} = {sp.latex(b)}" for a, b in items)
     return Claim(id=f"{KEY}:{label}", title=title, source=src(section, printed, where),
-                 kind=Kind.IDENTITY, statement=sp.Eq(lhs, rhs, evaluate=False),
+                 kind=Kind.IDENTITY, statement=sp.Eq(lhs, rhs, evaluate=False), latex=latex,
                  symbols=symbols or SYM, strategy=PolyIdentity(lhs, rhs, cont, **kw),
                  numeric=numeric, expect=expect, corrected_by=corrected_by, corrects=corrects,
                  uses=uses, note=note)

@@ -122,9 +122,15 @@ def sum_claim(label: str, title: str, section: str, printed: str, where: str, lh
               symbols: dict, uses: tuple[str, ...] = (), **kw: Any) -> Claim:
     """An identity between double sums over the poles, for all n."""
     strategy = SumIdentity(lhs, rhs, cont, **kw)
-    shown_lhs = lhs.subs(kw["subs"], simultaneous=True) if kw.get("subs") else lhs
+    latex = sp.latex(sp.Eq(lhs, rhs, evaluate=False))
+    if kw.get("subs"):
+        latex += r"\quad\text{where } " + ",\\ ".join(
+            f"{sp.latex(a)} = {sp.latex(b)}" for a, b in kw["subs"].items())
+    if kw.get("relations"):
+        latex += r"\quad\text{on } " + ",\\ ".join(
+            f"{sp.latex(r)} = 0" for r in kw["relations"])
     return Claim(id=f"{KEY}:{label}", title=title, source=src(section, printed, where),
-                 kind=Kind.IDENTITY, statement=sp.Eq(shown_lhs, rhs, evaluate=False),
+                 kind=Kind.IDENTITY, statement=sp.Eq(lhs, rhs, evaluate=False), latex=latex,
                  symbols=symbols, strategy=strategy, numeric=numeric, uses=uses,
                  expect=Verdict.PROVED_GENERAL)
 

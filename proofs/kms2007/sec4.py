@@ -146,7 +146,9 @@ CLAIMS: list[Claim] = [
     Claim(
         id="kms2007:prop3/step1", title="with v' = 1 - v, (8) becomes (6)",
         source=src(SEC, "proof of Prop. 3", "Если обозначить v' = 1 - v, то (8) и (6) идентичны"),
-        kind=Kind.IDENTITY, statement=sp.Eq(REL8[0].subs(v, 1 - vp), REL6[0].subs(v, vp)),
+        kind=Kind.IDENTITY,
+        statement=sp.Eq(REL8[0].subs(v, 1 - vp), REL6[0].subs(v, vp), evaluate=False),
+        latex=r"v' = 1 - v:\quad s = (1-u)(1-v) = (1-u)v'\ \text{ turns (8) into (6)}",
         symbols={u: SQ_UV[u], vp: SQ_UV[v], s: SQ_ST[s]},
         strategy=PolyIdentity(REL8[0].subs(v, 1 - vp), REL6[0].subs(v, vp), (u, vp, s)),
         numeric=lambda S: (S.s - (1 - S.u) * (1 - (1 - getattr(S, "v'"))),
