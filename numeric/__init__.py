@@ -6,6 +6,20 @@ Layers (each imports only the ones above it, plus stdlib, mpmath and numpy):
 
 from .bernstein import bernstein, bernstein_basis, binom, multinomial, tri_bernstein
 from .conics import classify_conic, conic_invariants, conic_value, fit_conic
+from .curves import (
+    bezier,
+    blossom,
+    cross_ratio,
+    de_casteljau,
+    derivative,
+    elevate,
+    elevate_direct,
+    forward_difference,
+    hodograph,
+    reduce_backward,
+    reduce_forward,
+    subdivide,
+)
 from .maps import (
     in_square,
     in_triangle,
@@ -87,4 +101,16 @@ __all__ = [
     "fit_conic",
     "conic_invariants",
     "classify_conic",
+    "de_casteljau",
+    "bezier",
+    "blossom",
+    "forward_difference",
+    "hodograph",
+    "derivative",
+    "subdivide",
+    "elevate",
+    "elevate_direct",
+    "reduce_forward",
+    "reduce_backward",
+    "cross_ratio",
 ]
