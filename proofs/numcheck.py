@@ -40,7 +40,9 @@ def samples(symbols: dict[Any, Any], rng: random.Random, count: int, max_n: int 
     out: list[dict[str, Any]] = []
     for k in range(count):
         env: dict[str, Any] = {}
-        for sym, dom in symbols.items():
+        for pos, (sym, dom) in enumerate(symbols.items()):
+            # each interval symbol meets its endpoints at a different k (not all at once)
+            kk = k + 3 * pos
             name = sym if isinstance(sym, str) else (
                 "(" + ",".join(map(str, sym)) + ")" if isinstance(sym, tuple) else str(sym))
             if isinstance(dom, Natural):
@@ -54,9 +56,9 @@ def samples(symbols: dict[Any, Any], rng: random.Random, count: int, max_n: int 
                 env[name] = [lo, hi][k % 2] if k % 5 == 0 else rng.randint(lo, hi)
             elif isinstance(dom, Interval):
                 lo, hi = Fraction(str(dom.lo)), Fraction(str(dom.hi))
-                if k % 7 == 1:
+                if kk % 7 == 1:
                     env[name] = lo
-                elif k % 7 == 3:
+                elif kk % 7 == 3:
                     env[name] = hi
                 else:
                     env[name] = lo + (hi - lo) * nm.random_rational(rng)

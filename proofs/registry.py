@@ -18,6 +18,10 @@ DOCUMENTS: dict[str, tuple[str, tuple[str, ...]]] = {
         "Grigoriev, Malozemov, Sergeev: Can a circle be built with Bézier curves? (2006)",
         ("sec1", "sec2", "sec3", "sec4"),
     ),
+    "jaklic2013": (
+        "Jaklič: Curves and surfaces in computer-aided geometric design (lecture notes, 2013)",
+        ("ch2", "ch3_bernstein", "ch3_blossom", "ch3_rational"),
+    ),
 }
 
 

@@ -221,6 +221,8 @@ class Deduction:
         from .engine import Config, run_claim
         from .registry import by_id
 
+        if not self.premises:
+            return Outcome(FAILED, "deduction", "a deduction needs at least one premise")
         verdicts = {}
         for pid in self.premises:
             rec = run_claim(by_id(pid), Config(max_n=4, digits=30))

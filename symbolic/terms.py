@@ -391,6 +391,9 @@ def prove_term_identity(lhs: sp.Expr, rhs: sp.Expr, domain: LinearDomain,
     except CannotNormalize as exc:
         proof.failure = str(exc)
         return proof
+    except (sp.PolynomialError, ValueError, TypeError) as exc:  # outside the supported class
+        proof.failure = f"{type(exc).__name__}: {exc}"
+        return proof
     ok, steps, why = compare(lt, rt, tuple(domain.variables), ideal)
     proof.steps.extend(steps)
     proof.proved = ok

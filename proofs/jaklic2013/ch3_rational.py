@@ -1,0 +1,1283 @@
+r"""jaklic2013 Poglavje 3, §3.11 (end) - §3.18: variation diminishing (Izrek 11), integrals
+((3.39)-(3.41), Izrek 12), the barycentric and blossom forms ((3.42)-(3.47)), rational Bézier
+curves (Izrek 13, (3.48)-(3.57)) and composite curves ((3.58)-(3.62), Izrek 14, C^1, G^1).
+
+Claims, in the order of the text:
+``thm11`` (numeric), ``thm11/elevation-step`` (numeric), ``thm11/corollary`` (numeric), and at
+the end of the module the converse example ``thm11/converse/curvature``,
+``thm11/converse/half-plane``, ``thm11/converse/polygon``, ``thm11/corollary-converse``;
+``thm12/line1``, ``thm12/line2``, ``thm12``, ``thm12/iterate``, ``eq3.40``, ``eq3.41``;
+``eq3.42`` (AS PRINTED with ``i, j > 0``: refuted), ``eq3.42-corrected``, ``eq3.42/classic``,
+``eq3.43``, ``eq3.43/vector``, ``eq3.44``, ``eq3.46/partials``, ``eq3.46``, ``eq3.46/second``,
+``eq3.46/blossom``, ``eq3.47``, ``eq3.47/order``, ``euler``;
+``thm13``, ``eq3.49``, ``thm13/unit-weights``, ``eq3.50``, ``eq3.51``, ``eq3.53/q0``,
+``cross-ratio``, ``eq3.54``, ``eq3.55`` (AS PRINTED: refuted, reversed order),
+``eq3.55-corrected``, ``eq3.56/product``, ``eq3.56``, ``leibniz``, ``eq3.57``;
+``eq3.58``, ``eq3.59``, ``eq3.59/free-end``, ``thm14``, ``thm14/if``, ``thm14/only-if``,
+``eq3.61/step``, ``eq3.61``, ``eq3.62``, ``eq3.62/ratio``, ``g1/from-c1``, ``g1/reparam``.
+
+Fixed-degree claims build both sides as explicit rational functions of independent scalar
+control points ``b0, b1, ...`` (one symbol per point stands for every coordinate), positive
+weights ``w0, w1, ...`` and the parameters; derivatives are carried out exactly.  The numeric
+encodings use only mpmath, fractions and :mod:`casteljau.numeric`.
+"""
+
+from __future__ import annotations
+
+import random
+from fractions import Fraction
+from typing import Any
+
+import mpmath
+import sympy as sp
+
+from casteljau import numeric as nm
+from casteljau.symbolic.functions import bern, binom
+from casteljau.symbolic.linear import LinearDomain
+
+from ..claim import Claim, Interval, Kind, Natural, Points, Positive, Real, Verdict
+from ..numcheck import tolerance
+from ..outcome import NumericOutcome
+from ..strategies import PolyIdentity, SumIdentity
+from .ch3_rational_support import (
+    NumericOnly,
+    PerDegree,
+    SolutionSetsEqual,
+    curve_crossings,
+    elevate,
+    numeric_pairs,
+    polygon_crossings,
+)
+from .common import KEY, b, j, n, src, t, u, v
+
+__all__ = ["CLAIMS"]
+
+S311, S314, S315 = "3.11", "3.14", "3.15"
+S316, S317, S3171, S318 = "3.16", "3.17", "3.17.1", "3.18"
+h0, h1, alpha = sp.symbols("h0 h1 alpha", positive=True)  # Δu_0, Δu_1, the G^1 factor
+l_ = sp.Symbol("l", integer=True)
+x_ = sp.Symbol("x", real=True)
+d1, d2 = sp.symbols("d1 d2", real=True)  # a direction vector d = (d1, d2)
+POS = (h0, h1)
+
+
+def B(k_: int, m_: int, x: Any) -> sp.Expr:
+    """B_k^m(x) at fixed integers (zero outside 0..m)."""
+    if k_ < 0 or k_ > m_:
+        return sp.S.Zero
+    return sp.binomial(m_, k_) * x**k_ * (1 - x) ** (m_ - k_)
+
+
+def pts(count: int, name: str = "b") -> list[sp.Symbol]:
+    return list(sp.symbols(f"{name}0:{count}", real=True))
+
+
+def wts(count: int) -> list[sp.Symbol]:
+    return list(sp.symbols(f"w0:{count}", positive=True))
+
+
+def bez(cs: list[Any], x: Any) -> sp.Expr:
+    m_ = len(cs) - 1
+    return sp.Add(*[c * B(k_, m_, x) for k_, c in enumerate(cs)])
+
+
+def hom(cs: list[Any], uu: Any, vv: Any) -> sp.Expr:
+    """The barycentric form (3.42): sum_{i+j=m} m!/(i! j!) u^i v^j c_j."""
+    m_ = len(cs) - 1
+    return sp.Add(*[sp.factorial(m_) / (sp.factorial(m_ - jj) * sp.factorial(jj)) * uu ** (m_ - jj)
+                    * vv**jj * c for jj, c in enumerate(cs)])
+
+
+def casteljau_levels(cs: list[Any], steps: list[tuple[Any, Any]]) -> list[list[sp.Expr]]:
+    """(3.43) with the argument ``steps[r-1] = (u_r, v_r)`` at level r."""
+    levels = [list(cs)]
+    for uu, vv in steps:
+        prev = levels[-1]
+        levels.append([uu * prev[k_] + vv * prev[k_ + 1] for k_ in range(len(prev) - 1)])
+    return levels
+
+
+def fwd(cs: list[Any], r_: int) -> list[Any]:
+    """Forward differences Δ^r c_j."""
+    out = list(cs)
+    for _ in range(r_):
+        out = [out[k_ + 1] - out[k_] for k_ in range(len(out) - 1)]
+    return out
+
+
+def claim(label: str, title: str, section: str, printed: str, where: str, statement: Any,
+          strategy: Any, symbols: dict | None = None, numeric: Any = None,
+          expect: Verdict = Verdict.PROVED_FIXED, kind: Kind = Kind.IDENTITY, **kw: Any) -> Claim:
+    return Claim(id=f"{KEY}:{label}", title=title, source=src(section, printed, where), kind=kind,
+                 statement=statement, symbols=symbols or {n: Natural(0)}, strategy=strategy,
+                 numeric=numeric, expect=expect, **kw)
+
+
+# -- numeric helpers (mpmath, Fractions, casteljau.numeric only) ------------------------------
+
+
+def rq(rng: random.Random, lo: int = -5, hi: int = 5) -> Fraction:
+    return nm.random_rational(rng, lo, hi, 97)
+
+
+def mp(x: Any) -> mpmath.mpf:
+    return nm.to_mpf(x)
+
+
+def nbez(cs: list[Any], x: Any) -> Any:
+    m_ = len(cs) - 1
+    return mpmath.fsum(nm.bernstein(k_, m_, x) * c for k_, c in enumerate(cs))
+
+
+def npoints(rng: random.Random, count: int) -> list[mpmath.mpf]:
+    return [mp(rq(rng)) for _ in range(count)]
+
+
+def nweights(rng: random.Random, count: int) -> list[mpmath.mpf]:
+    return [mp(Fraction(rng.randint(1, 400), rng.randint(1, 97))) for _ in range(count)]
+
+
+def npar(rng: random.Random) -> mpmath.mpf:
+    return mp(Fraction(rng.randint(1, 96), 97))
+
+
+def nrat(cs: list[Any], ws: list[Any], x: Any) -> Any:
+    return nm.rational_bezier([(c,) for c in cs], ws, x)[0]
+
+
+def ndiff(f: Any, x: Any, k_: int) -> Any:
+    return f(x) if k_ == 0 else mpmath.diff(f, x, k_)
+
+
+def nlevels(cs: list[Any], uu: Any, vv: Any, r_: int) -> list[Any]:
+    lev = list(cs)
+    for _ in range(r_):
+        lev = [uu * lev[k_] + vv * lev[k_ + 1] for k_ in range(len(lev) - 1)]
+    return lev
+
+
+# == 3.11: Izrek 11, variation diminishing ==================================================
+
+
+def _count_check(trial: Any, count: int, method: str) -> Any:
+    def check(digits: int, seed: int) -> NumericOutcome:
+        rng = random.Random(seed)
+        bad: list[str] = []
+        for _ in range(count):
+            msg = trial(rng)
+            if msg:
+                bad.append(msg)
+        return NumericOutcome(ok=not bad, digits=digits, max_error=mpmath.mpf(len(bad)),
+                              points=count, tolerance=tolerance(digits), method=method,
+                              worst={"violations": bad[:3]} if bad else None)
+
+    return check
+
+
+def _plane_values(rng: random.Random, deg: int, dim: int) -> list[Fraction]:
+    """Signed distances (up to a positive factor) of random control points from a random
+    plane (line) through a random convex combination of them; exact Fractions."""
+    P = [[rq(rng) for _ in range(dim)] for _ in range(deg + 1)]
+    nrm = [rq(rng) for _ in range(dim)]
+    lam = [Fraction(rng.randint(1, 9)) for _ in P]
+    c = sum(lm * sum(a * x for a, x in zip(nrm, p, strict=True)) for lm, p in zip(lam, P, strict=True))
+    c /= sum(lam)
+    return [sum(a * x for a, x in zip(nrm, p, strict=True)) - c for p in P]
+
+
+def _thm11_trial(rng: random.Random) -> str:
+    vals = _plane_values(rng, rng.randint(1, 7), 3)
+    cc, pc = curve_crossings(vals), polygon_crossings(vals)
+    return "" if cc <= pc else f"curve meets the plane {cc} times, polygon {pc}"
+
+
+def _elev_trial(rng: random.Random) -> str:
+    vals = _plane_values(rng, rng.randint(1, 7), 3)
+    before, after = polygon_crossings(vals), polygon_crossings(elevate(vals))
+    return "" if after <= before else f"E P meets the plane {after} times, P {before}"
+
+
+def _convex_trial(rng: random.Random) -> str:
+    """Control points on the unit circle in angular order (a convex polygon), a random line."""
+    deg = rng.randint(2, 7)
+    ss = sorted({Fraction(rng.randint(-400, 400), 97) for _ in range(deg + 1)})
+    P = [((1 - s_ * s_) / (1 + s_ * s_), 2 * s_ / (1 + s_ * s_)) for s_ in ss]
+    nrm = (rq(rng), rq(rng))
+    q = (rq(rng, -1, 1), rq(rng, -1, 1))
+    vals = [nrm[0] * (p[0] - q[0]) + nrm[1] * (p[1] - q[1]) for p in P]
+    if polygon_crossings(vals) > 2:
+        return f"polygon not convex: {polygon_crossings(vals)} crossings"
+    cc = curve_crossings(vals)
+    return "" if cc <= 2 else f"curve meets a line {cc} times"
+
+
+THM11_NOTE = ("The proof is a limit argument (degree elevation, (2.10), convergence (3.33)); here "
+              "the statement is checked on seeded random polygons: the intersections are counted "
+              "exactly (rational arithmetic, Sturm sequences for the curve's roots in [0, 1]).")
+
+CLAIMS: list[Claim] = [
+    claim("thm11", "Izrek 11: a Bézier curve meets a plane at most as often as its polygon", S311,
+          "Izrek 11", "seka ravnino R v kvečjemu toliko točkah",
+          sp.Symbol(r"\#(\mathcal{B}P\cap\mathcal{R})\le\#(P\cap\mathcal{R})"),
+          NumericOnly(THM11_NOTE, _count_check(_thm11_trial, 300, "exact crossing counts at "
+                                               "300 seeded random polygons and planes")),
+          kind=Kind.INEQUALITY, expect=Verdict.NUMERIC_ONLY, note=THM11_NOTE),
+    claim("thm11/elevation-step", "proof of Izrek 11: E^r P meets a plane at most as often as "
+          "E^(r-1) P", S311, "Dokaz Izreka 11", "kvečjemu toliko presečišč ... kot E^{r-1}P",
+          sp.Symbol(r"\#(\mathcal{E}P\cap\mathcal{R})\le\#(P\cap\mathcal{R})"),
+          NumericOnly("rests on (2.10) (ch. 2)", _count_check(
+              _elev_trial, 300, "exact crossing counts before/after one elevation")),
+          kind=Kind.INEQUALITY, expect=Verdict.NUMERIC_ONLY, note=THM11_NOTE),
+    claim("thm11/corollary", "Posledica: a convex control polygon gives a convex Bézier curve",
+          S311, "Posledica", "Konveksni kontrolni poligon določa konveksno Bézierovo krivuljo",
+          sp.Symbol(r"\#(\mathcal{B}P\cap\ell)\le 2"),
+          NumericOnly("a consequence of Izrek 11 in the plane", _count_check(
+              _convex_trial, 300, "exact crossing counts, convex polygons on the unit circle")),
+          kind=Kind.INEQUALITY, expect=Verdict.NUMERIC_ONLY, note=THM11_NOTE),
+]
+
+
+# == 3.14: integrals, Izrek 12 ================================================================
+ENGINE_MERGE = ("PROVED_FIXED only: the sum prover matches blocks one to one by their subscripts "
+                "and cannot add two blocks over the same control point (here b_{j-1} shifted and "
+                "b_j), so the index-general step is out of its reach; checked exactly for each n.")
+
+
+def sym_elevate(cs: list[Any]) -> list[Any]:
+    m_ = len(cs) - 1
+    return [sp.Rational(jj, m_ + 1) * (cs[jj - 1] if jj >= 1 else 0)
+            + (1 - sp.Rational(jj, m_ + 1)) * (cs[jj] if jj <= m_ else 0) for jj in range(m_ + 2)]
+
+
+def area(cs: list[Any]) -> Any:
+    return sp.Add(*cs) / len(cs)
+
+
+def _thm12_line1(nn: int) -> list:
+    bs = pts(nn + 1)
+    bm, bp = sp.symbols("b_m1 b_p1", real=True)  # b_{-1}, b_{n+1}: coefficient 0 as printed
+    ext = [bm, *bs, bp]
+    lhs = sp.Add(*[sp.Rational(jj, nn + 1) * ext[jj] + (1 - sp.Rational(jj, nn + 1)) * ext[jj + 1]
+                   for jj in range(nn + 2)]) / (nn + 2)
+    mid = sp.Add(*[sp.Rational(nn + 2, nn + 1) * bs[jj] for jj in range(nn + 1)]) / (nn + 2)
+    return [(lhs, mid)]
+
+
+def _n_elevate(cs: list[Any]) -> list[Any]:
+    m_ = len(cs) - 1
+    return [mpmath.mpf(jj) / (m_ + 1) * (cs[jj - 1] if jj >= 1 else 0)
+            + (1 - mpmath.mpf(jj) / (m_ + 1)) * (cs[jj] if jj <= m_ else 0) for jj in range(m_ + 2)]
+
+
+def _n_area(cs: list[Any]) -> Any:
+    return mpmath.fsum(cs) / len(cs)
+
+
+def _num_thm12(rng: random.Random) -> list:
+    cs = npoints(rng, rng.randint(1, 8))
+    out, e = [], list(cs)
+    for _ in range(4):
+        e = _n_elevate(e)
+        out.append((_n_area(e), _n_area(cs)))
+    return out
+
+
+def _num_line1(rng: random.Random) -> list:
+    cs = npoints(rng, rng.randint(1, 8))
+    nn = len(cs) - 1
+    ext = [mpmath.mpf(rng.random()), *cs, mpmath.mpf(rng.random())]
+    lhs = mpmath.fsum(mpmath.mpf(jj) / (nn + 1) * ext[jj] + (1 - mpmath.mpf(jj) / (nn + 1))
+                      * ext[jj + 1] for jj in range(nn + 2)) / (nn + 2)
+    return [(lhs, mpmath.fsum(cs) * (nn + 2) / (nn + 1) / (nn + 2))]
+
+
+def nb(S: Any, jj: int) -> Any:
+    """The sample's control point b_j (first coordinate of a random net's row)."""
+    return S.b[(jj, 0)][0]
+
+
+def _num_int(rng: random.Random) -> list:
+    cs = npoints(rng, rng.randint(1, 8))
+    nn = len(cs) - 1
+    return [(mpmath.quad(lambda z: nbez(cs, z), [0, 1]), mpmath.fsum(cs) / (nn + 1))]
+
+
+def _num_int_basis(rng: random.Random) -> list:
+    nn = rng.randint(0, 8)
+    return [(mpmath.quad(lambda z, i_=i_: nm.bernstein(i_, nn, z), [0, 1]), mpmath.mpf(1) / (nn + 1))
+            for i_ in range(nn + 1)]
+
+
+AP = sp.Sum(b[j], (j, 0, n)) / (n + 1)
+MID12 = sp.Sum((n + 2) / (n + 1) * b[j], (j, 0, n)) / (n + 2)
+LINE12 = sp.Sum(j / (n + 1) * b[j - 1] + (1 - j / (n + 1)) * b[j], (j, 0, n + 1)) / (n + 2)
+NET1 = {n: Natural(0), b: Points(1)}
+
+CLAIMS += [
+    claim("thm12/line1", "proof of Izrek 12, first step: AEP = (1/(n+2)) sum (n+2)/(n+1) b_j",
+          S314, "Dokaz Izreka 12", "first equality", sp.Eq(LINE12, MID12, evaluate=False),
+          PerDegree(_thm12_line1, "both sides expanded at each n", numeric_pairs(_num_line1)),
+          note=ENGINE_MERGE),
+    claim("thm12/line2", "proof of Izrek 12, second step: (1/(n+2)) sum (n+2)/(n+1) b_j = AP",
+          S314, "Dokaz Izreka 12", "second equality", sp.Eq(MID12, AP, evaluate=False),
+          SumIdentity(MID12, AP, ()), symbols=NET1, expect=Verdict.PROVED_GENERAL,
+          numeric=lambda S: (mpmath.fsum(nb(S, jj) for jj in range(S.n + 1)) / (S.n + 1),
+                             mpmath.fsum(nb(S, jj) for jj in range(S.n + 1)) / (S.n + 1))),
+    claim("thm12", "Izrek 12: A P = A E P (degree elevation keeps the polygon's area)", S314,
+          "Izrek 12", "Aproksimaciji za ploščini ... sta enaki",
+          sp.Eq(sp.Symbol(r"\mathcal{A}P"), sp.Symbol(r"\mathcal{A}\mathcal{E}P"), evaluate=False),
+          PerDegree(lambda nn: [(area(sym_elevate(pts(nn + 1))), area(pts(nn + 1)))],
+                    "A(E P) with E by (3.31), (3.39) on both sides", numeric_pairs(_num_thm12)),
+          note=ENGINE_MERGE),
+    claim("thm12/iterate", "A E^r P = A E P for every r (checked r = 1..3)", S314,
+          "after Izrek 12", "Torej velja za vsak r",
+          sp.Eq(sp.Symbol(r"\mathcal{A}\mathcal{E}^rP"), sp.Symbol(r"\mathcal{A}\mathcal{E}P"),
+                evaluate=False),
+          PerDegree(lambda nn: [(area(sym_elevate(sym_elevate(sym_elevate(pts(nn + 1))))),
+                                 area(sym_elevate(pts(nn + 1)))),
+                                (area(sym_elevate(sym_elevate(pts(nn + 1)))),
+                                 area(sym_elevate(pts(nn + 1))))],
+                    "r = 2, 3 (r = 1 is trivial); induction on r with Izrek 12",
+                    numeric_pairs(_num_thm12)),
+          note="By induction from Izrek 12; fixed n and r = 1..3 exactly. " + ENGINE_MERGE),
+    claim("eq3.40", "(3.40): int_0^1 sum b_j B_j^n = (1/(n+1)) sum b_j", S314, "(3.40)",
+          "lim A E^r P = integral",
+          sp.Eq(sp.Integral(sp.Sum(b[j] * bern(j, n, x_), (j, 0, n)), (x_, 0, 1)), AP,
+                evaluate=False),
+          PerDegree(lambda nn: [(sp.integrate(sp.expand(bez(pts(nn + 1), x_)), (x_, 0, 1)),
+                                 area(pts(nn + 1)))], "exact polynomial integration",
+                    numeric_pairs(_num_int)),
+          note="The equality of the integral with (1/(n+1)) sum b_j is checked for each fixed n by "
+               "exact integration; the limit lim_r A E^r P (the convergence (3.33)) is not encoded: "
+               "the sequence is constant by thm12/iterate.  No index-general integration method."),
+    claim("eq3.41", "(3.41): int_0^1 B_i^n(x) dx = 1/(n+1)", S314, "(3.41)", "b_i = delta_ij",
+          sp.Eq(sp.Integral(bern(sp.Symbol("i", integer=True), n, x_), (x_, 0, 1)), 1 / (n + 1),
+                evaluate=False),
+          PerDegree(lambda nn: [(sp.integrate(sp.expand(B(i_, nn, x_)), (x_, 0, 1)),
+                                 sp.Rational(1, nn + 1)) for i_ in range(nn + 1)],
+                    "exact polynomial integration for every i = 0..n", numeric_pairs(_num_int_basis)),
+          note="Every i = 0..n at each fixed n; the Beta integral for symbolic n, i is beyond the "
+               "term prover (no integration)."),
+]
+
+
+# == 3.15: the barycentric form and blossoms ===================================================
+U_, V_ = sp.symbols("U V", real=True)  # free barycentric coordinates for partial derivatives
+FACT = sp.factorial(n) / (sp.factorial(n - j) * sp.factorial(j))
+BARY_PRINTED = sp.Sum(FACT * u ** (n - j) * v**j * b[j], (j, 1, n - 1))  # i, j > 0 as printed
+BARY = sp.Sum(FACT * u ** (n - j) * v**j * b[j], (j, 0, n))
+BARY_B = sp.Sum(binom(n, j) * u ** (n - j) * v**j * b[j], (j, 0, n))  # sum B_{i,j}^n(u) b_{i,j}
+D_U = sp.Sum(n * binom(n - 1, j) * u ** (n - 1 - j) * v**j * b[j], (j, 0, n - 1))
+D_V = sp.Sum(n * binom(n - 1, j - 1) * u ** (n - j) * v ** (j - 1) * b[j], (j, 1, n))
+HODO = n * sp.Sum((b[j + 1] - b[j]) * bern(j, n - 1, t), (j, 0, n - 1))
+HODO_BARY = n * sp.Sum((b[j + 1] - b[j]) * sp.factorial(n - 1) / (sp.factorial(n - 1 - j)
+                       * sp.factorial(j)) * u ** (n - 1 - j) * v**j, (j, 0, n - 1))
+NET_UV = {n: Natural(0), b: Points(1), u: Real(), v: Real()}
+NET_T = {n: Natural(0), b: Points(1), t: Interval(0, 1)}
+NET_T1 = {n: Natural(1), b: Points(1), t: Interval(0, 1)}
+
+
+def nhom(cs: list[Any], uu: Any, vv: Any) -> Any:
+    m_ = len(cs) - 1
+    return mpmath.fsum(nm.binom(m_, jj) * uu ** (m_ - jj) * vv**jj * c for jj, c in enumerate(cs))
+
+
+def nblossom(cs: list[Any], steps: list[tuple[Any, Any]]) -> Any:
+    lev = list(cs)
+    for uu, vv in steps:
+        lev = [uu * lev[k_] + vv * lev[k_ + 1] for k_ in range(len(lev) - 1)]
+    return lev[0]
+
+
+def ndir(cs: list[Any], uu: Any, vv: Any, dd: tuple[Any, Any], r_: int) -> Any:
+    """r-th directional derivative along dd of the homogeneous form, by mpmath.diff."""
+    f = lambda a, c: nhom(cs, a, c)  # noqa: E731
+    return mpmath.fsum(nm.binom(r_, k_) * dd[0] ** (r_ - k_) * dd[1] ** k_
+                       * mpmath.diff(f, (uu, vv), (r_ - k_, k_)) for k_ in range(r_ + 1))
+
+
+def sdir(F: sp.Expr, dd: tuple[Any, Any], r_: int) -> sp.Expr:
+    out = F
+    for _ in range(r_):
+        out = dd[0] * sp.diff(out, U_) + dd[1] * sp.diff(out, V_)
+    return out
+
+
+def _num_343(rng: random.Random) -> list:
+    cs = npoints(rng, rng.randint(1, 8))
+    nn = len(cs) - 1
+    uu, vv = mp(rq(rng)), mp(rq(rng))
+    return [(nlevels(cs, uu, vv, nn)[0], nhom(cs, uu, vv)),
+            (nlevels(cs, -1, 1, nn)[0], mpmath.fsum((-1) ** (nn - k_) * nm.binom(nn, k_) * cs[k_]
+                                                    for k_ in range(nn + 1)))]
+
+
+def _b343(nn: int) -> list:
+    cs = pts(nn + 1)
+    lev = casteljau_levels(cs, [(u, v)] * nn)
+    out = [(lev[nn][0], hom(cs, u, v))]
+    for r_ in range(nn + 1):
+        for jj in range(nn - r_ + 1):
+            out.append((lev[r_][jj], hom(cs[jj:jj + r_ + 1], u, v)))
+    return out
+
+
+def _b343d(nn: int) -> list:
+    cs = pts(nn + 1)
+    lev = casteljau_levels(cs, [(-1, 1)] * nn)
+    return [(lev[r_][jj], fwd(cs, r_)[jj]) for r_ in range(nn + 1) for jj in range(nn - r_ + 1)]
+
+
+def _b344(nn: int) -> list:
+    cs = pts(nn + 1)
+    F = hom(cs, U_, V_)
+    at = {U_: 1 - t, V_: t}
+    lhs = sp.diff(F.subs(at), t)
+    chain = (sp.diff(F, U_) * sp.diff(1 - t, t) + sp.diff(F, V_) * sp.diff(t, t)).subs(at)
+    return [(lhs, chain), (lhs, (sp.diff(F, V_) - sp.diff(F, U_)).subs(at)),
+            (lhs, sp.diff(bez(cs, t), t))]
+
+
+def _num_344(rng: random.Random) -> list:
+    cs = npoints(rng, rng.randint(1, 8))
+    tt = npar(rng)
+    lhs = mpmath.diff(lambda z: nbez(cs, z), tt)
+    return [(lhs, ndir(cs, 1 - tt, tt, (-1, 1), 1))]
+
+
+def _b346p(nn: int) -> list:
+    cs = pts(nn + 1)
+    F = hom(cs, u, v)
+    dU = sp.Add(*[nn * sp.binomial(nn - 1, jj) * u ** (nn - 1 - jj) * v**jj * cs[jj]
+                  for jj in range(nn)])
+    dV = sp.Add(*[nn * sp.binomial(nn - 1, jj - 1) * u ** (nn - jj) * v ** (jj - 1) * cs[jj]
+                  for jj in range(1, nn + 1)])
+    return [(sp.diff(F, u), dU), (sp.diff(F, v), dV)]
+
+
+def _num_346p(rng: random.Random) -> list:
+    cs = npoints(rng, rng.randint(1, 8))
+    nn = len(cs) - 1
+    uu, vv = mp(rq(rng)), mp(rq(rng))
+    dU = mpmath.fsum(nn * nm.binom(nn - 1, jj) * uu ** (nn - 1 - jj) * vv**jj * cs[jj]
+                     for jj in range(nn))
+    dV = mpmath.fsum(nn * nm.binom(nn - 1, jj - 1) * uu ** (nn - jj) * vv ** (jj - 1) * cs[jj]
+                     for jj in range(1, nn + 1))
+    f = lambda a, c: nhom(cs, a, c)  # noqa: E731
+    return [(mpmath.diff(f, (uu, vv), (1, 0)), dU), (mpmath.diff(f, (uu, vv), (0, 1)), dV)]
+
+
+def _b346b(nn: int) -> list:
+    cs = pts(nn + 1)
+    F = hom(cs, U_, V_)
+    lhs = sdir(F, (-1, 1), 1).subs({U_: u, V_: v})
+    return [(lhs, nn * casteljau_levels(cs, [(-1, 1)] + [(u, v)] * (nn - 1))[nn][0])]
+
+
+def _b347(nn: int) -> list:
+    cs = pts(nn + 1)
+    F = hom(cs, U_, V_)
+    out = []
+    for r_ in range(nn + 1):
+        lhs = sdir(F, (-1, 1), r_).subs({U_: u, V_: v})
+        blossom = casteljau_levels(cs, [(-1, 1)] * r_ + [(u, v)] * (nn - r_))[nn][0]
+        out.append((lhs, sp.factorial(nn) / sp.factorial(nn - r_) * blossom))
+        out.append((sp.diff(bez(cs, t), t, r_),
+                    (sp.factorial(nn) / sp.factorial(nn - r_) * blossom).subs({u: 1 - t, v: t})))
+    return out
+
+
+def _b347o(nn: int) -> list:
+    cs = pts(nn + 1)
+    out = []
+    for r_ in range(nn + 1):
+        a = casteljau_levels(cs, [(-1, 1)] * r_ + [(u, v)] * (nn - r_))[nn][0]
+        c = casteljau_levels(cs, [(u, v)] * (nn - r_) + [(-1, 1)] * r_)[nn][0]
+        steps = [(u, v), (-1, 1)] * nn
+        mixed = [(-1, 1)] * r_ + [(u, v)] * (nn - r_)
+        mixed = sorted(mixed, key=lambda st: steps.index(st))  # interleave differently
+        out += [(a, c), (a, casteljau_levels(cs, mixed)[nn][0])]
+    return out
+
+
+def _b_euler(nn: int) -> list:
+    cs = pts(nn + 1)
+    F = hom(cs, U_, V_)
+    out = []
+    for r_ in range(nn + 1):
+        lhs = sdir(F, (d1, d2), r_).subs({U_: u, V_: v}).subs({d1: u, d2: v})
+        out.append((lhs, sp.factorial(nn) / sp.factorial(nn - r_) * hom(cs, u, v)))
+    return out
+
+
+def _num_347(rng: random.Random) -> list:
+    cs = npoints(rng, rng.randint(1, 6))
+    nn = len(cs) - 1
+    uu, vv = mp(rq(rng)), mp(rq(rng))
+    out = []
+    for r_ in range(nn + 1):
+        c = mpmath.factorial(nn) / mpmath.factorial(nn - r_)
+        out.append((ndir(cs, uu, vv, (-1, 1), r_),
+                    c * nblossom(cs, [(-1, 1)] * r_ + [(uu, vv)] * (nn - r_))))
+    return out
+
+
+def _num_347o(rng: random.Random) -> list:
+    cs = npoints(rng, rng.randint(1, 6))
+    nn = len(cs) - 1
+    uu, vv = mp(rq(rng)), mp(rq(rng))
+    r_ = rng.randint(0, nn)
+    return [(nblossom(cs, [(-1, 1)] * r_ + [(uu, vv)] * (nn - r_)),
+             nblossom(cs, [(uu, vv)] * (nn - r_) + [(-1, 1)] * r_))]
+
+
+def _num_euler(rng: random.Random) -> list:
+    cs = npoints(rng, rng.randint(1, 6))
+    nn = len(cs) - 1
+    uu, vv = mp(rq(rng)), mp(rq(rng))
+    return [(ndir(cs, uu, vv, (uu, vv), r_),
+             mpmath.factorial(nn) / mpmath.factorial(nn - r_) * nhom(cs, uu, vv))
+            for r_ in range(nn + 1)]
+
+
+def _nsum(S: Any, f: Any, lo: int, hi: int) -> Any:
+    return mpmath.fsum(f(jj) * nb(S, jj) for jj in range(lo, hi + 1))
+
+
+DD = sp.Symbol(r"D_{\mathbf{d}}")
+CLAIMS += [
+    claim("eq3.42", "(3.42) AS PRINTED: the sum over i + j = n, i, j > 0 equals sum B_ij^n b_ij",
+          S315, "(3.42)", "b(u) := sum_{i+j=n, i,j>0} n!/(i!j!) u^i v^j b_ij",
+          sp.Eq(BARY_PRINTED, BARY_B, evaluate=False),
+          SumIdentity(BARY_PRINTED, BARY_B, (u, v)), symbols=NET_UV, expect=Verdict.REFUTED,
+          corrected_by=f"{KEY}:eq3.42-corrected",
+          numeric=lambda S: (_nsum(S, lambda jj: nm.binom(S.n, jj) * S.u ** (S.n - jj) * S.v**jj,
+                                   1, S.n - 1),
+                             _nsum(S, lambda jj: nm.binom(S.n, jj) * S.u ** (S.n - jj) * S.v**jj,
+                                   0, S.n)),
+          note="The printed range 'i, j > 0' drops the end points b_{n,0}, b_{0,n} (for n = 0 the "
+               "sum is empty); the intended range is i, j >= 0 (possibly a lost '\\geq').  "
+               "The two printed sums disagree, so the printed first sum is refuted."),
+    claim("eq3.42-corrected", "(3.42) corrected: sum over i + j = n, i, j >= 0", S315, "(3.42)",
+          "corrected range i, j >= 0", sp.Eq(BARY, BARY_B, evaluate=False),
+          SumIdentity(BARY, BARY_B, (u, v)), symbols=NET_UV, expect=Verdict.PROVED_GENERAL,
+          corrects=f"{KEY}:eq3.42",
+          numeric=lambda S: (_nsum(S, lambda jj: mpmath.factorial(S.n) / (
+              mpmath.factorial(S.n - jj) * mpmath.factorial(jj)) * S.u ** (S.n - jj) * S.v**jj,
+              0, S.n), _nsum(S, lambda jj: nm.binom(S.n, jj) * S.u ** (S.n - jj) * S.v**jj,
+                             0, S.n))),
+    claim("eq3.42/classic", "(3.42) with t = v, u = 1 - t is the classical form sum b_j B_j^n(t)",
+          S315, "after (3.42)", "Če vstavimo t = v ... v klasični obliki",
+          sp.Eq(BARY, sp.Sum(b[j] * bern(j, n, t), (j, 0, n)), evaluate=False),
+          SumIdentity(BARY, sp.Sum(b[j] * bern(j, n, t), (j, 0, n)), (t,), subs={u: 1 - t, v: t}),
+          symbols=NET_T, expect=Verdict.PROVED_GENERAL,
+          numeric=lambda S: (_nsum(S, lambda jj: nm.binom(S.n, jj) * (1 - S.t) ** (S.n - jj)
+                                   * S.t**jj, 0, S.n),
+                             _nsum(S, lambda jj: nm.bernstein(jj, S.n, S.t), 0, S.n))),
+    claim("eq3.43", "(3.43): barycentric de Casteljau; b_{0,0}^n(u) is the point b(u)", S315,
+          "(3.43)", "b^r_ij = u b^{r-1}_{i+1,j} + v b^{r-1}_{i,j+1}",
+          sp.Symbol(r"\mathbf{b}^r_{i,j}(\mathbf{u})=\sum_{k+l=r}B^r_{k,l}(\mathbf{u})"
+                    r"\mathbf{b}_{i+k,j+l},\ \mathbf{b}^n_{0,0}(\mathbf{u})=\mathbf{b}(\mathbf{u})"),
+          PerDegree(_b343, "every level r and index j of the recursion equals the barycentric form "
+                    "of the sub-polygon; level n is b(u) (u, v free)", numeric_pairs(_num_343)),
+          note="PROVED_FIXED only: the index-general step is Pascal's rule B^r = u B^{r-1} + "
+               "v B^{r-1}, two blocks over the same point, which the sum prover cannot add "
+               "(see the report's reproduction)."),
+    claim("eq3.43/vector", "(3.43) at the vector d = (-1, 1) gives forward differences", S315,
+          "after (3.45)", "b^r_ij(d) = Δ^r b_j",
+          sp.Symbol(r"\mathbf{b}^r_{i,j}(\mathbf{d})=\triangle^r\mathbf{b}_j"),
+          PerDegree(_b343d, "every level of (3.43) with (u, v) = (-1, 1)", numeric_pairs(_num_343)),
+          note="PROVED_FIXED: same engine limitation as eq3.43."),
+    claim("eq3.44", "(3.44): d/dt b(u(t)) = db/dv - db/du at u(t) = (1 - t, t) (with the chain "
+          "rule line before it)", S315, "(3.44)", "du/dt = -1, dv/dt = 1",
+          sp.Symbol(r"\frac{d}{dt}\mathbf{b}(\mathbf{u}(t))=\frac{\partial\mathbf{b}}{\partial v}"
+                    r"-\frac{\partial\mathbf{b}}{\partial u}"),
+          PerDegree(_b344, "exact differentiation of the barycentric form", numeric_pairs(_num_344)),
+          note="Fixed n: derivatives of a sum with symbolic n are out of the engine's reach. "
+               "(3.45) defines D_d as this combination and is not a separate claim."),
+    claim("eq3.46/partials", "the partial derivatives of (3.42), term by term", S315, "(3.46)",
+          "used by (3.46)",
+          sp.Eq(sp.Derivative(sp.Function("b")(u, v), u), D_U, evaluate=False),
+          PerDegree(_b346p, "exact differentiation at each n", numeric_pairs(_num_346p), lo=1),
+          note="Links the index-general eq3.46 (written with the term-by-term partial "
+               "derivatives) to actual differentiation, for each fixed n."),
+    claim("eq3.46", "(3.46) first equality: D_d b(u(t)) = n sum Δb_j B_j^{n-1}(t)", S315, "(3.46)",
+          "D_d b(u(t)) = n sum Δb_j B_j^{n-1}(t)", sp.Eq(D_V - D_U, HODO, evaluate=False),
+          SumIdentity(D_V - D_U, HODO, (t,), subs={u: 1 - t, v: t}, min_n=1,
+                      param_domain=LinearDomain((n,), [n - 1])),
+          symbols=NET_T1, expect=Verdict.PROVED_GENERAL, uses=(f"{KEY}:eq3.46/partials",),
+          numeric=lambda S: (mpmath.diff(lambda z: _nsum(S, lambda jj: nm.bernstein(jj, S.n, z),
+                                                         0, S.n), S.t),
+                             S.n * mpmath.fsum((nb(S, jj + 1) - nb(S, jj))
+                                               * nm.bernstein(jj, S.n - 1, S.t)
+                                               for jj in range(S.n))),
+          note="D_d b = db/dv - db/du (3.44)-(3.45) with the partial derivatives written term by "
+               "term (d/du u^i = i u^{i-1}; eq3.46/partials checks this at fixed n); the numeric "
+               "side differentiates the curve itself."),
+    claim("eq3.46/second", "(3.46) second equality: = n sum_{i+j=n-1} b^1_ij(d) B_ij^{n-1}(u)",
+          S315, "(3.46)", "n sum b^1_ij(d) B^{n-1}_ij(u)",
+          sp.Eq(HODO, HODO_BARY, evaluate=False),
+          SumIdentity(HODO_BARY, HODO, (t,), subs={u: 1 - t, v: t}, min_n=1,
+                      param_domain=LinearDomain((n,), [n - 1])),
+          symbols=NET_T1, expect=Verdict.PROVED_GENERAL,
+          numeric=lambda S: (S.n * mpmath.fsum((nb(S, jj + 1) - nb(S, jj))
+                                               * nm.bernstein(jj, S.n - 1, S.t)
+                                               for jj in range(S.n)),
+                             S.n * nblossom([nb(S, jj) for jj in range(S.n + 1)],
+                                            [(-1, 1)] + [(1 - S.t, S.t)] * (S.n - 1))),
+          note="b^1_ij(d) = -b_{i+1,j} + b_{i,j+1} = b_{j+1} - b_j (one step of (3.43) at d)."),
+    claim("eq3.46/blossom", "D_d b(u) = n b[u^<n-1>, d]", S315, "after (3.46)",
+          "D_d b[u^<n>] = n b[u^<n-1>, d]", sp.Symbol(r"D_{\mathbf{d}}\mathbf{b}(\mathbf{u})=n"
+                                                       r"\mathbf{b}[\mathbf{u}^{<n-1>},\mathbf{d}]"),
+          PerDegree(_b346b, "blossom by de Casteljau with one step at d", numeric_pairs(_num_347),
+                    lo=1)),
+    claim("eq3.47", "(3.47): D_d^r b(u) = n!/(n-r)! b[u^<n-r>, d^<r>]", S315, "(3.47)",
+          "Z nadaljnim odvajanjem", sp.Symbol(r"D^r_{\mathbf{d}}\mathbf{b}(\mathbf{u})=\frac{n!}"
+                                               r"{(n-r)!}\mathbf{b}[\mathbf{u}^{<n-r>},"
+                                               r"\mathbf{d}^{<r>}]"),
+          PerDegree(_b347, "r = 0..n, u, v free; also d^r/dt^r b(t) on u = (1-t, t)",
+                    numeric_pairs(_num_347)),
+          note="Fixed n and every r = 0..n; no index-general method for r-th derivatives of a sum."),
+    claim("eq3.47/order", "the order of the d-steps and u-steps does not matter", S315,
+          "after (3.47)", "Vrstni red izvajanja korakov ni pomemben",
+          sp.Symbol(r"\mathbf{b}[\mathbf{u}^{<n-r>},\mathbf{d}^{<r>}]\ \text{symmetric}"),
+          PerDegree(_b347o, "d-steps first, last, interleaved", numeric_pairs(_num_347o))),
+    claim("euler", "Euler's equation: D_u^r b(u) = n!/(n-r)! b[u^<n>]", S315, "after (3.47)",
+          "Eulerjevo enačbo", sp.Symbol(r"D^r_{\mathbf{u}}\mathbf{b}(\mathbf{u})=\frac{n!}{(n-r)!}"
+                                        r"\mathbf{b}[\mathbf{u}^{<n>}]"),
+          PerDegree(_b_euler, "r-th derivative along a fixed d, then d = u", numeric_pairs(_num_euler)),
+          note="D^r_d taken with d constant, then d := u (the text's 'formally insert d = u')."),
+]
+
+
+# == 3.16-3.17: rational Bézier curves ========================================================
+def rat(cs: list[Any], ws: list[Any], x: Any) -> sp.Expr:
+    """(3.48) at a fixed degree."""
+    return bez([w_ * c for w_, c in zip(ws, cs, strict=True)], x) / bez(ws, x)
+
+
+def rat_levels(cs: list[Any], ws: list[Any], x: Any) -> tuple[list[list], list[list]]:
+    """Explicit W^r_i = sum_k w_{i+k} B^r_k, X^r_i = sum_k w_{i+k} b_{i+k} B^r_k / W^r_i."""
+    nn = len(cs) - 1
+    W = [[bez(ws[i_:i_ + r_ + 1], x) for i_ in range(nn - r_ + 1)] for r_ in range(nn + 1)]
+    X = [[rat(cs[i_:i_ + r_ + 1], ws[i_:i_ + r_ + 1], x) for i_ in range(nn - r_ + 1)]
+         for r_ in range(nn + 1)]
+    return X, W
+
+
+def _b_thm13(nn: int) -> list:
+    cs, ws = pts(nn + 1), wts(nn + 1)
+    x = rat(cs, ws, t)
+    wt = bez(ws, t)
+    return [(wt * x, bez([w_ * c for w_, c in zip(ws, cs, strict=True)], t)), (wt * 1, bez(ws, t))]
+
+
+def _b_349(nn: int) -> list:
+    ps, ws = pts(nn + 1, "p"), wts(nn + 1)
+    x = bez(ps, t) / bez(ws, t)
+    return [(bez(ps, t), x * bez(ws, t))]
+
+
+def _b_unit(nn: int) -> list:
+    cs = pts(nn + 1)
+    ones = [sp.S.One] * (nn + 1)
+    return [(bez(ones, t), sp.S.One), (rat(cs, ones, t), bez(cs, t))]
+
+
+def _b_350(nn: int) -> list:
+    cs, ws = pts(nn + 1), wts(nn + 1)
+    X, W = rat_levels(cs, ws, t)
+    out = [(X[nn][0], rat(cs, ws, t))]
+    for r_ in range(1, nn + 1):
+        for i_ in range(nn - r_ + 1):
+            out.append((X[r_][i_], (1 - t) * W[r_ - 1][i_] / W[r_][i_] * X[r_ - 1][i_]
+                        + t * W[r_ - 1][i_ + 1] / W[r_][i_] * X[r_ - 1][i_ + 1]))
+    return out
+
+
+def _b_351(nn: int) -> list:
+    ws = wts(nn + 1)
+    W = [[bez(ws[i_:i_ + r_ + 1], t) for i_ in range(nn - r_ + 1)] for r_ in range(nn + 1)]
+    return [(W[r_][i_], (1 - t) * W[r_ - 1][i_] + t * W[r_ - 1][i_ + 1])
+            for r_ in range(1, nn + 1) for i_ in range(nn - r_ + 1)]
+
+
+def _rand_curve(rng: random.Random, lo: int = 1, hi: int = 6) -> tuple[list, list]:
+    m_ = rng.randint(lo, hi)
+    return npoints(rng, m_ + 1), nweights(rng, m_ + 1)
+
+
+def _num_thm13(rng: random.Random) -> list:
+    cs, ws = _rand_curve(rng, 0)
+    tt = npar(rng)
+    lifted = nm.homogeneous_lift([(c,) for c in cs], ws)
+    X = [nbez([q[k_] for q in lifted], tt) for k_ in range(2)]
+    return [(nrat(cs, ws, tt), nm.project(X)[0]), (X[1], nbez(ws, tt))]
+
+
+def _num_unit(rng: random.Random) -> list:
+    cs = npoints(rng, rng.randint(1, 8))
+    tt = npar(rng)
+    return [(nrat(cs, [1] * len(cs), tt), nbez(cs, tt)),
+            (mpmath.fsum(nm.bernstein_basis(len(cs) - 1, tt)), 1)]
+
+
+def _n_explicit(cs: list, ws: list, tt: Any, r_: int, i_: int) -> tuple[Any, Any]:
+    Wv = mpmath.fsum(ws[i_ + k_] * nm.bernstein(k_, r_, tt) for k_ in range(r_ + 1))
+    Pv = mpmath.fsum(ws[i_ + k_] * cs[i_ + k_] * nm.bernstein(k_, r_, tt) for k_ in range(r_ + 1))
+    return Pv / Wv, Wv
+
+
+def _num_350(rng: random.Random) -> list:
+    cs, ws = _rand_curve(rng)
+    tt = npar(rng)
+    levels = nm.rational_casteljau([(c,) for c in cs], ws, tt, all_levels=True)
+    out = [(levels[-1][0][0][0], nrat(cs, ws, tt))]
+    for r_, lev in enumerate(levels):
+        for i_, (p, w_) in enumerate(lev):
+            xe, we = _n_explicit(cs, ws, tt, r_, i_)
+            out += [(p[0], xe), (w_, we)]
+    return out
+
+
+def _ratio(a: Any, x: Any, c: Any) -> Any:
+    """ratio(a, x, c) = dist(a, x) / dist(x, c) (the text's definition, §2)."""
+    return abs(x - a) / abs(c - x)
+
+
+A_, D_ = sp.symbols("a d", real=True)
+W0, W1 = sp.symbols("W0 W1", positive=True)
+Q_ = (W0 * A_ + W1 * D_) / (W0 + W1)
+C_ = ((1 - t) * W0 * A_ + t * W1 * D_) / ((1 - t) * W0 + t * W1)
+SYM_CR = {A_: Real(), D_: Real(), W0: Positive(), W1: Positive(), t: Interval("1/97", "96/97")}
+
+
+def _sub(cs: list, ws: list, x: Any, pick: Any) -> tuple[list, list]:
+    X, W = rat_levels(cs, ws, x)
+    nn = len(cs) - 1
+    idx = [pick(nn, i_) for i_ in range(nn + 1)]
+    return [X[r_][k_] for r_, k_ in idx], [W[r_][k_] for r_, k_ in idx]
+
+
+S_ = sp.Symbol("s", real=True)
+
+
+def _b_split(pick: Any, left: bool) -> Any:
+    def build(nn: int) -> list:
+        cs, ws = pts(nn + 1), wts(nn + 1)
+        nb_, nw_ = _sub(cs, ws, t, pick)
+        target = t * S_ if left else t + S_ * (1 - t)
+        return [(rat(nb_, nw_, S_), rat(cs, ws, target))]
+
+    return build
+
+
+def _num_split(pick: Any, left: bool) -> Any:
+    def f(rng: random.Random) -> list:
+        cs, ws = _rand_curve(rng)
+        nn = len(cs) - 1
+        tt, ss = npar(rng), npar(rng)
+        levels = nm.rational_casteljau([(c,) for c in cs], ws, tt, all_levels=True)
+        idx = [pick(nn, i_) for i_ in range(nn + 1)]
+        nb_ = [levels[r_][k_][0][0] for r_, k_ in idx]
+        nw_ = [levels[r_][k_][1] for r_, k_ in idx]
+        target = tt * ss if left else tt + ss * (1 - tt)
+        return [(nrat(nb_, nw_, ss), nrat(cs, ws, target))]
+
+    return f
+
+
+PICK54 = lambda nn, i_: (i_, 0)  # noqa: E731  b_i = b_0^i, w_i = w_0^i
+PICK55 = lambda nn, i_: (i_, nn - i_)  # noqa: E731  as printed: b_i = b_{n-i}^i
+PICK55C = lambda nn, i_: (nn - i_, i_)  # noqa: E731  corrected: b_i = b_i^{n-i}
+
+
+def _pw(nn: int) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    cs, ws = pts(nn + 1), wts(nn + 1)
+    p = bez([w_ * c for w_, c in zip(ws, cs, strict=True)], t)
+    w_ = bez(ws, t)
+    return p, w_, p / w_
+
+
+def _b_356p(nn: int) -> list:
+    p, w_, x = _pw(nn)
+    return [(sp.diff(p, t), sp.diff(w_, t) * x + w_ * sp.diff(x, t))]
+
+
+def _b_356(nn: int) -> list:
+    p, w_, x = _pw(nn)
+    return [(sp.diff(x, t), (sp.diff(p, t) - sp.diff(w_, t) * x) / w_)]
+
+
+R_MAX = 3
+
+
+def _b_leib(nn: int) -> list:
+    p, w_, x = _pw(nn)
+    return [(sp.diff(p, t, r_), sp.Add(*[sp.binomial(r_, jj) * sp.diff(w_, t, jj)
+                                         * sp.diff(x, t, r_ - jj) for jj in range(r_ + 1)]))
+            for r_ in range(R_MAX + 1)]
+
+
+def _b_357(nn: int) -> list:
+    p, w_, x = _pw(nn)
+    return [(sp.diff(x, t, r_), (sp.diff(p, t, r_) - sp.Add(*[
+        sp.binomial(r_, jj) * sp.diff(w_, t, jj) * sp.diff(x, t, r_ - jj)
+        for jj in range(1, r_ + 1)])) / w_) for r_ in range(1, R_MAX + 1)]
+
+
+def _nfuncs(rng: random.Random) -> tuple[Any, Any, Any, Any]:
+    cs, ws = _rand_curve(rng, 1, 4)
+    pf = lambda z: nbez([w_ * c for w_, c in zip(ws, cs, strict=True)], z)  # noqa: E731
+    wf = lambda z: nbez(ws, z)  # noqa: E731
+    xf = lambda z: nrat(cs, ws, z)  # noqa: E731
+    return pf, wf, xf, (cs, ws)
+
+
+def _num_356(rng: random.Random) -> list:
+    pf, wf, xf, (cs, ws) = _nfuncs(rng)
+    tt = npar(rng)
+    xd = nm.rational_derivative([(c,) for c in cs], ws, tt)[0]
+    return [(mpmath.diff(pf, tt), mpmath.diff(wf, tt) * xf(tt) + wf(tt) * xd),
+            (xd, (mpmath.diff(pf, tt) - mpmath.diff(wf, tt) * xf(tt)) / wf(tt))]
+
+
+def _num_leib(rng: random.Random) -> list:
+    pf, wf, xf, _ = _nfuncs(rng)
+    tt = npar(rng)
+    out = []
+    for r_ in range(R_MAX + 1):
+        lhs = ndiff(pf, tt, r_)
+        rhs = mpmath.fsum(nm.binom(r_, jj) * ndiff(wf, tt, jj) * ndiff(xf, tt, r_ - jj)
+                          for jj in range(r_ + 1))
+        out.append((lhs, rhs))
+        if r_:
+            out.append((ndiff(xf, tt, r_), (lhs - (rhs - wf(tt) * ndiff(xf, tt, r_))) / wf(tt)))
+    return out
+
+
+SYM_W = {n: Natural(0), t: Interval(0, 1)}
+FIXED_RAT = ("PROVED_FIXED: the rational curve is built explicitly for each fixed n (weights "
+             "positive symbols) and the identity is exact rational-function arithmetic.")
+
+CLAIMS += [
+    claim("thm13", "Izrek 13: the projection of the R^4 Bézier curve with points (w_i b_i, w_i) is "
+          "(3.48)", S316, "Izrek 13, (3.48)", "x(t) = sum w_i b_i B_i / sum w_j B_j",
+          sp.Eq(sp.Symbol(r"\mathbf{x}(t)"), sp.Sum(sp.Indexed("w", j) * b[j] * bern(j, n, t),
+                                                     (j, 0, n))
+                / sp.Sum(sp.Indexed("w", j) * bern(j, n, t), (j, 0, n)), evaluate=False),
+          PerDegree(_b_thm13, "w(t) [x(t); 1] = sum [w_i b_i; w_i] B_i^n(t)",
+                    numeric_pairs(_num_thm13), positive=()), symbols=SYM_W, note=FIXED_RAT),
+    claim("eq3.49", "(3.49): sum p_i B_i = x(t) sum w_i B_i, x as displayed after it", S316,
+          "(3.49)", "Iz prve komponente",
+          sp.Eq(sp.Sum(sp.Indexed("p", j) * bern(j, n, t), (j, 0, n)),
+                sp.Symbol(r"\mathbf{x}(t)") * sp.Sum(sp.Indexed("w", j) * bern(j, n, t), (j, 0, n)),
+                evaluate=False),
+          PerDegree(_b_349, "x = sum p_i B_i / sum w_i B_i", numeric_pairs(_num_thm13)),
+          symbols=SYM_W, note=FIXED_RAT),
+    claim("thm13/unit-weights", "all w_i = 1: the denominator of (3.48) is 1, a polynomial curve",
+          S316, "after Izrek 13", "Če vzamemo vse uteži enake 1",
+          sp.Eq(sp.Sum(bern(j, n, t), (j, 0, n)), 1, evaluate=False),
+          PerDegree(_b_unit, "sum B_j^n = 1 and (3.48) = sum b_j B_j^n at w = 1",
+                    numeric_pairs(_num_unit)), symbols=SYM_W,
+          note="Partition of unity for symbolic n is not an identity between sums over points; "
+               "checked per degree."),
+    claim("eq3.50", "(3.50): rational de Casteljau; b_0^n(t) = x(t)", S317, "(3.50)",
+          "b_i^r = (1-t) w_i^{r-1}/w_i^r b_i^{r-1} + t w_{i+1}^{r-1}/w_i^r b_{i+1}^{r-1}",
+          sp.Symbol(r"\mathbf{b}_i^r=(1-t)\frac{w_i^{r-1}}{w_i^r}\mathbf{b}_i^{r-1}+t\frac{w_{i+1}"
+                    r"^{r-1}}{w_i^r}\mathbf{b}_{i+1}^{r-1}"),
+          PerDegree(_b_350, "explicit b_i^r = sum w_{i+k} b_{i+k} B_k^r / w_i^r satisfies (3.50) at "
+                    "every level; level n is (3.48)", numeric_pairs(_num_350)), symbols=SYM_W,
+          note=FIXED_RAT),
+    claim("eq3.51", "(3.51): w_i^r = (1-t) w_i^{r-1} + t w_{i+1}^{r-1}", S317, "(3.51)",
+          "weights by de Casteljau",
+          sp.Symbol(r"w_i^r(t)=(1-t)w_i^{r-1}(t)+tw_{i+1}^{r-1}(t)"),
+          PerDegree(_b_351, "explicit w_i^r = sum w_{i+k} B_k^r at every level",
+                    numeric_pairs(_num_350)), symbols=SYM_W,
+          note="PROVED_FIXED: the index-general step is Pascal's rule (two blocks over the same "
+               "weight), which the sum prover cannot add."),
+    claim("eq3.53/q0", "at r = 0, (3.53) gives q_i = (w_i b_i + w_{i+1} b_{i+1})/(w_i + w_{i+1})",
+          S317, "after (3.53)", "Pri r = 0 iz (3.53) sledi",
+          sp.Eq((Q_ - A_) / (D_ - Q_), W1 / W0, evaluate=False),
+          PolyIdentity((Q_ - A_) / (D_ - Q_), W1 / W0, (A_, D_, W0, W1)), symbols=SYM_CR,
+          expect=Verdict.PROVED_GENERAL,
+          numeric=lambda S: (_ratio(S.a, (S.W0 * S.a + S.W1 * S.d) / (S.W0 + S.W1), S.d),
+                             S.W1 / S.W0),
+          note="Points on the line as coordinates a = b_i, d = b_{i+1}; for positive weights q "
+               "lies between them, so the signed ratio is the distance ratio of §2."),
+    claim("cross-ratio", "cr(b_i^r, q_i^r, b_i^{r+1}, b_{i+1}^r) = (1-t)/t for all r, i", S317,
+          "after (3.53)", "iz (3.52) z uporabo (3.53) in (3.50)",
+          sp.Eq(((Q_ - A_) / (D_ - Q_)) / ((C_ - A_) / (D_ - C_)), (1 - t) / t, evaluate=False),
+          PolyIdentity(((Q_ - A_) / (D_ - Q_)) / ((C_ - A_) / (D_ - C_)), (1 - t) / t,
+                       (A_, D_, W0, W1, t)), symbols=SYM_CR, expect=Verdict.PROVED_GENERAL,
+          numeric=lambda S: (_ratio(S.a, (S.W0 * S.a + S.W1 * S.d) / (S.W0 + S.W1), S.d)
+                             / _ratio(S.a, ((1 - S.t) * S.W0 * S.a + S.t * S.W1 * S.d)
+                                      / ((1 - S.t) * S.W0 + S.t * S.W1), S.d), (1 - S.t) / S.t),
+          note="a = b_i^r, d = b_{i+1}^r, W0 = w_i^r, W1 = w_{i+1}^r (any r, i), b_i^{r+1} by "
+               "(3.50)-(3.51), q_i^r by (3.53); t in (0, 1)."),
+    claim("eq3.54", "(3.54): the control points and weights of [0, t] are b_0^i(t), w_0^i", S317,
+          "(3.54)", "Kontrolne točke in uteži glede na interval [0, t]",
+          sp.Symbol(r"\mathbf{b}_i=\mathbf{b}_0^i(t),\ w_i=w_0^i"),
+          PerDegree(_b_split(PICK54, True), "the new rational curve at s equals x(t s)",
+                    numeric_pairs(_num_split(PICK54, True)), hi=3),
+          symbols={n: Natural(0), t: Interval(0, 1), S_: Interval(0, 1)},
+          note=FIXED_RAT + " Degrees n <= 3 (cost of cancelling in t, s)."),
+    claim("eq3.55", "(3.55) AS PRINTED: the control points of [t, 1] are b_{n-i}^i(t), w_{n-i}^i",
+          S317, "(3.55)", "glede na [t, 1] pa",
+          sp.Symbol(r"\mathbf{b}_i=\mathbf{b}_{n-i}^i(t),\ w_i=w_{n-i}^i"),
+          PerDegree(_b_split(PICK55, False), "the new rational curve at s vs x(t + s(1-t))",
+                    numeric_pairs(_num_split(PICK55, False)), hi=3),
+          symbols={n: Natural(0), t: Interval(0, 1), S_: Interval(0, 1)}, expect=Verdict.REFUTED,
+          corrected_by=f"{KEY}:eq3.55-corrected",
+          note="As printed the polygon is listed in reverse: b_0 = b_n^0 = b_n is the end at "
+               "parameter 1, b_n = b_0^n(t) = x(t); it is the polygon of [t, 1] traversed from 1 "
+               "to t.  The sub-curve of [t, 1] in the increasing parameter has b_i = b_i^{n-i}(t), "
+               "w_i = w_i^{n-i} (eq3.55-corrected).  (3.59) uses the same reversed indexing "
+               "correctly, because there it describes the segment [1, t].  Counterexample n = 1."),
+    claim("eq3.55-corrected", "(3.55) corrected: b_i = b_i^{n-i}(t), w_i = w_i^{n-i} on [t, 1]",
+          S317, "(3.55)", "corrected order",
+          sp.Symbol(r"\mathbf{b}_i=\mathbf{b}_i^{n-i}(t),\ w_i=w_i^{n-i}"),
+          PerDegree(_b_split(PICK55C, False), "the new rational curve at s equals x(t + s(1-t))",
+                    numeric_pairs(_num_split(PICK55C, False)), hi=3),
+          symbols={n: Natural(0), t: Interval(0, 1), S_: Interval(0, 1)},
+          corrects=f"{KEY}:eq3.55", note=FIXED_RAT + " Degrees n <= 3."),
+    claim("eq3.56/product", "p'(t) = w'(t) x(t) + w(t) x'(t)", S3171, "before (3.56)",
+          "Potem je", sp.Symbol(r"\dot{\mathbf{p}}=\dot{w}\mathbf{x}+w\dot{\mathbf{x}}"),
+          PerDegree(_b_356p, "exact differentiation, p = w x of (3.49)", numeric_pairs(_num_356),
+                    hi=3), symbols=SYM_W, note=FIXED_RAT + " Degrees n <= 3."),
+    claim("eq3.56", "(3.56): x' = (p' - w' x) / w", S3171, "(3.56)", "Izrazimo x'",
+          sp.Symbol(r"\dot{\mathbf{x}}=\frac{1}{w}[\dot{\mathbf{p}}-\dot{w}\mathbf{x}]"),
+          PerDegree(_b_356, "exact differentiation", numeric_pairs(_num_356), hi=3),
+          symbols=SYM_W, note=FIXED_RAT + " Degrees n <= 3."),
+    claim("leibniz", "Leibniz: p^(r) = sum_j C(r,j) w^(j) x^(r-j)", S3171, "before (3.57)",
+          "Leibnitzovo pravilo",
+          sp.Symbol(r"\mathbf{p}^{(r)}=\sum_{j=0}^r\binom{r}{j}w^{(j)}\mathbf{x}^{(r-j)}"),
+          PerDegree(_b_leib, f"r = 0..{R_MAX}", numeric_pairs(_num_leib), hi=2),
+          symbols=SYM_W, note=FIXED_RAT + f" Degrees n <= 2, orders r <= {R_MAX} (cost)."),
+    claim("eq3.57", "(3.57): x^(r) = (p^(r) - sum_{j>=1} C(r,j) w^(j) x^(r-j)) / w", S3171,
+          "(3.57)", "rekurzivno formulo",
+          sp.Symbol(r"\mathbf{x}^{(r)}=\frac{1}{w}[\mathbf{p}^{(r)}-\sum_{j=1}^r\binom{r}{j}w^{(j)}"
+                    r"\mathbf{x}^{(r-j)}]"),
+          PerDegree(_b_357, f"r = 1..{R_MAX}", numeric_pairs(_num_leib), hi=2),
+          symbols=SYM_W, note=FIXED_RAT + f" Degrees n <= 2, orders r <= {R_MAX} (cost)."),
+]
+
+
+# == 3.18: composite curves, smoothness ======================================================
+ui = sp.Symbol("u_i", real=True)
+hh = sp.Symbol("h", positive=True)
+TAU = sp.Symbol("tau", real=True)
+T_GLOBAL = (h0 + h1) / h0  # t = (u2 - u0)/(u1 - u0), with Δu_0 = h0, Δu_1 = h1
+
+
+def _b_358(nn: int) -> list:
+    cs = pts(nn + 1)
+    uu = sp.Symbol("u", real=True)
+    lhs = sp.diff(bez(cs, (uu - ui) / hh), uu)
+    return [(lhs, (sp.diff(bez(cs, t), t) / hh).subs(t, (uu - ui) / hh))]
+
+
+def _num_358(rng: random.Random) -> list:
+    cs = npoints(rng, rng.randint(1, 8))
+    a, h_ = mp(rq(rng)), mp(Fraction(rng.randint(1, 50), 7))
+    uu = a + h_ * npar(rng)
+    return [(mpmath.diff(lambda z: nbez(cs, (z - a) / h_), uu),
+             mpmath.diff(lambda z: nbez(cs, z), (uu - a) / h_) / h_)]
+
+
+def _ext(cs: list[Any], tt: Any) -> list[Any]:
+    """b_{n+i} = b_{n-i}^i(t), i = 0..n (classical de Casteljau at t, levels i)."""
+    nn = len(cs) - 1
+    lev = casteljau_levels(cs, [(1 - tt, tt)] * nn)
+    return [lev[i_][nn - i_] for i_ in range(nn + 1)]
+
+
+def _b_359(nn: int) -> list:
+    cs = pts(nn + 1)
+    return [(bez(_ext(cs, T_GLOBAL), TAU), bez(cs, (h0 + TAU * h1) / h0))]
+
+
+def _n_ext(cs: list[Any], tt: Any) -> list[Any]:
+    nn = len(cs) - 1
+    return [nlevels(cs, 1 - tt, tt, i_)[nn - i_] for i_ in range(nn + 1)]
+
+
+def _num_359(rng: random.Random) -> list:
+    cs = npoints(rng, rng.randint(1, 8))
+    g0, g1 = (mp(Fraction(rng.randint(1, 50), 7)) for _ in range(2))
+    tau = npar(rng)
+    return [(nbez(_n_ext(cs, (g0 + g1) / g0), tau), nbez(cs, (g0 + tau * g1) / g0))]
+
+
+def _b_359f(nn: int) -> list:
+    bs = pts(2 * nn + 1)
+    s1 = bez(bs[nn:], TAU)
+    out = []
+    for r_ in range(nn):
+        for k_ in range(nn - r_):
+            out.append((sp.diff(sp.diff(s1, TAU, k_).subs(TAU, 0), bs[2 * nn - r_]), sp.S.Zero))
+    return out
+
+
+def _num_359f(rng: random.Random) -> list:
+    cs = npoints(rng, rng.randint(1, 6))
+    nn = len(cs) - 1
+    r_ = rng.randint(0, nn - 1) if nn >= 1 else 0
+    moved = list(cs)
+    moved[nn - r_] += 1 + mp(rng.random())
+    return [(ndiff(lambda z: nbez(cs, z), 0, k_), ndiff(lambda z: nbez(moved, z), 0, k_))
+            for k_ in range(nn - r_)]
+
+
+def cr_conditions(nn: int, r_: int) -> list[sp.Expr]:
+    """s0 over [u0, u1], s1 over [u1, u2]: derivatives of order 0..r agree at u1 (chain rule)."""
+    bs = pts(2 * nn + 1)
+    s0, s1 = bez(bs[:nn + 1], t), bez(bs[nn:], t)
+    return [sp.diff(s0, t, i_).subs(t, 1) / h0**i_ - sp.diff(s1, t, i_).subs(t, 0) / h1**i_
+            for i_ in range(r_ + 1)]
+
+
+def eq360(nn: int, r_: int) -> list[sp.Expr]:
+    bs = pts(2 * nn + 1)
+    ext = _ext(bs[:nn + 1], T_GLOBAL)
+    return [bs[nn + i_] - ext[i_] for i_ in range(r_ + 1)]
+
+
+def eq361(nn: int, r_: int) -> list[sp.Expr]:
+    bs = pts(2 * nn + 1)
+    return [fwd(bs, i_)[nn - i_] / h0**i_ - fwd(bs, i_)[nn] / h1**i_ for i_ in range(r_ + 1)]
+
+
+def eq362(nn: int, r_: int) -> list[sp.Expr]:
+    bs = pts(2 * nn + 1)
+    return [(bs[nn] - bs[nn - 1]) / h0 - (bs[nn + 1] - bs[nn]) / h1]
+
+
+def unknowns(nn: int, r_: int) -> list[sp.Symbol]:
+    return pts(2 * nn + 1)[nn + 1:nn + r_ + 1]
+
+
+def all_cases(max_n: int) -> list[tuple[int, int]]:
+    """n = 1..min(max_n, 5), r = 0..n (capped: exact solving over Q(h0, h1) grows fast)."""
+    return [(nn, r_) for nn in range(1, min(max_n, 5) + 1) for r_ in range(nn + 1)]
+
+
+def _num_thm14(rng: random.Random) -> list:
+    """b_{n+i} by (3.60) from a random first polygon: derivatives 0..n agree at u1 (in u)."""
+    cs = npoints(rng, rng.randint(1, 5))
+    nn = len(cs) - 1
+    g0, g1 = (mp(Fraction(rng.randint(1, 50), 7)) for _ in range(2))
+    second = _n_ext(cs, (g0 + g1) / g0)
+    return [(ndiff(lambda z: nbez(cs, z), 1, i_) / g0**i_,
+             ndiff(lambda z: nbez(second, z), 0, i_) / g1**i_) for i_ in range(nn + 1)]
+
+
+def _num_361(rng: random.Random) -> list:
+    cs = npoints(rng, rng.randint(1, 5))
+    nn = len(cs) - 1
+    out = []
+    for i_ in range(nn + 1):
+        c = mpmath.factorial(nn) / mpmath.factorial(nn - i_)
+        out.append((ndiff(lambda z: nbez(cs, z), 1, i_), c * fwd(cs, i_)[nn - i_]))
+        out.append((ndiff(lambda z: nbez(cs, z), 0, i_), c * fwd(cs, i_)[0]))
+    return out
+
+
+def _b_361s(nn: int) -> list:
+    bs = pts(2 * nn + 1)
+    s0, s1 = bez(bs[:nn + 1], t), bez(bs[nn:], t)
+    out = []
+    for i_ in range(nn + 1):
+        c = sp.factorial(nn) / sp.factorial(nn - i_)
+        out += [(sp.diff(s0, t, i_).subs(t, 1), c * fwd(bs, i_)[nn - i_]),
+                (sp.diff(s1, t, i_).subs(t, 0), c * fwd(bs, i_)[nn])]
+    return out
+
+
+BM, BN, BP = sp.symbols("b_{n-1} b_n b_{n+1}", real=True)
+SOLVED_BP = BN + h1 / h0 * (BN - BM)  # (3.62) solved for b_{n+1} (coefficient 1/h1 != 0)
+SYM_C1 = {BM: Real(), BN: Real(), BP: Real(), h0: Positive(), h1: Positive(), alpha: Positive()}
+THM14_NOTE = ("Exact linear algebra over Q(h0, h1), h0 = Δu_0, h1 = Δu_1 > 0, with independent "
+              "control points b0..b_{2n}: each system is solved uniquely for b_{n+1}..b_{n+r} "
+              "(determinant a nonzero monomial in h0, h1) and its general solution satisfies the "
+              "other system identically; n = 1..max_n, r = 0..n.  No index-general proof.")
+
+
+def _cr_claim(label: str, title: str, direction: str, printed: str) -> Claim:
+    return claim(label, title, S318, printed, "r-krat zvezno odvedljivi ... natanko takrat",
+                 sp.Symbol(r"C^r\text{ at }u_1\iff\mathbf{b}_{n+i}=\mathbf{b}^i_{n-i}(t),\ "
+                           r"i=0..r"),
+                 SolutionSetsEqual(cr_conditions, eq360, unknowns, all_cases, POS, direction,
+                                   "C^r conditions vs (3.60)", numeric_pairs(_num_thm14)),
+                 kind=Kind.EQUIVALENCE, symbols={n: Natural(1), h0: Positive(), h1: Positive()},
+                 note=THM14_NOTE)
+
+
+CLAIMS += [
+    claim("eq3.58", "(3.58): ds/du = (1/Δu_i) ds_i/dt", S318, "(3.58)", "verižnega pravila",
+          sp.Symbol(r"\frac{d\mathbf{s}(u)}{du}=\frac{1}{\triangle u_i}\frac{d\mathbf{s}_i(t)}{dt}"),
+          PerDegree(_b_358, "exact differentiation of s_i((u - u_i)/h)", numeric_pairs(_num_358)),
+          symbols={n: Natural(0), hh: Positive(), ui: Real()},
+          note="Fixed-degree Bézier segments (the chain rule itself holds for any segment)."),
+    claim("eq3.59", "(3.59): b_{n+i} = b^i_{n-i}(t) gives the same global polynomial", S318,
+          "(3.59)", "rezultat postopka delitve",
+          sp.Symbol(r"\mathbf{b}_{n+i}=\mathbf{b}^i_{n-i}(t),\ t=\frac{u_2-u_0}{u_1-u_0}"),
+          PerDegree(_b_359, "s1(tau) = s0((h0 + tau h1)/h0), t = (h0 + h1)/h0",
+                    numeric_pairs(_num_359)), symbols={n: Natural(0), h0: Positive(), h1: Positive()},
+          note="Extrapolating de Casteljau at t = (u2 - u0)/(u1 - u0) > 1; both segments are "
+               "arcs of one polynomial in the global parameter u."),
+    claim("eq3.59/free-end", "b_{2n-r} has no influence on derivatives of order < n - r at u1",
+          S318, "after (3.59)", "b_{2n} nima vpliva na odvode, redov manjših od n",
+          sp.Symbol(r"\partial\,\mathbf{s}_1^{(k)}(0)/\partial\mathbf{b}_{2n-r}=0,\ k<n-r"),
+          PerDegree(_b_359f, "coefficient of b_{2n-r} in s1^(k)(0), k = 0..n-r-1",
+                    numeric_pairs(_num_359f))),
+    _cr_claim("thm14", "Izrek 14 (C^r condition): C^r at u1 iff (3.60)", "iff", "Izrek 14, (3.60)"),
+    _cr_claim("thm14/if", "Izrek 14, if: (3.60) implies C^r at u1", "if", "Izrek 14"),
+    _cr_claim("thm14/only-if", "Izrek 14, only if: C^r at u1 implies (3.60)", "only-if",
+              "Izrek 14"),
+    claim("eq3.61/step", "by (3.17): d^i s0(1)/dt^i = n!/(n-i)! Δ^i b_{n-i}, "
+          "d^i s1(0)/dt^i = n!/(n-i)! Δ^i b_n", S318, "before (3.61)", "Uporabimo enačbo (3.17)",
+          sp.Symbol(r"\frac{d^i\mathbf{s}_0(1)}{dt^i}=\frac{n!}{(n-i)!}\triangle^i\mathbf{b}_{n-i}"),
+          PerDegree(_b_361s, "exact differentiation, i = 0..n", numeric_pairs(_num_361))),
+    claim("eq3.61", "(3.61): C^r at u1 iff (1/Δu0)^i Δ^i b_{n-i} = (1/Δu1)^i Δ^i b_n, i = 0..r",
+          S318, "(3.61)", "poenostavimo, in dobimo rezultat",
+          sp.Symbol(r"\left(\frac{1}{\Delta u_0}\right)^i\Delta^i\mathbf{b}_{n-i}=\left(\frac{1}"
+                    r"{\Delta u_1}\right)^i\Delta^i\mathbf{b}_n"),
+          SolutionSetsEqual(cr_conditions, eq361, unknowns, all_cases, POS, "iff",
+                            "C^r conditions vs (3.61)", numeric_pairs(_num_thm14)),
+          kind=Kind.EQUIVALENCE, symbols={n: Natural(1), h0: Positive(), h1: Positive()},
+          note=THM14_NOTE),
+    claim("eq3.62", "(3.62): C^1 iff (b_n - b_{n-1})/Δu0 = (b_{n+1} - b_n)/Δu1", S318, "(3.62)",
+          "Pri C^1 gladkosti",
+          sp.Eq((BN - BM) / h0, (BP - BN) / h1, evaluate=False),
+          SolutionSetsEqual(cr_conditions, eq362, unknowns,
+                            lambda max_n: [(nn, 1) for nn in range(1, min(max_n, 5) + 1)], POS, "iff",
+                            "C^1 conditions vs (3.62)", numeric_pairs(_num_thm14)),
+          kind=Kind.EQUIVALENCE, symbols={n: Natural(1), h0: Positive(), h1: Positive()},
+          note=THM14_NOTE),
+    claim("eq3.62/ratio", "(3.62): b_{n-1}, b_n, b_{n+1} collinear, ordered, in ratio Δu0 : Δu1",
+          S318, "after (3.62)", "v razmerju Δu_0 : Δu_1",
+          sp.Eq((BN - BM) / (BP - BN), h0 / h1, evaluate=False),
+          PolyIdentity((BN - BM) / (BP - BN), h0 / h1, (BM, BN, h0, h1), subs={BP: SOLVED_BP}),
+          symbols=SYM_C1, expect=Verdict.PROVED_GENERAL,
+          numeric=lambda S: (_ratio(_bm(S), _bn(S), SOLVED_N(S)), S.h0 / S.h1),
+          note="b_{n+1} from (3.62) (coefficient 1/Δu1 != 0): b_{n+1} - b_n = (h1/h0)(b_n - b_{n-1}),"
+               " so the three points are collinear and the ratio h0/h1 > 0 puts b_n between them."),
+    claim("g1/from-c1", "a C^1 joint is G^1: b_{n+1} - b_n = alpha (b_n - b_{n-1}), alpha = "
+          "Δu1/Δu0 > 0", S318, "G^1", "pogoj za G^1 zveznost",
+          sp.Eq(BP - BN, alpha * (BN - BM), evaluate=False),
+          PolyIdentity(BP - BN, alpha * (BN - BM), (BM, BN, h0, h1),
+                       subs={BP: SOLVED_BP, alpha: h1 / h0}),
+          symbols=SYM_C1, expect=Verdict.PROVED_GENERAL,
+          numeric=lambda S: (SOLVED_N(S) - _bn(S), S.h1 / S.h0 * (_bn(S) - _bm(S)))),
+    claim("g1/reparam", "G^1 with alpha > 0 is C^1 for the parametrization Δu1 = alpha Δu0", S318,
+          "G^1", "G^r natanko tedaj, ko je v neki parametrizaciji C^r (r = 1)",
+          sp.Eq((BN - BM) / h0, (BP - BN) / h1, evaluate=False),
+          PolyIdentity((BN - BM) / h0, (BP - BN) / h1, (BM, BN, h0, alpha),
+                       subs={BP: BN + alpha * (BN - BM), h1: alpha * h0}),
+          symbols=SYM_C1, expect=Verdict.PROVED_GENERAL,
+          numeric=lambda S: ((_bn(S) - _bm(S)) / S.h0,
+                             (_bn(S) + S.alpha * (_bn(S) - _bm(S)) - _bn(S)) / (S.alpha * S.h0)),
+          note="The general statement 'G^r iff C^r in some parametrization' is checked for r = 1 "
+               "only (the G^1 condition with ordering, alpha > 0); G^2 is only mentioned."),
+]
+
+
+def _bm(S: Any) -> Any:
+    return getattr(S, "b_{n-1}")
+
+
+def _bn(S: Any) -> Any:
+    return S.b_n
+
+
+def SOLVED_N(S: Any) -> Any:  # noqa: N802 - mirrors SOLVED_BP
+    """b_{n+1} from (3.62), evaluated numerically."""
+    return _bn(S) + S.h1 / S.h0 * (_bn(S) - _bm(S))
+
+
+# == 3.11, Posledica, the converse: a convex curve with a non-convex polygon ==================
+from ..strategies_rational import AllOf, Deduction, Sign  # noqa: E402
+
+EX_POLY = [(0, 0), (0, -4), (1, -1), (2, -2), (4, 1)]  # a degree-4 example (found by search)
+EX_X = bez([sp.Integer(p[0]) for p in EX_POLY], t)
+EX_Y = bez([sp.Integer(p[1]) for p in EX_POLY], t)
+EX_CURV = sp.expand(sp.diff(EX_X, t) * sp.diff(EX_Y, t, 2) - sp.diff(EX_Y, t) * sp.diff(EX_X, t, 2))
+EX_DIR = (8, -4)  # x'(0) + x'(1)
+EX_HALF = sp.expand(EX_DIR[0] * sp.diff(EX_X, t) + EX_DIR[1] * sp.diff(EX_Y, t))
+EX_LINE = sp.Rational(-3, 2)  # the line y = -3/2
+EX_SIGNS = [(-1) ** k_ * (sp.Integer(p[1]) - EX_LINE) for k_, p in enumerate(EX_POLY)]
+EX_CITED = ("a plane arc whose tangent turns one way (x' x x'' > 0) and stays in an open half "
+            "plane of directions (d . x' > 0, total turn < pi) meets every line at most twice",)
+
+
+def _ex_num_curve(deriv: int) -> Any:
+    def f(z: Any) -> tuple[Any, Any]:
+        xs = [mp(p[0]) for p in EX_POLY]
+        ys = [mp(p[1]) for p in EX_POLY]
+        return (ndiff(lambda q: nbez(xs, q), z, deriv), ndiff(lambda q: nbez(ys, q), z, deriv))
+
+    return f
+
+
+def _ex_curv_num(S: Any) -> tuple[Any, Any]:
+    (x1_, y1_), (x2_, y2_) = _ex_num_curve(1)(S.t), _ex_num_curve(2)(S.t)
+    return min(x1_ * y2_ - y1_ * x2_, 0), 0
+
+
+def _ex_half_num(S: Any) -> tuple[Any, Any]:
+    x1_, y1_ = _ex_num_curve(1)(S.t)
+    return min(EX_DIR[0] * x1_ + EX_DIR[1] * y1_, 0), 0
+
+
+def _ex_lines_num(S: Any) -> tuple[Any, Any]:
+    """Exact crossing counts of the example's curve with 60 seeded lines: at most 2."""
+    rng = random.Random(20130101)
+    worst = 0
+    for _ in range(60):
+        a, c = rq(rng), rq(rng)
+        q = (rq(rng, 0, 4), rq(rng, -3, 1))
+        vals = [a * (Fraction(p[0]) - q[0]) + c * (Fraction(p[1]) - q[1]) for p in EX_POLY]
+        if any(vals):
+            worst = max(worst, curve_crossings(vals) - 2)
+    return worst, 0
+
+
+SYM_EX = {t: Interval(0, 1)}
+CLAIMS += [
+    claim("thm11/converse/curvature", "example: x' x x'' > 0 on [0, 1] for the polygon "
+          f"{EX_POLY}", S311, "Posledica", "obstajajo konveksne Bézierove krivulje",
+          sp.Gt(EX_CURV, 0), AllOf((Sign(EX_CURV, S_, strict=True, subs={t: S_ / 2}),
+                                    Sign(EX_CURV, S_, strict=True, subs={t: (1 + S_) / 2}))),
+          symbols={t: Interval(0, 1), S_: Interval(0, 1)}, numeric=_ex_curv_num,
+          kind=Kind.INEQUALITY, expect=Verdict.PROVED_GENERAL,
+          note="Bernstein certificates on the halves [0, 1/2], [1/2, 1] (t = s/2, t = (1+s)/2); on "
+               "[0, 1] at once the certificate is inconclusive."),
+    claim("thm11/converse/half-plane", "example: d . x'(t) > 0 on [0, 1], d = (8, -4)", S311,
+          "Posledica", "obstajajo konveksne Bézierove krivulje", sp.Gt(EX_HALF, 0),
+          Sign(EX_HALF, t, strict=True), symbols=SYM_EX, numeric=_ex_half_num,
+          kind=Kind.INEQUALITY, expect=Verdict.PROVED_GENERAL),
+    claim("thm11/converse/polygon", "example: the polygon meets the line y = -3/2 four times "
+          "(the vertices' sides alternate)", S311, "Posledica", "z nekonveksnimi kontrolnimi "
+          "poligoni", sp.And(*[sp.Gt(e, 0) for e in EX_SIGNS]),
+          AllOf(tuple(Sign(e, t, strict=True) for e in EX_SIGNS)), symbols=SYM_EX,
+          numeric=lambda S: (min(0, *[(-1) ** k_ * (p[1] + 1.5) for k_, p in enumerate(EX_POLY)]),
+                             0), kind=Kind.INEQUALITY, expect=Verdict.PROVED_GENERAL),
+    Claim(id=f"{KEY}:thm11/corollary-converse", title="Posledica, converse fails: a convex Bézier "
+          "curve with a non-convex control polygon exists", source=src(
+              S311, "Posledica", "Trditev v obratni smeri ne drži"), kind=Kind.INEQUALITY,
+          statement=sp.Symbol(r"\exists\,P:\ \mathcal{B}P\text{ convex},\ P\text{ not convex}"),
+          symbols=SYM_EX, strategy=Deduction(
+              (f"{KEY}:thm11/converse/curvature", f"{KEY}:thm11/converse/half-plane",
+               f"{KEY}:thm11/converse/polygon"),
+              f"the degree-4 polygon {EX_POLY} meets y = -3/2 four times (not convex); its curve "
+              "turns one way within a half plane of tangent directions, so it meets every line at "
+              "most twice (convex)", cited=EX_CITED),
+          numeric=_ex_lines_num, uses=(f"{KEY}:thm11/converse/curvature",
+                                       f"{KEY}:thm11/converse/half-plane",
+                                       f"{KEY}:thm11/converse/polygon"),
+          expect=Verdict.PROVED_GENERAL,
+          note="The example was found by a seeded search over small integer polygons; the "
+               "step from the two sign certificates to 'at most two intersections' is the cited "
+               "elementary lemma (not proved by the engine)."),
+]

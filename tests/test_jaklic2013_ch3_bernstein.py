@@ -1,0 +1,79 @@
+"""jaklic2013 §3.1-3.3 (Bernstein basis, Izrek 3-5, symmetry): every claim gets its verdict."""
+
+from __future__ import annotations
+
+import pytest
+
+from casteljau.proofs.engine import Config, run_claim
+from casteljau.proofs.jaklic2013.ch3_bernstein import CLAIMS
+
+
+@pytest.mark.parametrize("claim", CLAIMS, ids=[c.id for c in CLAIMS])
+def test_expected_verdict(claim):
+    rec = run_claim(claim, Config(max_n=4, digits=30))
+    assert rec["verdict"] == claim.expect.value, rec
+
+
+def test_ids_unique():
+    ids = [c.id for c in CLAIMS]
+    assert len(ids) == len(set(ids))
+
+
+def _by_id(label):
+    return next(c for c in CLAIMS if c.id == f"jaklic2013:{label}")
+
+
+def test_refuted_roots_counterexample_separates():
+    import mpmath
+
+    from casteljau import numeric as nm
+
+    rec = run_claim(_by_id("dB/roots"), Config(max_n=4, digits=30))
+    cex = rec["counterexample"]
+    nn, ii, x0 = int(cex["n"]), int(cex["i"]), mpmath.mpf(sp_fraction(cex["t"]))
+    with mpmath.workdps(30):
+        d = mpmath.diff(lambda z: nm.bernstein(ii, nn, z), x0)
+    assert abs(d) > mpmath.mpf("0.5")
+    assert _by_id("dB/roots").corrected_by == "jaklic2013:dB/roots-corrected"
+
+
+def sp_fraction(text):
+    from fractions import Fraction
+
+    return float(Fraction(text))
+
+
+def test_term_sum_rejects_a_false_recursion():
+    import sympy as sp
+
+    from casteljau.proofs.jaklic2013.ch3_bernstein_support import prove_term_sum
+    from casteljau.symbolic.functions import bern
+    from casteljau.symbolic.linear import LinearDomain
+
+    n, i = sp.symbols("n i", integer=True)
+    t = sp.Symbol("t", real=True)
+    dom = LinearDomain((n, i), [n - 1, i, n - i])
+    ok, _ = prove_term_sum([bern(i, n, t), -(1 - t) * bern(i, n - 1, t), -bern(i - 1, n - 1, t)],
+                           dom, (t,))
+    assert not ok
+    ok, _ = prove_term_sum([bern(i, n, t), -(1 - t) * bern(i, n - 1, t), -t * bern(i - 1, n - 1, t)],
+                           dom, (t,))
+    assert ok
+
+
+def test_multi_sum_identity_refutes_a_wrong_step():
+    import random
+
+    import sympy as sp
+
+    from casteljau.proofs.jaklic2013.ch3_bernstein_support import MultiSumIdentity
+    from casteljau.symbolic.functions import bern
+    from casteljau.symbolic.linear import LinearDomain
+
+    r, i, j = sp.symbols("r i j", integer=True)
+    t = sp.Symbol("t", real=True)
+    b = sp.IndexedBase("b")
+    lhs = sp.Sum(b[i + j] * bern(j, r, t), (j, 0, r))
+    rhs = sp.Sum(b[i + j] * bern(j, r, t), (j, 0, r - 1))
+    s = MultiSumIdentity(lhs, rhs, (t,), params=(r, i), param_domain=LinearDomain((r, i), [r, i]))
+    assert s.exact(None, 3, random.Random(0)).status == "refuted"

@@ -1,0 +1,91 @@
+"""jaklic2013 §3.11-3.18 (Izrek 11-14, rational curves, composite curves): every claim gets its
+expected verdict; the two printed errata are refuted by separating counterexamples; the exact
+helpers (root counting, the linear-algebra iff) are not vacuous."""
+
+from __future__ import annotations
+
+import random
+from fractions import Fraction
+
+import pytest
+import sympy as sp
+
+from casteljau.proofs.engine import Config, run_claim
+from casteljau.proofs.jaklic2013 import ch3_rational as mod
+from casteljau.proofs.jaklic2013.ch3_rational_support import (
+    PerDegree,
+    SolutionSetsEqual,
+    curve_crossings,
+    distinct_roots,
+    elevate,
+    numeric_pairs,
+    polygon_crossings,
+)
+from casteljau.proofs.registry import by_id
+
+CFG = Config(max_n=4, digits=30)
+BY_ID = {c.id: c for c in mod.CLAIMS}
+
+
+@pytest.mark.parametrize("claim", mod.CLAIMS, ids=lambda c: c.id)
+def test_expected_verdict(claim):
+    rec = run_claim(claim, CFG)
+    assert rec["verdict"] == claim.expect.value, (rec["reason"], rec["evidence"])
+    if claim.expect.value == "REFUTED":
+        cex = rec["counterexample"]
+        assert cex is not None and cex["lhs"] != cex["rhs"]
+        assert claim.corrected_by in BY_ID
+        assert BY_ID[claim.corrected_by].corrects == claim.id
+
+
+def test_ids_unique_and_registered():
+    ids = [c.id for c in mod.CLAIMS]
+    assert len(ids) == len(set(ids))
+    assert by_id("jaklic2013:thm14/only-if").id == "jaklic2013:thm14/only-if"
+
+
+def test_eq3_42_counterexample_separates():
+    rec = run_claim(BY_ID["jaklic2013:eq3.42"], CFG)
+    cex = rec["counterexample"]
+    assert cex["n"] == 0 and Fraction(cex["lhs"]) == 0 and Fraction(cex["rhs"]) == 1
+
+
+def test_eq3_55_counterexample_separates():
+    rec = run_claim(BY_ID["jaklic2013:eq3.55"], CFG)
+    cex = rec["counterexample"]
+    assert Fraction(cex["lhs"]) != Fraction(cex["rhs"])
+    assert rec["evidence"]["numeric"]["ok"] is False
+
+
+def test_root_counting_is_exact():
+    # (t - 1/3)(t - 1/2)^2 (t - 2): two distinct roots in (0, 1]
+    t = sp.Symbol("t")
+    p = sp.Poly(sp.expand((t - sp.Rational(1, 3)) * (t - sp.Rational(1, 2)) ** 2 * (t - 2)), t)
+    coeffs = [Fraction(int(c.p), int(c.q)) for c in reversed(p.all_coeffs())]
+    assert distinct_roots(coeffs, Fraction(0), Fraction(1)) == 2
+    # coefficients 1, -1, 1: (1 - 2t)^2, one (double) root; 1, -2, 1: 6t^2 - 6t + 1, two roots
+    assert curve_crossings([Fraction(1), Fraction(-1), Fraction(1)]) == 1
+    assert curve_crossings([Fraction(1), Fraction(-2), Fraction(1)]) == 2
+    assert polygon_crossings([Fraction(1), Fraction(-2), Fraction(1)]) == 2
+    # coefficients 1, -1/4, 1: polygon crosses twice, curve never (2 - ... > 0)
+    assert curve_crossings([Fraction(1), Fraction(-1, 4), Fraction(1)]) == 0
+    assert elevate([Fraction(0), Fraction(1)]) == [Fraction(0), Fraction(1, 2), Fraction(1)]
+
+
+def test_iff_strategy_detects_a_wrong_extrapolation_parameter():
+    wrong = SolutionSetsEqual(
+        mod.cr_conditions,
+        lambda nn, r_: [mod.pts(2 * nn + 1)[nn + i_] - mod._ext(mod.pts(nn + 1), mod.h1 / mod.h0)[i_]
+                        for i_ in range(r_ + 1)],
+        mod.unknowns, lambda max_n: [(2, 1)], mod.POS, "only-if", "wrong t",
+        numeric_pairs(lambda rng: []))
+    out = wrong.exact(None, 2, random.Random(0))
+    assert out.status == "refuted" and out.counterexample
+
+
+def test_per_degree_refutes_a_false_identity():
+    x = sp.Symbol("x")
+    bad = PerDegree(lambda nn: [(sp.integrate(mod.B(0, nn, x), (x, 0, 1)), sp.Rational(1, nn + 2))],
+                    "wrong integral", numeric_pairs(lambda rng: []))
+    out = bad.exact(None, 2, random.Random(0))
+    assert out.status == "refuted"
