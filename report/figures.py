@@ -398,11 +398,134 @@ def gms2006_figures(outdir: Path) -> list[Figure]:
         return [_gms_fig1(outdir), _gms_fig2(outdir)]
 
 
+# --------------------------------------------------------------------------- jaklic2013
+
+JAK_POLYGON = ((0, 0), (F(1, 2), 2), (F(5, 2), F(5, 2)), (3, F(1, 2)))  # a planar cubic
+
+
+def _jak_fig(outdir: Path, name: str, label: str, title: str, caption: str, draw) -> Figure:
+    fig, _ = _new_figure()
+    ax = fig.add_subplot()
+    samples = draw(ax)
+    ax.set_title(title, pad=4)
+    fig.subplots_adjust(left=0.11, right=0.97, bottom=0.12, top=0.91)
+    path = _save(fig, outdir / f"jaklic2013-{name}.pdf")
+    return Figure(path=path, label=label, caption=caption, doc="jaklic2013", samples=samples,
+                  limits=_limits2d(ax))
+
+
+def _bernstein_basis(ax) -> list[Sample]:
+    """Slika 3.1: the Bernstein basis B_i^4, i = 0..4."""
+    ts, samples = _ts(), []
+    with nm.workdps(DIGITS):
+        for i in range(5):
+            ys = [float(nm.bernstein(i, 4, t)) for t in ts]
+            ax.plot([float(t) for t in ts], ys, lw=1.3, label=f"$B_{i}^4$")
+            samples += [(("B", i, 4, t), (float(t), y)) for t, y in zip(ts, ys, strict=True)
+                        if t in (0, F(1, 2), 1)]
+    ax.set_xlabel("$t$")
+    ax.legend(loc="upper center", ncol=5, frameon=False, fontsize=7)
+    ax.set_ylim(-0.02, 1.12)
+    return samples
+
+
+def _polygon(ax, pts, **kw) -> None:
+    xs, ys = zip(*[_floats(p) for p in pts], strict=True)
+    ax.plot(xs, ys, **kw)
+
+
+def _curve(ax, pts, **kw) -> list[Sample]:
+    ts = _ts()
+    with nm.workdps(DIGITS):
+        vals = [_floats(nm.bezier(pts, t)) for t in ts]
+    xs, ys = zip(*vals, strict=True)
+    ax.plot(xs, ys, **kw)
+    return [(("curve", t), v) for t, v in zip(ts, vals, strict=True) if t in (0, F(1, 2), 1)]
+
+
+def _casteljau_figure(ax) -> list[Sample]:
+    """Slika 3.3: the de Casteljau construction at t = 0.7."""
+    t = F(7, 10)
+    samples = _curve(ax, JAK_POLYGON, color="C0", lw=1.6, label="$\\mathbf{b}(t)$")
+    with nm.workdps(DIGITS):
+        levels = nm.de_casteljau(JAK_POLYGON, t, all_levels=True)
+    for r, level in enumerate(levels):
+        _polygon(ax, level, color=f"C{r + 1}" if r else "0.3", lw=0.9, marker="o", ms=3,
+                 label=f"$r = {r}$")
+        samples += [(("level", r, q), _floats(p)) for q, p in enumerate(level)]
+    ax.set_aspect("equal")
+    ax.legend(loc="lower center", ncol=5, frameon=False, fontsize=7)
+    return samples
+
+
+def _polar_figure(ax) -> list[Sample]:
+    """Slika 3.6: the first polar at t1 = 0.4 and the tangents it touches."""
+    t1 = F(2, 5)
+    samples = _curve(ax, JAK_POLYGON, color="C0", lw=1.6, label="cubic $\\mathbf{b}$")
+    _polygon(ax, JAK_POLYGON, color="0.4", lw=0.8, marker="o", ms=3, label="control polygon")
+    ts = _ts()
+    with nm.workdps(DIGITS):
+        polar = [_floats(nm.blossom(JAK_POLYGON, [t1, t, t])) for t in ts]
+        touch = [_floats(nm.blossom(JAK_POLYGON, [t1, t1, t1])), _floats(nm.blossom(JAK_POLYGON, [t1, 1, 1])),
+                 _floats(nm.blossom(JAK_POLYGON, [t1, 0, 0]))]
+    xs, ys = zip(*polar, strict=True)
+    ax.plot(xs, ys, color="C3", lw=1.2, ls="--", label="polar $\\mathbf{b}[t_1, t, t]$, $t_1 = 0.4$")
+    for q, (pt, tt) in enumerate(zip(touch, (t1, F(1), F(0)), strict=True)):
+        with nm.workdps(DIGITS):
+            cpt = _floats(nm.bezier(JAK_POLYGON, tt))
+            tan = _floats(nm.derivative(JAK_POLYGON, tt))
+        ends = [(cpt[0] + h * tan[0], cpt[1] + h * tan[1]) for h in (-0.4, 0.4)]
+        ax.plot([e[0] for e in ends], [e[1] for e in ends], color="0.55", lw=0.7)
+        ax.plot(*pt, "k.", ms=5)
+        samples.append((("polar", q), pt))
+    samples += [(("polar-curve", t), v) for t, v in zip(ts, polar, strict=True) if t in (0, 1)]
+    ax.set_aspect("equal")
+    ax.legend(loc="lower center", frameon=False, fontsize=7)
+    return samples
+
+
+def _elevation_figure(ax) -> list[Sample]:
+    """Slika 3.8: control polygons of repeated degree elevation converge to the curve."""
+    samples = _curve(ax, JAK_POLYGON, color="C0", lw=1.8, label="curve")
+    cur = list(JAK_POLYGON)
+    with nm.workdps(DIGITS):
+        for r, color in ((1, "C1"), (3, "C2"), (12, "C3")):
+            poly = nm.elevate(JAK_POLYGON, r)
+            _polygon(ax, poly, color=color, lw=0.8, marker=".", ms=3, label=f"$\\mathcal{{E}}^{{{r}}}P$")
+            samples.append((("elevated", r, 0), _floats(poly[0])))
+    _polygon(ax, cur, color="0.3", lw=0.8, marker="o", ms=3, label="$P$")
+    ax.set_aspect("equal")
+    ax.legend(loc="lower center", ncol=5, frameon=False, fontsize=7)
+    return samples
+
+
+def jaklic2013_figures(outdir: Path) -> list[Figure]:
+    """jaklic2013 Slika 3.1, 3.3, 3.6, 3.8 (the planar cubic JAK_POLYGON stands in for the missing art)."""
+    outdir = Path(outdir)
+    specs = [
+        ("slika3.1", "fig:jaklic2013-3.1", "Bernstein basis, $n = 4$",
+         "The Bernstein basis polynomials B_i^4, i = 0..4 (jaklic2013, Slika 3.1).", _bernstein_basis),
+        ("slika3.3", "fig:jaklic2013-3.3", "de Casteljau at $t = 0.7$",
+         "The de Casteljau construction at t = 0.7: the intermediate polygons b_i^r for r = 0..3 "
+         "(jaklic2013, Slika 3.3).", _casteljau_figure),
+        ("slika3.6", "fig:jaklic2013-3.6", "First polar at $t_1 = 0.4$",
+         "The first polar b[0.4, t, t] of a cubic: its ends and the point b[0.4, 0.4, 0.4] lie on the "
+         "tangents at t = 0, 1 and 0.4 (jaklic2013, Slika 3.6).", _polar_figure),
+        ("slika3.8", "fig:jaklic2013-3.8", "Degree elevation",
+         "Control polygons of the cubic elevated 1, 3 and 12 times approach the curve (jaklic2013, "
+         "Slika 3.8, Izrek 10).", _elevation_figure),
+    ]
+    with matplotlib.rc_context(_RC):
+        return [_jak_fig(outdir, name, label, title, caption, draw)
+                for name, label, title, caption, draw in specs]
+
+
 # --------------------------------------------------------------------------- dispatch
 
 _BUILDERS: dict[str, Callable[[Path], list[Figure]]] = {
     "kms2007": kms2007_figures,
     "gms2006": gms2006_figures,
+    "jaklic2013": jaklic2013_figures,
 }
 
 
