@@ -17,6 +17,7 @@ import mpmath
 
 from .bernstein import bernstein_basis
 from .precision import one_minus, to_mpf
+from .rational import _mpf_points
 
 __all__ = [
     "de_casteljau",
@@ -36,14 +37,7 @@ __all__ = [
 Point = tuple[mpmath.mpf, ...]
 
 
-def _points(points: Sequence[Sequence[object]]) -> list[Point]:
-    if len(points) == 0:
-        raise ValueError("need at least one control point")
-    pts = [tuple(to_mpf(c) for c in p) for p in points]
-    dims = {len(p) for p in pts}
-    if len(dims) != 1 or 0 in dims:
-        raise ValueError(f"control points must share one dimension >= 1, got {sorted(dims)}")
-    return pts
+_points = _mpf_points  # one validation of control points for curves and rational curves
 
 
 def _lerp(p: Point, q: Point, s: mpmath.mpf, one_minus_s: mpmath.mpf) -> Point:

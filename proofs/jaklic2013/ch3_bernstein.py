@@ -148,6 +148,8 @@ CLAIMS: list[Claim] = [
            sp.Eq(SUM_N, 1),
            Induction(premises=(_id("thm4/base"), _id("thm4/step")),
                      argument="induction on n: base thm4/base; step thm4/step telescopes",
+                     cited=("telescoping of a finite sum, sum_{j=0}^{n+1} (G(j) - G(j+1)) = "
+                            "G(0) - G(n+2), with G(0) = G(n+2) = 0 by (3.4) (not machine-checked)",),
                      exact_fixed=_thm4_exact),
            lambda S: (sum(_bs(S.n, q, S.t) for q in range(S.n + 1)), mpmath.mpf(1)),
            {n: Natural(0), t: Real()}, uses=(_id("thm4/base"), _id("thm4/step"))),
@@ -499,7 +501,9 @@ CLAIMS += [
                      "factors are >= 0 on [0,1] and i - nt changes sign only at t = i/n, so B_i^n "
                      "increases on [0, i/n] and decreases on [i/n, 1]; ends i = 0, n: monotone "
                      "(dB/line1)", cited=("mean value theorem (f' >= 0 on an interval => f "
-                                          "nondecreasing)",), exact_check=_max_exact),
+                                          "nondecreasing)",
+                                          "the sign of i - nt on each side of t = i/n (argued in "
+                                          "words, not machine-checked)"), exact_check=_max_exact),
            lambda S: (min(_bs(S.n, S.i, mpmath.mpf(S.i) / S.n) - _bs(S.n, S.i, S.t), 0),
                       mpmath.mpf(0)), NI1, section="3.3", kind=Kind.INEQUALITY,
            uses=(_id("dB/line1"), _id("dB/line2"))),
