@@ -9,7 +9,13 @@ bounds and subscripts are exact; everything else is an ``mpf`` at the working pr
 Control points are tuples of ``mpf`` from a caller-supplied ``point(name, index)``.
 
 Convention (jaklic2013 (3.4)): a product with an exact zero factor (an out-of-range binomial
-coefficient) is ``0`` even where another factor is undefined (``0**(-1)`` at ``t = 0``).
+coefficient) is ``0`` even where another factor is undefined (``0**(-1)`` at ``t = 0``).  A sum
+whose upper bound is below its lower bound is empty, ``0`` (never SymPy's Karr convention,
+under which ``Sum(t**j, (j, 3, 0))`` would be ``-t - t**2``).
+
+:func:`evaluate_with_magnitude` also returns the *magnitude* of the value (the formula evaluated
+with absolute values in every addition): the scale of its rounding error, against which the
+numeric cross-check compares the two sides of an identity.
 
 >>> class Sym:
 ...     def __init__(self, name): self.name = name
@@ -32,7 +38,7 @@ import mpmath
 from .bernstein import bernstein, binom
 from .precision import to_mpf
 
-__all__ = ["Undefined", "evaluate", "PointFamily"]
+__all__ = ["Undefined", "evaluate", "evaluate_with_magnitude", "PointFamily"]
 
 Value = Any  # int | Fraction | mpf | tuple[mpf, ...]
 
@@ -145,69 +151,178 @@ class PointFamily:
 def evaluate(node: Any, env: dict[str, Value],
              point: Callable[[str, tuple[int, ...]], tuple[Any, ...]] | None = None) -> Value:
     """The value of an AST at the symbol values ``env`` (ints, Fractions or mpf)."""
+    return _eval(node, env, point, False)[0]
+
+
+def evaluate_with_magnitude(node: Any, env: dict[str, Value],
+                            point: Callable[[str, tuple[int, ...]], tuple[Any, ...]] | None = None,
+                            ) -> tuple[Value, mpmath.mpf]:
+    """The value of an AST and its *magnitude*: the same formula evaluated with every addition
+    replaced by an addition of absolute values (``|a| + |b|`` for ``a + b`` and ``a - b``, a sum
+    of the magnitudes of its terms, a product of the magnitudes of its factors), extended to the
+    other operations by first-order error propagation (``a/b``: ``(M(a) + |a/b| M(b)) / |b|``;
+    ``sin``, ``cos``: ``|f(x)| + M(x)``; ``exp``: ``exp(x) (1 + M(x))``; ``log``:
+    ``|log x| + M(x)/x``; ``sqrt``: ``sqrt(x) + M(x)/(2 sqrt(x))``; ``x**y``:
+    ``|x**y| (1 + |y| M(x)/|x| + |log x| M(y))``).  Exact integers and fractions have their
+    absolute value as magnitude; a point has the largest absolute coordinate.
+
+    The rounding error of the value is of the order of the working precision times the
+    magnitude (not times the value): an identity with large cancelling terms (a variance sum)
+    is compared against this scale by the numeric cross-check.
+
+    >>> class Sym:
+    ...     def __init__(self, name): self.name = name
+    >>> class Add:
+    ...     def __init__(self, *terms): self.terms = terms
+    >>> class Neg:
+    ...     def __init__(self, arg): self.arg = arg
+    >>> v, m = evaluate_with_magnitude(Add(Sym("x"), Neg(Sym("x"))), {"x": 10**30})
+    >>> v, m
+    (0, mpf('2.0e+30'))
+    """
+    value, mag = _eval(node, env, point, True)
+    return value, mag
+
+
+def _abs(v: Value) -> mpmath.mpf:
+    """|v| as an mpf; a point: its largest absolute coordinate."""
+    if _is_vec(v):
+        return max((abs(to_mpf(x)) for x in v), default=mpmath.mpf(0))
+    return abs(to_mpf(v))
+
+
+def _pow_mag(a: Value, e: Value, val: Value, ma: Any, me: Any) -> mpmath.mpf:
+    if _exact(e) and Fraction(e).denominator == 1:
+        k = int(e)
+        if _exact(a):
+            return _abs(val)
+        if k >= 0:
+            return ma ** k if k else mpmath.mpf(1)
+        x = abs(to_mpf(a))
+        return x ** k * (1 + (-k) * ma / x)
+    x, y = to_mpf(a), to_mpf(e)
+    if x == 0:
+        return _abs(val) + ma  # 0**y with y > 0 is 0
+    return abs(to_mpf(val)) * (1 + abs(y) * ma / x + abs(mpmath.log(x)) * me)
+
+
+def _eval(node: Any, env: dict[str, Value],
+          point: Callable[[str, tuple[int, ...]], tuple[Any, ...]] | None,
+          track: bool) -> tuple[Value, Any]:
+    """``(value, magnitude)``; the magnitude is ``None`` unless ``track``."""
     kind = type(node).__name__
     if kind == "Num":
         v = Fraction(node.value)
-        return int(v) if v.denominator == 1 else v
+        v = int(v) if v.denominator == 1 else v
+        return v, (_abs(v) if track else None)
     if kind == "Sym":
         if node.name not in env:
             raise KeyError(f"no value for {node.name}")
-        return env[node.name]
+        v = env[node.name]
+        return v, (_abs(v) if track else None)
     if kind == "Add":
         out: Value = 0
+        mag = mpmath.mpf(0) if track else None
         for term in node.terms:
-            out = _add(out, evaluate(term, env, point))
-        return out
+            v, m = _eval(term, env, point, track)
+            out = _add(out, v)
+            if track:
+                mag += m
+        return out, mag
     if kind == "Mul":
-        vals, undefined = [], None
+        vals, mags, undefined = [], [], None
         for f in node.factors:
             try:
-                vals.append(evaluate(f, env, point))
+                v, m = _eval(f, env, point, track)
+                vals.append(v)
+                mags.append(m)
             except Undefined as exc:
                 undefined = exc
         if any(_exact(v) and v == 0 for v in vals):
-            return 0  # an exact zero factor (an out-of-range binomial) annihilates the product
+            # an exact zero factor (an out-of-range binomial) annihilates the product
+            return 0, (mpmath.mpf(0) if track else None)
         if undefined is not None:
             raise undefined
         out = 1
         for v in vals:
             out = _mul(out, v)
-        return out
+        mag = None
+        if track:
+            mag = mpmath.mpf(1)
+            for m in mags:
+                mag *= m
+        return out, mag
     if kind == "Div":
-        num = evaluate(node.num, env, point)
-        return _div(num, evaluate(node.den, env, point))
+        num, mn = _eval(node.num, env, point, track)
+        den, md = _eval(node.den, env, point, track)
+        out = _div(num, den)
+        if not track:
+            return out, None
+        d = _abs(den)
+        return out, (mn + _abs(out) * md) / d
     if kind == "Neg":
-        return _neg(evaluate(node.arg, env, point))
+        v, m = _eval(node.arg, env, point, track)
+        return _neg(v), m
     if kind == "Pow":
-        return _pow(evaluate(node.base, env, point), evaluate(node.exp, env, point))
+        a, ma = _eval(node.base, env, point, track)
+        e, me = _eval(node.exp, env, point, track)
+        out = _pow(a, e)
+        return out, (_pow_mag(a, e, out, ma, me) if track else None)
     if kind == "Call":
-        args = [evaluate(a, env, point) for a in node.args]
+        pairs = [_eval(a, env, point, track) for a in node.args]
+        args = [p[0] for p in pairs]
         if node.name == "binomial":
-            return binom(_int(args[0], "binomial"), _int(args[1], "binomial"))
+            out = binom(_int(args[0], "binomial"), _int(args[1], "binomial"))
+            return out, (_abs(out) if track else None)
         if node.name == "factorial":
             k = _int(args[0], "factorial")
             if k < 0:
                 raise Undefined("factorial of a negative integer")
-            return math.factorial(k)
+            out = math.factorial(k)
+            return out, (_abs(out) if track else None)
         if node.name == "bernstein":
-            return bernstein(_int(args[0], "Bernstein index"), _int(args[1], "Bernstein degree"),
-                             to_mpf(args[2]))
+            k, m = _int(args[0], "Bernstein index"), _int(args[1], "Bernstein degree")
+            out = bernstein(k, m, to_mpf(args[2]))
+            if not track:
+                return out, None
+            c = binom(m, k)
+            if c == 0:
+                return out, mpmath.mpf(0)
+            mx = pairs[2][1]  # C_m^k x^k (1 - x)^(m - k), with |x| + 1 for |1 - x|
+            return out, c * (mx ** k if k else 1) * ((1 + mx) ** (m - k) if m - k else 1)
         if node.name in _REAL:
             x = to_mpf(args[0])
             if node.name in ("sqrt", "log") and (x < 0 or node.name == "log" and x == 0):
                 raise Undefined(f"{node.name} of {x}")
-            return _REAL[node.name](x)
+            out = _REAL[node.name](x)
+            if not track:
+                return out, None
+            mx = pairs[0][1]
+            if node.name in ("sin", "cos"):
+                mag = abs(out) + mx
+            elif node.name == "exp":
+                mag = out * (1 + mx)
+            elif node.name == "log":
+                mag = abs(out) + mx / x
+            else:  # sqrt; at 0 the square root is not differentiable: sqrt of the magnitude
+                mag = out + mx / (2 * out) if x > 0 else mpmath.sqrt(mx)
+            return out, mag
         raise ValueError(f"unknown function {node.name}")
     if kind == "Index":
         if point is None:
             raise TypeError("no control points given")
-        idx = tuple(_int(evaluate(s, env, point), "a subscript") for s in node.subscripts)
-        return point(node.base.name, idx)
+        idx = tuple(_int(_eval(s, env, point, False)[0], "a subscript") for s in node.subscripts)
+        out = point(node.base.name, idx)
+        return out, (_abs(out) if track else None)
     if kind == "Sum":
-        lo = _int(evaluate(node.lo, env, point), "a summation bound")
-        hi = _int(evaluate(node.hi, env, point), "a summation bound")
-        total: Value = 0
+        lo = _int(_eval(node.lo, env, point, False)[0], "a summation bound")
+        hi = _int(_eval(node.hi, env, point, False)[0], "a summation bound")
+        total: Value = 0  # an empty sum (hi < lo) is 0, never SymPy's Karr convention
+        mag = mpmath.mpf(0) if track else None
         for k in range(lo, hi + 1):
-            total = _add(total, evaluate(node.body, {**env, node.var.name: k}, point))
-        return total
+            v, m = _eval(node.body, {**env, node.var.name: k}, point, track)
+            total = _add(total, v)
+            if track:
+                mag += m
+        return total, mag
     raise TypeError(f"not a formula node: {kind}")

@@ -26,7 +26,7 @@ from functools import cache
 from pathlib import Path
 from typing import Any
 
-CACHE_VERSION = 1
+CACHE_VERSION = 2
 _ROOT = Path(__file__).resolve().parent.parent  # the folder holding proofs/, symbolic/, ...
 _UNCACHED = {"TIMEOUT", "ERROR"}
 
@@ -57,7 +57,7 @@ def _package_dir(name: str) -> Path:
 @cache
 def engine_fingerprint() -> str:
     files: list[Path] = []
-    for pkg in ("symbolic", "numeric"):
+    for pkg in ("symbolic", "numeric", "kernel"):
         files += _package_dir(pkg).glob("*.py")
     files += _package_dir("proofs").glob("*.py")
     return _hash_files(files)
@@ -75,9 +75,13 @@ def key(claim: Any, cfg: Any) -> str | None:
     doc_fp = document_fingerprint(claim.doc)
     if doc_fp is None:
         return None
+    from .engine import KNOWN, premises_of
+
+    # a deduction's record depends on its premises' verdicts (decided earlier in the run)
+    premises = [[p, KNOWN.get(p)] for p in premises_of(claim.strategy)]
     payload = json.dumps([CACHE_VERSION, claim.id, claim.canonical(), cfg.digits, cfg.max_n,
                           cfg.seed, bool(getattr(cfg, "certify", False)), engine_fingerprint(),
-                          doc_fp])
+                          doc_fp, premises])
     return hashlib.sha256(payload.encode()).hexdigest()
 
 

@@ -35,6 +35,10 @@ class NotCertifiable(Exception):
     pass
 
 
+class Undefined(ArithmeticError):
+    """The expression has no value at this sample point (``(-1)!``): the point is skipped."""
+
+
 def _sides(strategy: Any) -> tuple[sp.Expr, sp.Expr] | None:
     inner = getattr(strategy, "proof", None)
     if inner is not None and hasattr(strategy, "check"):  # Argued
@@ -121,6 +125,8 @@ class _Evaluator:
             if q is not None and q.denominator == 1:
                 n = int(q)
                 return b**n if n >= 0 else 1 / b ** (-n)
+            if q == Fraction(1, 2):
+                return b.sqrt()
             return b ** (self(ex, bound) if q is None else _arb(q))
         if isinstance(e, sp.Sum):
             return self._sum(e.function, list(e.limits), bound)
@@ -135,11 +141,20 @@ class _Evaluator:
             m, k = e.args
             return flint.arb(_binom(self.integer(m, bound), self.integer(k, bound)))
         if isinstance(e, sp.factorial):
-            return flint.arb(math.factorial(self.integer(e.args[0], bound)))
-        for fn, name in ((sp.sqrt, "sqrt"), (sp.sin, "sin"), (sp.cos, "cos"), (sp.exp, "exp"),
-                         (sp.log, "log")):
-            if isinstance(e, fn):  # sqrt(x) is a Pow in SymPy; the others are functions
-                return getattr(self(e.args[0], bound), name)()
+            k = self.integer(e.args[0], bound)
+            if k < 0:
+                raise Undefined(f"factorial of {k}")
+            return flint.arb(math.factorial(k))
+        # sqrt(x) is a Pow in SymPy (handled above); these are function classes.  arb gives a
+        # non-finite ball outside the domain (log 0, log of a negative), which is never a
+        # refutation: such a point is skipped
+        for fn in (sp.sin, sp.cos, sp.exp, sp.log):
+            if isinstance(e, fn):
+                return getattr(self(e.args[0], bound), fn.__name__)()
+        if e is sp.pi:
+            return flint.arb.pi()
+        if e is sp.E:
+            return flint.arb(1).exp()
         raise NotCertifiable(f"{type(e).__name__} is outside the certified evaluator")
 
     def _sum(self, body: sp.Expr, limits: list, bound: dict[str, int]) -> flint.arb:
@@ -172,7 +187,9 @@ def certify(claim: Any, digits: int, seed: int, count: int = 20) -> dict[str, An
                 d = ev(lhs) - ev(rhs)
             except NotCertifiable as exc:
                 return {"certified": False, "reason": str(exc)}
-            except ZeroDivisionError:
+            except (ZeroDivisionError, Undefined):
+                continue
+            if not d.is_finite():  # a side undefined here (1/0, log 0, sqrt(-1)): no enclosure
                 continue
             used += 1
             if not d.contains(0):

@@ -127,6 +127,8 @@ def build_parser() -> argparse.ArgumentParser:
                              "(casteljau selftest --help)")
     st.add_argument("rest", nargs=argparse.REMAINDER)
 
+    sub.add_parser("recheck", add_help=False,
+                   help="re-check every certificate of a results file with the kernel alone")
     show = sub.add_parser("show", help="run one claim and print its statement and evidence")
     show.add_argument("id", help="claim id")
     knobs(show)
@@ -206,17 +208,29 @@ def _print_summary(records: list[dict[str, Any]], lines: bool = True) -> None:
     short = {"PROVED_GENERAL": "general", "PROVED_FIXED": "fixed", "NUMERIC_ONLY": "numeric"}
     for v in Verdict:
         table.add_column(short.get(v.value, v.value.lower()), justify="right")
+    table.add_column("assumed", justify="right")
+    table.add_column("not kernel", justify="right")
     table.add_column("s", justify="right")
     summ = summarize(records)
     for doc, counts in summ["documents"].items():
+        mine = [r for r in records if r["doc"] == doc]
+        assumed = sum(1 for r in mine if r.get("assumed"))
+        legacy = sum(1 for r in mine if r["verdict"] in ("PROVED_GENERAL", "PROVED_FIXED")
+                     and r.get("kernel_checked") is False)
         table.add_row(doc, *[str(counts.get(v.value, 0) or "") for v in Verdict],
-                      f"{summ['seconds'][doc]:.1f}")
+                      str(assumed or ""), str(legacy or ""), f"{summ['seconds'][doc]:.1f}")
     console.print(table)
+    console.print("assumed: PROVED claims resting on a step argued in words; not kernel: PROVED by "
+                  "a legacy prover the kernel does not check yet (project documents only)",
+                  markup=False, highlight=False)
     if not lines:
         return
     for r in records:
         if r["verdict"] in {v.value for v in SHOWN} or not r["ok"]:
             mark = "" if r["ok"] else f"  (expected {r['expected_verdict']})"
+            if r.get("assumed"):
+                n_a = len(r["assumed"])
+                mark += f"  [{n_a} assumed step{'s' if n_a > 1 else ''}]"
             why = r.get("reason") or ""
             if r["counterexample"]:
                 why = "counterexample " + json.dumps(r["counterexample"], ensure_ascii=False)
@@ -457,6 +471,10 @@ def cmd_show(args: argparse.Namespace) -> int:
 
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
+    if argv[:1] == ["recheck"]:  # the kernel alone, in a fresh process (no prover imported)
+        import subprocess
+
+        return subprocess.call([sys.executable, "-m", "casteljau.kernel.recheck", *argv[1:]])
     if argv[:1] == ["selftest"]:  # its own options (argparse cannot pass them through)
         from .selftest import main as selftest_main
 

@@ -31,6 +31,11 @@ import traceback
 from dataclasses import dataclass
 from typing import Any
 
+import mpmath
+
+from casteljau import kernel
+
+from . import kernel_bridge
 from .claim import Claim, Verdict
 from .outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
 
@@ -47,7 +52,10 @@ class Config:
 
 
 def combine(general: Outcome, exact: Outcome, numeric: NumericOutcome | None) -> tuple[Verdict, str]:
-    # a missing numeric encoding neither agrees nor disagrees: it only weakens the evidence
+    # a missing numeric encoding, or one that reached no point of the domain, neither agrees nor
+    # disagrees: it only weakens the evidence (the record says so)
+    if numeric is not None and not numeric.points:
+        numeric = None
     num_ok = numeric is None or numeric.ok
     num_bad = numeric is not None and not numeric.ok
     if general.status == PROVED:
@@ -65,6 +73,16 @@ def combine(general: Outcome, exact: Outcome, numeric: NumericOutcome | None) ->
             return Verdict.CONFLICT, "exact check at sampled points passed but the numeric check " \
                                      "disagrees"
         return Verdict.NUMERIC_ONLY, "exact arithmetic at sampled points only (no proof)"
+    if exact.status == REFUTED and exact.numeric_at is True and "undefined" not in (
+            exact.counterexample or {}):
+        return Verdict.CONFLICT, "the kernel's exact counterexample, but the numeric check agrees " \
+                                 "at that very point"
+    if exact.status == REFUTED and (exact.method.startswith("kernel:") or "undefined" in (
+            exact.counterexample or {})):
+        # the kernel's exact point of the domain (often past the numeric samples, or a point
+        # where a side is undefined): numeric agreement elsewhere cannot contradict it
+        return Verdict.REFUTED, "" if numeric is None or not numeric.ok else \
+            "the kernel's exact counterexample (the numeric samples agree elsewhere)"
     if exact.status == REFUTED:
         if numeric is not None and not num_bad:
             return Verdict.CONFLICT, "exact counterexample, but the numeric check agrees"
@@ -86,15 +104,109 @@ def _safe(fn, *args) -> tuple[Any, str | None]:
         return None, f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=6)}"
 
 
+def numeric_at(claim: Claim, cex: dict[str, Any], cfg: Config) -> bool | None:
+    """The numeric encoding at a counterexample's point: True if its sides agree there."""
+    from fractions import Fraction
+
+    from . import numcheck
+
+    if claim.numeric is None:
+        return None
+    rng = random.Random(f"{cfg.seed}:{claim.id}:at")
+    base = numcheck.samples(claim.symbols, rng, 1)
+    if not base:
+        return None
+    env = dict(base[0])
+    for sym, dom in claim.symbols.items():
+        name = str(sym)
+        if name not in cex or isinstance(sym, tuple):
+            if type(dom).__name__ in ("Natural", "IndexRange") and name in env:
+                return None  # the point is not fully known
+            continue
+        try:
+            val = Fraction(str(cex[name]))
+        except (ValueError, ZeroDivisionError):
+            return None
+        env[name] = int(val) if type(dom).__name__ in ("Natural", "IndexRange") else val
+    ns = numcheck.namespace(env, rng)
+    tol = numcheck.tolerance(cfg.digits)
+    with mpmath.workdps(cfg.digits):
+        try:
+            lhs, rhs, scale = numcheck.sides(claim.numeric, ns)
+            err = numcheck.error(lhs, rhs, scale)
+        except (ZeroDivisionError, ValueError, ArithmeticError):
+            return False
+        if err > tol:
+            return False
+        # the numeric sides agree there: a conflict only if the kernel's exact difference is one
+        # the numeric check resolves (a difference of 10^-60 is below 50 digits: no conflict)
+        try:
+            a, b = Fraction(str(cex["lhs"])), Fraction(str(cex["rhs"]))
+        except (KeyError, ValueError, ZeroDivisionError):
+            return None
+        size = max(mpmath.mpf(1), abs(mpmath.mpf(a.numerator) / a.denominator),
+                   abs(mpmath.mpf(b.numerator) / b.denominator), mpmath.mpf(scale))
+        gap = abs(mpmath.mpf((a - b).numerator) / (a - b).denominator) / size
+    return True if gap > 1000 * tol else None
+
+
+def premises_of(strat: Any) -> tuple[str, ...]:
+    """The claim ids a strategy's deduction rests on (the edges of the premise DAG)."""
+    out: list[str] = list(getattr(strat, "premises", ()) or ())
+    for name in ("proof", "check"):
+        sub = getattr(strat, name, None)
+        if sub is not None and hasattr(sub, "prove"):
+            out += premises_of(sub)
+    for part in getattr(strat, "parts", ()) or ():
+        out += premises_of(part)
+    return tuple(dict.fromkeys(out))
+
+
 def run_claim(claim: Claim, cfg: Config) -> dict[str, Any]:
-    """Run the three methods of one claim in this process and return its JSON record."""
+    """Run the three methods of one claim in this process and return its JSON record.
+
+    Only the kernel says PROVED: a statement the kernel reads is proved (for all n) and checked
+    (for every point with n <= max_n) by the kernel itself from the certificates the search
+    finds; any other strategy's PROVED stands only with a certificate the kernel accepts
+    (:func:`attest`), else it counts as failed."""
     t0 = time.perf_counter()
+    CURRENT[0] = cfg
     rng = random.Random(f"{cfg.seed}:{claim.id}")
     strat = claim.strategy
-    general, err1 = _safe(strat.prove, claim)
-    exact, err2 = _safe(strat.exact, claim, cfg.max_n, rng)
+    kernel_rec: dict[str, Any] = {}
+    st, _ = _safe(kernel_bridge.statement, claim, strat)
+    if st is not None:
+        res, err1 = _safe(kernel_outcomes, st, cfg, kernel_rec)
+        general, exact = res if res is not None else (None, None)
+        err2 = None
+        if general is None:
+            general, exact = Outcome(FAILED, "kernel"), Outcome(FAILED, "kernel")
+        if is_project_claim(claim) and REFUTED not in (exact.status,) and "refutation" not in \
+                general.method:
+            # transitional: a project document's claim the kernel cannot prove yet keeps the
+            # legacy prover's result, marked "not kernel-checked" (never for a user's file)
+            if general.status != PROVED:
+                old, _ = _safe(strat.prove, claim)
+                if old is not None and old.status == PROVED:
+                    general = old
+                    kernel_rec["general"] = {**kernel_rec.get("general", {}), "legacy": True}
+            if exact.status != PROVED:
+                old, _ = _safe(strat.exact, claim, cfg.max_n, rng)
+                if old is not None and old.status in (PROVED, REFUTED):
+                    exact = old
+                    kernel_rec["exact"] = {**kernel_rec.get("exact", {}), "legacy": True}
+    else:
+        general, err1 = _safe(strat.prove, claim)
+        exact, err2 = _safe(strat.exact, claim, cfg.max_n, rng)
+        if general is not None:
+            general = attest(general, claim, strat, "general", cfg, kernel_rec)
+        if exact is not None:
+            exact = attest(exact, claim, strat, "exact", cfg, kernel_rec)
     numeric, err3 = _safe(strat.numeric, claim, cfg.digits, cfg.seed) if claim.numeric or getattr(
         strat, "numeric_check", None) else (None, None)
+    if exact is not None and exact.status == REFUTED and numeric is not None and (
+            claim.numeric or getattr(strat, "numeric_check", None)):
+        exact.numeric_at, _ = _safe(numeric_at, claim, exact.counterexample or {}, cfg)
     errors = [e for e in (err1, err2, err3) if e]
     general = general or Outcome(FAILED, "error")
     exact = exact or Outcome(FAILED, "error")
@@ -116,6 +228,10 @@ def run_claim(claim: Claim, cfg: Config) -> dict[str, Any]:
             elif verdict in (Verdict.NUMERIC_ONLY, Verdict.UNKNOWN):
                 verdict, why = Verdict.REFUTED, "certified refutation (arb enclosure excludes 0)"
                 counterexample = {**certified["point"], "enclosure": certified["enclosure"]}
+    if verdict in (Verdict.PROVED_GENERAL, Verdict.PROVED_FIXED) and not why and (
+            numeric is None or not numeric.points):
+        why = "no numeric cross-check reached a point of the domain" if numeric is not None \
+            else "no numeric encoding"
     main = general if general.status == PROVED else exact
     if verdict is Verdict.REFUTED:
         main = exact
@@ -124,6 +240,12 @@ def run_claim(claim: Claim, cfg: Config) -> dict[str, Any]:
         why = "conditional on a cited theorem: " + "; ".join(cited)
     record = base_record(claim)
     record["cited"] = cited
+    record["kernel"] = kernel_rec
+    assumed = [a for part in kernel_rec.values() if isinstance(part, dict)
+               for a in part.get("assumed", [])]
+    record["assumed"] = assumed if verdict in (Verdict.PROVED_GENERAL, Verdict.PROVED_FIXED) else []
+    record["kernel_checked"] = verdict in (Verdict.PROVED_GENERAL, Verdict.PROVED_FIXED) and not any(
+        isinstance(p, dict) and p.get("legacy") for p in kernel_rec.values())
     record.update({
         "verdict": verdict.value,
         "ok": verdict.value == claim.expect.value,
@@ -189,13 +311,173 @@ def _worker(claim: Claim, cfg: Config, conn) -> None:  # pragma: no cover - runs
 KNOWN: dict[str, str] = {}
 
 
-def premise_verdict(claim_id: str) -> str:
-    """The verdict of a premise: from this run if it is decided, else by running it (max_n 4)."""
+_ACTIVE: list[str] = []
+
+
+def premise_verdict(claim_id: str, cfg: Config | None = None) -> str:
+    """The verdict of a premise: that claim's verdict under the same settings (from this run, or
+    by running it here with the run's settings: the same answer whatever ``--jobs``/``--claim``)."""
     from .registry import by_id
 
     if claim_id not in KNOWN:
-        KNOWN[claim_id] = run_claim(by_id(claim_id), Config(max_n=4, digits=30))["verdict"]
+        if claim_id in _ACTIVE:
+            return "ERROR"  # a cycle in the premise graph is never a proof
+        _ACTIVE.append(claim_id)
+        try:
+            KNOWN[claim_id] = run_claim(by_id(claim_id), cfg or CURRENT[0])["verdict"]
+        finally:
+            _ACTIVE.remove(claim_id)
     return KNOWN[claim_id]
+
+
+#: the settings of the run in progress (premises are decided under the same settings)
+CURRENT: list[Config] = [Config()]
+
+
+def _judgement_json(j: Any) -> dict[str, Any]:
+    return {"level": j.level, "detail": j.detail, "assumed": list(j.assumed),
+            "checked": list(j.checked), "counterexample": j.counterexample}
+
+
+def kernel_outcomes(st: Any, cfg: Config, rec: dict[str, Any]) -> tuple[Outcome, Outcome]:
+    """The kernel's general proof (or refutation) and its fixed check of one statement."""
+    cert, gj = kernel_bridge.general(st, seconds=min(cfg.timeout / 4, 90))
+    sj = st.to_json()
+    rec["statement"] = sj
+    rec["general"] = {"cert": cert, **_judgement_json(gj)}
+    fj = kernel.check(st, {"kind": "fixed", "max_n": cfg.max_n})
+    rec["exact"] = {"cert": {"kind": "fixed", "max_n": cfg.max_n}, **_judgement_json(fj)}
+    if gj.level == kernel.GENERAL:
+        general = Outcome(PROVED, "kernel: " + ("exact rational-function identity" if not st.ints
+                          else "cover of the index domain, normal forms, remainder 0 over Q"),
+                          gj.detail, checked=list(gj.checked))
+    elif gj.level == kernel.REFUTED:
+        general = Outcome(FAILED, "kernel refutation", gj.detail)
+    else:
+        general = Outcome(FAILED, "kernel", gj.detail)
+    if gj.level == kernel.REFUTED:  # a point of the domain, possibly past max_n
+        exact = Outcome(REFUTED, "kernel: exact evaluation at a point of the domain", gj.detail,
+                        counterexample=gj.counterexample)
+    elif fj.level == kernel.FIXED:
+        exact = Outcome(PROVED, "kernel: exact at every integer point of the domain", fj.detail,
+                        checked=list(fj.checked))
+    elif fj.level == kernel.REFUTED:
+        exact = Outcome(REFUTED, "kernel: exact evaluation", fj.detail,
+                        counterexample=fj.counterexample)
+    elif gj.level == kernel.REFUTED:
+        exact = Outcome(REFUTED, "kernel: exact evaluation at a point of the domain", gj.detail,
+                        counterexample=gj.counterexample)
+    elif not st.ints and gj.level == kernel.GENERAL:
+        exact = Outcome(NA, "no index symbols: the general check is exact")
+    else:
+        exact = Outcome(NA if "no integer point" in fj.detail or "unbounded" in fj.detail else FAILED,
+                        "kernel: exact check", fj.detail)
+    if not st.ints and gj.level == kernel.REFUTED:
+        exact = Outcome(REFUTED, "kernel: exact evaluation", gj.detail, counterexample=gj.counterexample)
+    return general, exact
+
+
+def is_project_claim(claim: Claim) -> bool:
+    """A claim of one of the project's documents (not of a user's claim file)."""
+    from .cache import document_fingerprint
+
+    try:
+        return document_fingerprint(claim.doc) is not None
+    except Exception:  # noqa: BLE001 - an unknown document is a user's
+        return False
+
+
+def _cert_for(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any, dict[str, Any]] | None:
+    """(statement, certificate) for the kernel, for strategies built of checkable parts."""
+    try:
+        return _cert_search(claim, strat, which, cfg)
+    except (kernel.Unsupported, ValueError, TypeError):
+        return None
+
+
+def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any, dict[str, Any]] | None:
+    from .strategies_rational import AllOf, Argued, Deduction
+
+    st = kernel_bridge.statement(claim, strat) if strat is not claim.strategy else None
+    if st is not None:
+        if which == "general":
+            cert, _ = kernel_bridge.general(st, seconds=min(cfg.timeout / 8, 45))
+        else:
+            cert = {"kind": "fixed", "max_n": cfg.max_n}
+        return (st, cert) if cert is not None else None
+    from .strategies import Box, Nonnegative, Simplex
+
+    if isinstance(strat, Nonnegative) and which == "general":
+        from casteljau.kernel.terms import to_json
+
+        region = strat.region
+        return None, {"kind": "nonneg", "terms": [to_json(kernel.from_sympy(e)) for e in strat._items()],
+                      "box": [str(v) for v in region.variables] if isinstance(region, Box) else [],
+                      "simplex": [str(region.x), str(region.y)] if isinstance(region, Simplex) else [],
+                      "positive": []}
+    inst = getattr(strat, "kernel_instances", None)
+    if callable(inst) and which == "exact":
+        got = inst(claim, cfg.max_n)
+        if got is None:
+            return None
+        rng_text, items = got
+        parts = []
+        for at, lhs, rhs in items:
+            st_i = kernel_bridge.make_statement(lhs, rhs, (), [], claim.symbols
+                                                | getattr(strat, "kernel_domains", {}))
+            parts.append({"at": at, "statement": st_i.to_json()})
+        return None, {"kind": "instances", "range": rng_text, "parts": parts}
+    if isinstance(strat, Deduction) and which == "general":
+        return None, {"kind": "deduction", "premises": list(strat.premises),
+                      "assumed": [f"the step argued in words: {strat.argument}"]}
+    if isinstance(strat, Argued):
+        if which == "exact":  # the general proof's own statement, checked at every fixed point
+            st_p = kernel_bridge.statement(claim, strat.proof)
+            if st_p is not None:
+                j = kernel.check(st_p, {"kind": "fixed", "max_n": cfg.max_n})
+                if j.level != kernel.NONE:
+                    return st_p, {"kind": "fixed", "max_n": cfg.max_n}
+        return _cert_search(claim, strat.proof if which == "general" else strat.check, which, cfg)
+    if isinstance(strat, AllOf):
+        parts = []
+        for p in strat.parts:
+            sub = _cert_search(claim, p, which, cfg)
+            if sub is None:
+                return None
+            parts.append({"statement": None if sub[0] is None else sub[0].to_json(), "cert": sub[1]})
+        return None, {"kind": "all", "parts": parts}
+    return None
+
+
+def attest(out: Outcome, claim: Claim, strat: Any, which: str, cfg: Config,
+           rec: dict[str, Any]) -> Outcome:
+    """A strategy's PROVED stands only if the kernel accepts a certificate for it."""
+    if out.status != PROVED:
+        return out
+    got = _cert_for(claim, strat, which, cfg)
+    if got is None:
+        rec[which] = {"cert": None, "level": kernel.NONE,
+                      "detail": "no certificate the kernel checks for " + out.method}
+        if is_project_claim(claim):  # transitional, see run_claim: marked, never for user files
+            rec[which]["legacy"] = True
+            return out
+        return Outcome(FAILED, out.method, out.certificate,
+                       "not checked by the kernel (no certificate of a kind it checks): " + out.detail)
+    st, cert = got
+    prem = {p: premise_verdict(p, cfg) for p in premises_of(strat)}
+    j = kernel.check(st, cert, prem)
+    rec[which] = {"statement": None if st is None else st.to_json(), "cert": cert,
+                  "premises": prem, **_judgement_json(j)}
+    want = kernel.GENERAL if which == "general" else (kernel.FIXED, kernel.GENERAL)
+    if j.level == want or j.level in want:
+        return out
+    if j.level == kernel.REFUTED:
+        return Outcome(REFUTED, "kernel: exact evaluation at a point of the domain", j.detail,
+                       counterexample=j.counterexample)
+    if j.level == kernel.NONE and is_project_claim(claim):  # cannot decide yet: transitional
+        rec[which]["legacy"] = True
+        return out
+    return Outcome(FAILED, out.method, out.certificate, "the kernel rejected the certificate: " + j.detail)
 
 
 def run_claims(claims: list[Claim], cfg: Config, progress=None) -> list[dict[str, Any]]:
@@ -207,11 +489,22 @@ def run_claims(claims: list[Claim], cfg: Config, progress=None) -> list[dict[str
         from .cache import ProofCache
 
         store = ProofCache(cfg.cache)
+    CURRENT[0] = cfg
+    in_run = {c.id for c in claims}
+    deps = {c.id: [p for p in premises_of(c.strategy) if p in in_run] for c in claims}
     pending = list(claims)
     running: dict[str, tuple[Any, Any, float, Claim]] = {}
     while pending or running:
         while pending and len(running) < max(cfg.jobs, 1):
-            c = pending.pop(0)
+            # premises first: a claim starts when every premise of the run has its verdict
+            ready = next((k for k, c in enumerate(pending) if all(p in results for p in deps[c.id])),
+                         None)
+            if ready is None:
+                if not running:  # a cycle: run the rest, each decides its premises itself
+                    ready = 0
+                else:
+                    break
+            c = pending.pop(ready)
             hit = store.get(c, cfg) if store is not None else None
             if hit is not None:
                 results[c.id] = hit

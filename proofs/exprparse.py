@@ -41,7 +41,7 @@ from casteljau.symbolic.functions import bern, binom
 __all__ = [
     "ParseError", "Num", "Sym", "Add", "Mul", "Div", "Neg", "Pow", "Call", "Index", "Sum",
     "FUNCTIONS", "parse_sympy_like", "parse_latex", "parse_latex_equation", "parse_any",
-    "free_names", "index_names", "to_sympy", "fold_bernstein",
+    "free_names", "index_names", "to_sympy", "fold_bernstein", "integer_slots", "non_integer",
 ]
 
 #: the allow-list: name in the text -> (canonical name, number of arguments)
@@ -67,6 +67,7 @@ class ParseError(ValueError):
 @dataclass(frozen=True)
 class Num:
     value: Fraction
+    pos: int = field(default=0, compare=False)
 
 
 @dataclass(frozen=True)
@@ -259,7 +260,7 @@ def _check_name(tok: lark.Token) -> str:
 
 
 def _number(tok: lark.Token) -> Num:
-    return Num(Fraction(str(tok)))
+    return Num(Fraction(str(tok)), _pos(tok))
 
 
 def _split_tuple(node: Any) -> tuple[Any, ...] | None:
@@ -510,6 +511,74 @@ def sum_vars(node: Any) -> list[Sym]:
     return [n.var for n in walk(node) if isinstance(n, Sum)]
 
 
+def first_pos(node: Any) -> int:
+    """The offset of the first symbol or number of a sub-formula (for messages)."""
+    for x in walk(node):
+        if isinstance(x, (Sym, Num)):
+            return x.pos
+    return 0
+
+
+def integer_slots(node: Any, bound: frozenset[str] = frozenset()):
+    """Every sub-formula that must be an integer: ``(what, formula, bound names)`` for the
+    arguments of ``binomial``, of a factorial, the index and degree of ``B(i, n, t)``, a
+    subscript and a summation bound (``bound``: the summation variables in scope there)."""
+    match node:
+        case Call(name="binomial", args=args):
+            for a in args:
+                yield "an argument of binomial", a, bound
+        case Call(name="factorial", args=args):
+            for a in args:
+                yield "the argument of a factorial", a, bound
+        case Call(name="bernstein", args=(k, m, _)):
+            yield "the index of B(i, n, t)", k, bound
+            yield "the degree of B(i, n, t)", m, bound
+        case Index(subscripts=ss):
+            for x in ss:
+                yield "a subscript", x, bound
+        case Sum(body=body, var=v, lo=lo, hi=hi):
+            yield "a summation bound", lo, bound
+            yield "a summation bound", hi, bound
+            yield from integer_slots(lo, bound)
+            yield from integer_slots(hi, bound)
+            yield from integer_slots(body, bound | {v.name})
+            return
+    for c in children(node):
+        yield from integer_slots(c, bound)
+
+
+def non_integer(node: Any, is_integer: Any, bound: frozenset[str] = frozenset()) -> Any | None:
+    """The first part of ``node`` that keeps it from being an integer expression (integer
+    numbers, integer symbols -- ``is_integer(name)`` -- and the summation variables ``bound``,
+    combined by ``+``, ``-``, ``*``, powers, ``binomial``, factorials and sums), or ``None``."""
+    match node:
+        case Num(value=v):
+            return None if v.denominator == 1 else node
+        case Sym(name=s):
+            return None if s in bound or is_integer(s) else node
+        case Add(terms=xs) | Mul(factors=xs):
+            for x in xs:
+                bad = non_integer(x, is_integer, bound)
+                if bad is not None:
+                    return bad
+            return None
+        case Neg(arg=a):
+            return non_integer(a, is_integer, bound)
+        case Pow(base=a, exp=e):
+            if isinstance(e, Neg) or isinstance(e, Num) and e.value < 0:
+                return node  # a negative power of an integer is a fraction
+            return non_integer(a, is_integer, bound) or non_integer(e, is_integer, bound)
+        case Div(num=Num(value=a), den=Num(value=b)) if b != 0 and (a / b).denominator == 1:
+            return None
+        case Div(num=a, den=b):
+            return non_integer(a, is_integer, bound) or non_integer(b, is_integer, bound) or node
+        case Call(name="binomial" | "factorial"):
+            return None  # an integer; its arguments are integer slots of their own
+        case Sum(body=body, var=v):
+            return non_integer(body, is_integer, bound | {v.name})
+    return node  # a point, sqrt/sin/cos/exp/log, B(i, n, t)
+
+
 # -- the SymPy backend --------------------------------------------------------------------------
 _SP_FUNCS = {"factorial": sp.factorial, "sqrt": sp.sqrt, "sin": sp.sin, "cos": sp.cos,
              "exp": sp.exp, "log": sp.log}
@@ -519,8 +588,10 @@ def to_sympy(node: Any, table: dict[str, Any], bound: dict[str, sp.Symbol] | Non
              fold: bool = True) -> sp.Expr:
     """The SymPy object of an AST; ``table`` maps declared names to Symbols / IndexedBases.
 
-    Summation variables not in ``table`` become integer symbols.  Binomials are the project's
-    :class:`binom` (zero convention), ``B(i, n, t)`` is :class:`bern`.
+    Summation variables become integer symbols, bound inside their sum only: one whose name is
+    declared in ``table`` or bound by an enclosing sum is renamed (``i'``, see
+    :func:`_bound_name`).  Binomials are the project's :class:`binom` (zero convention),
+    ``B(i, n, t)`` is :class:`bern`.
     """
     bound = bound or {}
 
@@ -556,15 +627,27 @@ def to_sympy(node: Any, table: dict[str, Any], bound: dict[str, sp.Symbol] | Non
                     raise ParseError(f"{b.name!r} is not a family of points", b.pos)
                 return base[tuple(rec(s) for s in ss)] if len(ss) > 1 else base[rec(ss[0])]
             case Sum(body=body, var=v, lo=lo, hi=hi):
-                var = table.get(v.name)
-                if not (isinstance(var, sp.Symbol) and var.is_integer):
-                    var = sp.Symbol(v.name, integer=True)
+                var = sp.Symbol(_bound_name(v.name, table, bound), integer=True)
                 inner = to_sympy(body, table, {**bound, v.name: var}, fold=False)
                 return sp.Sum(inner, (var, rec(lo), rec(hi)))
         raise ParseError(f"cannot translate {x!r}", 0)
 
     out = rec(node)
     return fold_bernstein(out) if fold else out
+
+
+def _bound_name(name: str, table: dict[str, Any], bound: dict[str, sp.Symbol]) -> str:
+    """The SymPy name of a summation variable.  It is bound (shadows) inside its sum only: a
+    name that is also declared (``i`` an index of the claim) or already bound by an enclosing
+    sum gets primes (``i'``, a name no formula can spell), so the bound variable is never the
+    free symbol of the same name and the outer occurrences keep their meaning."""
+    if name not in table and name not in bound:
+        return name
+    taken = set(table) | set(bound) | {str(s) for s in bound.values()}
+    fresh = name + "'"
+    while fresh in taken:
+        fresh += "'"
+    return fresh
 
 
 def _is_one_minus(base: sp.Expr, x: sp.Symbol) -> bool:

@@ -21,6 +21,9 @@ class Outcome:
     #: an exact check at sampled points (not every value of the claim): it can refute, but a pass
     #: is evidence, not a proof for fixed values -- such a claim is at most NUMERIC_ONLY
     sampled: bool = False
+    #: for a refutation: does the numeric encoding, evaluated at the counterexample's point,
+    #: agree (True: the two methods disagree), disagree (False), or could it not be evaluated
+    numeric_at: bool | None = None
 
     def to_json(self) -> dict[str, Any]:
         return {"status": self.status, "method": self.method, "certificate": self.certificate,
@@ -38,12 +41,17 @@ class NumericOutcome:
     method: str = "mpmath"
     hausdorff: Any = None
     worst: dict[str, Any] | None = None
+    #: why the check is not an agreement although no difference was seen (no point evaluated)
+    reason: str = ""
 
     def to_json(self) -> dict[str, Any]:
-        return {"ok": self.ok, "digits": self.digits, "max_error": _num(self.max_error),
-                "points": self.points, "tolerance": _num(self.tolerance), "method": self.method,
-                "hausdorff": None if self.hausdorff is None else _num(self.hausdorff),
-                "worst": self.worst}
+        out = {"ok": self.ok, "digits": self.digits, "max_error": _num(self.max_error),
+               "points": self.points, "tolerance": _num(self.tolerance), "method": self.method,
+               "hausdorff": None if self.hausdorff is None else _num(self.hausdorff),
+               "worst": self.worst}
+        if self.reason:
+            out["reason"] = self.reason
+        return out
 
 
 def _num(x: Any) -> str:

@@ -26,7 +26,7 @@ from casteljau import numeric as nm
 from casteljau.symbolic.exact import Affine, Exact, NotExact
 from casteljau.symbolic.linear import LinearDomain
 from casteljau.symbolic.positivity import nonneg_box, nonneg_triangle
-from casteljau.symbolic.sums import prove_sum_identity
+from casteljau.symbolic.sums import differentiate, prove_sum_identity
 from casteljau.symbolic.terms import prove_term_identity, prove_term_sum
 
 from . import numcheck
@@ -81,6 +81,23 @@ def _fmt_key(key: Any) -> str:
     return f"{key[0]}[{', '.join(map(str, key[1:]))}]"
 
 
+def expand_derivatives(e: sp.Expr) -> sp.Expr:
+    """A printed ``Derivative`` of finite sums, carried out summand by summand (for the legacy
+    sum algebra; the kernel reads the ``Derivative`` itself)."""
+    e = sp.sympify(e)
+    if not e.has(sp.Derivative):
+        return e
+
+    def one(d: sp.Derivative) -> sp.Expr:
+        out = d.expr
+        for var, count in d.variable_count:
+            for _ in range(int(count)):
+                out = differentiate(out, var)
+        return out
+
+    return e.replace(lambda z: isinstance(z, sp.Derivative), one)
+
+
 # ---------------------------------------------------------------------------------------------
 @dataclass
 class SumIdentity:
@@ -125,12 +142,13 @@ class SumIdentity:
     def prove(self, claim: Any) -> Outcome:
         if not self.general:
             return Outcome(NA, "no general proof attempted")
-        lhs = self.lhs.subs(self.subs, simultaneous=True) if self.subs else self.lhs
+        lhs, rhs = expand_derivatives(self.lhs), expand_derivatives(self.rhs)
+        lhs = lhs.subs(self.subs, simultaneous=True) if self.subs else lhs
         nonzero = set()
         for p in self.nonzero:
             _, factors = sp.factor_list(sp.Poly(p, *self.cont))
             nonzero |= {f.as_expr() for f, _ in factors}
-        proof = prove_sum_identity(lhs, self.rhs, self.params, self._pd(), self.cont,
+        proof = prove_sum_identity(lhs, rhs, self.params, self._pd(), self.cont,
                                    frozenset(nonzero), self._ideal())
         method = "sum algebra: re-index by subscripts, compare ranges, term identities"
         if self.relations:
@@ -187,7 +205,8 @@ class SumIdentity:
             for sym, val in self.subs.items():
                 values[sym] = _split_rational(val, self.den)
         E = Exact(self.cont, values, dens)
-        a, b = E.evaluate(self.lhs, env), E.evaluate(self.rhs, env)
+        a = E.evaluate(expand_derivatives(self.lhs), env)
+        b = E.evaluate(expand_derivatives(self.rhs), env)
         diff = E.difference(a, b)
         if not diff:
             return True, None

@@ -574,6 +574,27 @@ class _Builder:
             if decl.type == "points":
                 raise self.fail(at(s), f"'{s.name}' is a family of points: index it, {s.name}[j]")
 
+        # binomial/factorial arguments, B(i, n, t)'s index and degree, subscripts and summation
+        # bounds must be integer expressions: a real symbol there is a file error, not an ERROR
+        def is_integer(name: str) -> bool:
+            decl = self.symbols.get(name)
+            return decl is not None and decl.type == "integer"
+
+        for what, node, bound in ep.integer_slots(ast):
+            bad = ep.non_integer(node, is_integer, bound)
+            if bad is None:
+                continue
+            if isinstance(bad, ep.Sym):
+                decl = self.symbols.get(bad.name)
+                why = f"'{bad.name}' is declared {decl.type if decl else 'nowhere'}"
+            elif isinstance(bad, ep.Num):
+                why = f"{bad.value} is not an integer"
+            else:
+                why = f"'{ep.show(bad)}' is not an integer expression"
+            raise self.fail(self.loc.string(path, k, ep.first_pos(bad)),
+                            f"{what} must be an integer (integer symbols, summation variables, "
+                            f"integer numbers, + - * and powers), but {why}")
+
     # -- engine claims -----------------------------------------------------------------------
     def _engine_claim(self, key: str, st: Statement) -> Claim:
         table = {k: v.obj for k, v in self.symbols.items()}
@@ -607,6 +628,10 @@ class _Builder:
             strategy = UserTermIdentity(lhs, rhs, lin, cont)
         else:
             strategy = UserPolyIdentity(_doit_numeric_sums(lhs), _doit_numeric_sums(rhs), cont)
+        # the kernel reads the formula as written: built without SymPy's evaluation, so that
+        # nothing (a pole, an undefined value) is cancelled before the kernel sees it
+        with sp.evaluate(False):
+            strategy.kernel_sides = (ep.to_sympy(st.lhs, table), ep.to_sympy(st.rhs, table))
         dims = {n: self.symbols[n].spec.get("dim", 3) for n in points}
         statement = sp.Eq(lhs, rhs, evaluate=False)
         title = st.title or (f"{st.derivation}: step {st.step[0]} -> {st.step[1]}" if st.step
@@ -666,9 +691,24 @@ def _tex(text: str, ast: Any, table: dict[str, Any]) -> str:
 
 
 def _doit_numeric_sums(e: sp.Expr) -> sp.Expr:
-    """Expand sums whose bounds are numbers (a finite exact expansion)."""
-    return e.replace(lambda z: isinstance(z, sp.Sum) and all(
-        lim[1].is_Integer and lim[2].is_Integer for lim in z.limits), lambda z: z.doit())
+    """Expand sums whose bounds are numbers (a finite exact expansion), term by term.
+
+    A sum whose upper bound is below its lower bound is empty: ``0``.  SymPy's ``doit`` is never
+    used (its Karr convention makes ``Sum(t**j, (j, 3, 0))`` equal to ``-t - t**2``); an inner
+    sum whose bounds become numbers once the outer variable is substituted is expanded too."""
+
+    def numeric(z: sp.Basic) -> bool:  # the outermost limit (SymPy: the last) has number bounds
+        return isinstance(z, sp.Sum) and z.limits[-1][1].is_Integer and z.limits[-1][2].is_Integer
+
+    def expand(z: sp.Sum) -> sp.Expr:
+        limits = list(z.limits)
+        (var, lo, hi), inner = limits[-1], limits[:-1]
+        body = sp.Sum(z.function, *inner) if inner else z.function
+        # the inner limits may use the outer variable: substituted, they become numbers too
+        return sp.Add(*[_doit_numeric_sums(body.subs(var, k))  # an empty range: 0
+                        for k in range(int(lo), int(hi) + 1)])
+
+    return e.replace(numeric, expand)
 
 
 # -- strategies: the project's, with a method that cannot handle a formula reporting "failed" ----
@@ -763,6 +803,18 @@ class _Encoding:
     def __call__(self, ns: Any) -> tuple[Any, Any]:
         env, points = self._env(ns)
         a, b = (nexpr.evaluate(x, env, points) for x in self.asts)
+        return self._pad(a, b)
+
+    def with_magnitude(self, ns: Any) -> tuple[tuple[Any, Any], tuple[Any, Any]]:
+        """``((lhs, M_lhs), (rhs, M_rhs))``: both sides with the magnitude of their terms
+        (:func:`casteljau.numeric.expr.evaluate_with_magnitude`), the scale of the tolerance."""
+        env, points = self._env(ns)
+        (a, ma), (b, mb) = (nexpr.evaluate_with_magnitude(x, env, points) for x in self.asts)
+        a, b = self._pad(a, b)
+        return (a, ma), (b, mb)
+
+    @staticmethod
+    def _pad(a: Any, b: Any) -> tuple[Any, Any]:
         if isinstance(a, tuple) and not isinstance(b, tuple) and b == 0:
             b = tuple(mpmath.mpf(0) for _ in a)
         if isinstance(b, tuple) and not isinstance(a, tuple) and a == 0:
@@ -772,7 +824,9 @@ class _Encoding:
 
 def numeric_check(claim: Any, digits: int, seed: int, count: int = 40) -> NumericOutcome | None:
     """:func:`numcheck.check` for a user's claim: a sample point where both sides are undefined
-    (``1/t`` at ``t = 0``) is skipped; one where only one side is undefined is a disagreement."""
+    (``1/t`` at ``t = 0``) is skipped; one where only one side is undefined is a disagreement.
+    Differences are relative to the magnitude of the terms (:func:`numcheck.error`); a check
+    that evaluated no point is ``ok=False`` with the reason (never a vacuous agreement)."""
     rng = random.Random(f"{seed}:{claim.id}")
     tol = numcheck.tolerance(digits)
     worst, worst_at, points, skipped, bad = mpmath.mpf(0), None, 0, 0, None
@@ -782,7 +836,7 @@ def numeric_check(claim: Any, digits: int, seed: int, count: int = 40) -> Numeri
             ns = numcheck.namespace(env, rng)
             exact_env = {k: str(v) for k, v in env.items() if not isinstance(v, tuple)}
             try:
-                lhs, rhs = claim.numeric(ns)
+                lhs, rhs, scale = numcheck.sides(claim.numeric, ns)
             except nexpr.Undefined:
                 sides = []
                 for side in (0, 1):
@@ -796,15 +850,19 @@ def numeric_check(claim: Any, digits: int, seed: int, count: int = 40) -> Numeri
                     continue
                 bad = bad or {**exact_env, "note": "one side is undefined here"}
                 continue
-            err = nm.rel_diff(lhs, rhs)
+            err = numcheck.error(lhs, rhs, scale)  # relative to the magnitude of the terms
             points += 1
             if err > worst or worst_at is None:
                 worst, worst_at = err, exact_env
-    if points == 0 and bad is None:
-        return None  # no sample point: no numeric evidence either way
-    ok = bool(worst <= tol) and bad is None
+    ok = bool(worst <= tol) and bad is None and points > 0
     out = NumericOutcome(ok=ok, digits=digits, max_error=worst, points=points, tolerance=tol,
                          worst=bad or worst_at)
+    if points == 0 and bad is None:  # no point evaluated: no evidence, never an agreement
+        out.reason = numcheck.NO_POINTS
+        out.method = f"mpmath: {numcheck.NO_POINTS}"
+        if skipped:
+            out.reason += f" ({skipped} sample point(s) where both sides are undefined)"
+        return out
     if skipped:
         out.method = f"mpmath ({skipped} sample point(s) where both sides are undefined skipped)"
     return out

@@ -21,6 +21,11 @@ import math
 import sympy as sp
 
 
+def _power(tex: str, exp: str | None) -> str:
+    """``tex`` raised to the printed power ``exp`` (SymPy passes it for ``f(x)**2``)."""
+    return tex if exp is None else rf"\left({tex}\right)^{{{exp}}}"
+
+
 class Binomial(sp.Function):
     """Binomial coefficient with the zero convention (see the module docstring)."""
 
@@ -47,17 +52,17 @@ class Binomial(sp.Function):
 class binom(Binomial):  # noqa: N801 - named as printed
     r"""Binomial coefficient printed :math:`\binom{m}{k}`."""
 
-    def _latex(self, printer):
+    def _latex(self, printer, exp=None):
         m, k = (printer._print(a) for a in self.args)
-        return rf"\binom{{{m}}}{{{k}}}"
+        return _power(rf"\binom{{{m}}}{{{k}}}", exp)
 
 
 class C(Binomial):  # noqa: N801 - the Russian notation C_m^k
     r"""Binomial coefficient printed :math:`C_m^k` (the notation of kms2007 and gms2006)."""
 
-    def _latex(self, printer):
+    def _latex(self, printer, exp=None):
         m, k = (printer._print(a) for a in self.args)
-        return rf"C_{{{m}}}^{{{k}}}"
+        return _power(rf"C_{{{m}}}^{{{k}}}", exp)
 
 
 class bern(sp.Function):  # noqa: N801 - named as printed
@@ -79,9 +84,9 @@ class bern(sp.Function):  # noqa: N801 - named as printed
         k, m, x = self.args
         return C(m, k) * x**k * (1 - x) ** (m - k)
 
-    def _latex(self, printer):
+    def _latex(self, printer, exp=None):
         k, m, x = (printer._print(a) for a in self.args)
-        return rf"b_{{{k}}}^{{{m}}}\left({x}\right)"
+        return _power(rf"b_{{{k}}}^{{{m}}}\left({x}\right)", exp)
 
 
 def unfold(expr: sp.Expr) -> sp.Expr:

@@ -83,8 +83,11 @@ def test_certified_refutation_where_no_exact_check_reaches():
 
 def test_a_proof_contradicted_by_a_ball_is_a_conflict():
     claim = _claim(Liar(*WRONG, DOM, (t,)), LIE, Verdict.REFUTED)
-    assert run_claim(claim, dataclasses.replace(CFG, certify=False))["verdict"] == "PROVED_GENERAL"
-    assert run_claim(claim, CFG)["verdict"] == "CONFLICT"
+    # the kernel does not believe a prover without a certificate it checks ...
+    assert run_claim(claim, dataclasses.replace(CFG, certify=False))["verdict"] != "PROVED_GENERAL"
+    # ... and the certified enclosure refutes the statement
+    rec = run_claim(claim, CFG)
+    assert rec["verdict"] in ("REFUTED", "CONFLICT") and rec["evidence"]["certified"]["refutes"]
 
 
 def test_outside_the_certified_class_is_said_so():

@@ -262,13 +262,17 @@ def _sum_cex_check(rec: dict, left, right) -> None:
     """``left``/``right``: nn, Fraction values -> {subscript: coefficient} (fractions only)."""
     cex = rec["counterexample"]
     assert cex is not None
-    m = re.match(r"P\[(-?\d+), (-?\d+)\] = 1", cex["points"])
-    assert m, cex
-    key = (int(m.group(1)), int(m.group(2)))
+    # the kernel's counterexample: a value for every control point (``P[i,j]``) and real symbol
+    values = {}
+    for k, val in cex.items():
+        m = re.fullmatch(r"P\[(-?\d+),\s*(-?\d+)\]", k)
+        if m:
+            values[(int(m.group(1)), int(m.group(2)))] = Fraction(val)
+    assert values, cex
     nn = int(cex["n"])
     pt = {k: Fraction(val) for k, val in cex.items() if k in ("s", "t", "u", "v")}
-    lv = left(nn, **pt).get(key, Fraction(0))
-    rv = right(nn, **pt).get(key, Fraction(0))
+    lv = sum((c * values.get(key, Fraction(0)) for key, c in left(nn, **pt).items()), Fraction(0))
+    rv = sum((c * values.get(key, Fraction(0)) for key, c in right(nn, **pt).items()), Fraction(0))
     assert lv != rv, f"reported counterexample {cex} is not one"
     assert Fraction(cex["lhs"]) == lv and Fraction(cex["rhs"]) == rv
 

@@ -24,14 +24,16 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 FOLDERS = {"numeric": "casteljau.numeric", "symbolic": "casteljau.symbolic",
-           "proofs": "casteljau.proofs", "report": "casteljau.report"}
+           "proofs": "casteljau.proofs", "report": "casteljau.report", "kernel": "casteljau.kernel"}
 FORBIDDEN = {
     "numeric": ("casteljau.symbolic", "casteljau.proofs", "casteljau.report"),
     "symbolic": ("casteljau.numeric", "casteljau.proofs", "casteljau.report"),
+    # the trusted kernel depends on nothing else of casteljau
+    "kernel": ("casteljau.symbolic", "casteljau.numeric", "casteljau.proofs", "casteljau.report"),
 }
 # the folders as top-level names too (a sloppy `import symbolic` would also be a violation)
 ALIASES = {"numeric": "casteljau.numeric", "symbolic": "casteljau.symbolic",
-           "proofs": "casteljau.proofs", "report": "casteljau.report"}
+           "proofs": "casteljau.proofs", "report": "casteljau.report", "kernel": "casteljau.kernel"}
 
 
 def _module_name(path: Path, folder: str) -> str:
@@ -175,7 +177,7 @@ def test_lint_imports_on_a_mirror_of_the_package(tmp_path):
     proc = _run_mirror(tmp_path, exe)
     text = proc.stdout + proc.stderr
     assert proc.returncode == 0, text
-    assert "2 kept, 0 broken" in text, text
+    assert "3 kept, 0 broken" in text, text
 
 
 def test_lint_imports_mirror_detects_a_violation(tmp_path):

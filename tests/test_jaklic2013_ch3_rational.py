@@ -39,7 +39,8 @@ def test_ids_unique_and_registered():
 def test_eq3_42_counterexample_separates():
     rec = run_claim(BY_ID["jaklic2013:eq3.42"], CFG)
     cex = rec["counterexample"]
-    assert cex["n"] == 0 and Fraction(cex["lhs"]) == 0 and Fraction(cex["rhs"]) == 1
+    # the kernel's counterexample: n = 0, the printed sum is empty (0), the right side b_0 != 0
+    assert cex["n"] == 0 and Fraction(cex["lhs"]) == 0 and Fraction(cex["rhs"]) != 0
 
 
 def test_eq3_55_counterexample_separates():

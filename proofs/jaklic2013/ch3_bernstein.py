@@ -20,7 +20,6 @@ from casteljau import numeric as nm
 from casteljau.symbolic.exact import Exact
 from casteljau.symbolic.functions import bern, binom, unfold
 from casteljau.symbolic.linear import LinearDomain
-from casteljau.symbolic.sums import differentiate
 
 from ..claim import Claim, IndexRange, Interval, Kind, Natural, Points, Real, Verdict
 from ..strategies import SumIdentity, TermIdentity
@@ -598,7 +597,7 @@ CLAIMS += [
            "n!/(n-r-1)! sum_j (d_{j+1} - d_j) B_j^{n-r-1}", "(3.17)",
            "Z veckratno uporabo zgornjega postopka (3.16 for the points d_j = Delta^r b_j)",
            sp.Eq(sp.Derivative(EQ317_STEP_L, t), EQ317_STEP_R),
-           SumIdentity(differentiate(EQ317_STEP_L, t), EQ317_STEP_R, (t,), params=(n, r),
+           SumIdentity(sp.Derivative(EQ317_STEP_L, t), EQ317_STEP_R, (t,), params=(n, r),
                             param_domain=LinearDomain((n, r), [r, n - 1 - r]), grid="domain"),
            lambda S: (tuple(mpmath.factorial(S.n) / mpmath.factorial(S.n - S.r) * mpmath.diff(
                lambda z, q=q: _curve(S, S.n - S.r, z, base="d")[q], S.t) for q in range(3)),

@@ -37,7 +37,6 @@ import sympy as sp
 from casteljau import numeric as nm
 from casteljau.symbolic.functions import bern, binom
 from casteljau.symbolic.linear import LinearDomain
-from casteljau.symbolic.sums import differentiate
 
 from ..claim import Claim, IndexRange, Interval, Kind, Natural, Points, Real, Verdict
 from ..outcome import NumericOutcome
@@ -222,7 +221,7 @@ THM6 = [
           eq(sp.Derivative(CURVE, t),
              n * (casteljau_pt(1, n - 1, t) - casteljau_pt(0, n - 1, t))),
           {**NET, n: Natural(1), t: Interval(0, 1)},
-          Argued(SumIdentity(differentiate(CURVE, t),
+          Argued(SumIdentity(sp.Derivative(CURVE, t),
                              n * (casteljau_pt(1, n - 1, t) - casteljau_pt(0, n - 1, t)), (t,),
                              params=(n,), param_domain=LinearDomain((n,), [n - 1])),
                  DerivativeFixed(CURVE, n * (casteljau_pt(1, n - 1, t) - casteljau_pt(0, n - 1, t)),
@@ -783,7 +782,7 @@ POLAR = [
     claim("eq3.27", "(3.27): p_1(t) = b^n(t) + (t_1 - t)/n d/dt b^n(t)", S38, "(3.27)",
           "the first polar through the derivative", Kind.IDENTITY,
           eq(POLAR_L1, CURVE + (t1 - t) / n * sp.Derivative(CURVE, t)), SYM_P,
-          Argued(SumIdentity(POLAR_L1, CURVE + (t1 - t) / n * differentiate(CURVE, t), (t, t1),
+          Argued(SumIdentity(POLAR_L1, CURVE + (t1 - t) / n * sp.Derivative(CURVE, t), (t, t1),
                              params=(n,), param_domain=LinearDomain((n,), [n - 1]), min_n=1),
                  BlossomFixed(_eq327, DEG)),
           lambda S: (_polar_l1_num(S), vadd((1, nbez(P_(S), S.t)),

@@ -30,6 +30,7 @@ import sympy as sp
 from casteljau import numeric as nm
 
 from .. import numcheck
+from ..claim import Positive
 from ..numcheck import tolerance
 from ..outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
 
@@ -114,6 +115,16 @@ class PerDegree:
         if self.numeric_check is None:
             return numcheck.check(claim, digits, seed)
         return self.numeric_check(digits, seed)
+
+    @property
+    def kernel_domains(self) -> dict[Any, Any]:
+        return {s: Positive() for s in self.positive}
+
+    def kernel_instances(self, claim: Any, max_n: int) -> tuple[str, list[tuple[dict, Any, Any]]]:
+        """The instances the kernel checks: every pair ``build(n)``, ``n = lo..top``."""
+        top = max_n if self.hi is None else min(max_n, self.hi)
+        return f"n = {self.lo}..{top}", [({"n": n}, lhs, rhs) for n in range(self.lo, top + 1)
+                                        for lhs, rhs in self.build(n)]
 
 
 # ---------------------------------------------------------------------------------------------

@@ -1143,7 +1143,7 @@ CLAIMS += [
            sp.Eq(sp.Derivative(S_MN, u), sp.Symbol(
                r"\sum_{j=0}^n\left[\frac{\partial}{\partial u}\sum_{i=0}^m \mathbf{b}_{i,j}"
                r"B_i^m(u)\right]B_j^n(v)")),
-           Argued(SumIdentity(differentiate(S_MN, u), LINE1_R, (u, v), params=(m, n),
+           Argued(SumIdentity(sp.Derivative(S_MN, u), LINE1_R, (u, v), params=(m, n),
                               param_domain=LinearDomain((m, n), [m - 1, n])),
                   _first_pairs("u")),
            lambda S: (_num_partial(S, 1, 0), tuple(mpmath.fsum(
@@ -1157,7 +1157,7 @@ CLAIMS += [
     _claim("eq4.13/du", "d/du b^{m,n} = m sum_j sum_{i=0}^{m-1} Delta^{1,0} b_ij B_i^{m-1}(u) "
            "B_j^n(v) (by (3.16))", "4.1.6", "uporabimo enacbo za odvod Bezierove krivulje (3.16)",
            sp.Eq(sp.Derivative(S_MN, u), DU1),
-           Argued(SumIdentity(differentiate(S_MN, u), DU1, (u, v), params=(m, n),
+           Argued(SumIdentity(sp.Derivative(S_MN, u), DU1, (u, v), params=(m, n),
                               param_domain=LinearDomain((m, n), [m - 1, n])),
                   _first_pairs("u")),
            lambda S: (_num_partial(S, 1, 0), _num_formula(S, 1, 0)),
@@ -1166,7 +1166,7 @@ CLAIMS += [
     _claim("eq4.13/dv", "d/dv b^{m,n} = n sum_i sum_{j=0}^{n-1} Delta^{0,1} b_ij B_j^{n-1}(v) "
            "B_i^m(u)", "4.1.6", "Podobno dobimo tudi parcialni odvod ... na v",
            sp.Eq(sp.Derivative(S_MN, v), DV1),
-           Argued(SumIdentity(differentiate(S_MN, v), DV1, (u, v), params=(m, n),
+           Argued(SumIdentity(sp.Derivative(S_MN, v), DV1, (u, v), params=(m, n),
                               param_domain=LinearDomain((m, n), [m, n - 1])),
                   _first_pairs("v")),
            lambda S: (_num_partial(S, 0, 1), _num_formula(S, 0, 1)),
@@ -1180,7 +1180,7 @@ CLAIMS += [
            "B_i^{m-r+1} B_j^n is m!/(m-r)! sum sum Delta^{r,0} b_ij B_i^{m-r} B_j^n",
            "(4.13)", "Z nadaljevanjem postopka ...; Delta^{r,0} b_ij = Delta^{r-1,0} b_{i+1,j} - "
            "Delta^{r-1,0} b_ij", sp.Eq(sp.Derivative(STEP_RL, u), STEP_RR),
-           Argued(SumIdentity(differentiate(STEP_RL, u), STEP_RR, (u, v),
+           Argued(SumIdentity(sp.Derivative(STEP_RL, u), STEP_RR, (u, v),
                               params=(m, n, r), param_domain=D_MNR1),
                   _deriv_pairs("u")),
            _num_step_u, MNR1, SEC6,
@@ -1200,7 +1200,7 @@ CLAIMS += [
     _claim("eq4.13/v-step", "(4.13), v-part, step s-1 -> s", "(4.13)",
            "Delta^{0,s} b_ij = Delta^{0,s-1} b_{i,j+1} - Delta^{0,s-1} b_ij",
            sp.Eq(sp.Derivative(STEP_SL, v), STEP_SR),
-           Argued(SumIdentity(differentiate(STEP_SL, v), STEP_SR, (u, v),
+           Argued(SumIdentity(sp.Derivative(STEP_SL, v), STEP_SR, (u, v),
                               params=(m, n, s), param_domain=D_MNS1),
                   _deriv_pairs("v")),
            _num_step_v, MNS1, SEC6, note=DIFF_NOTE),
@@ -1214,7 +1214,7 @@ CLAIMS += [
            uses=(_id("eq4.13/base"), _id("eq4.13/v-step"))),
     _claim("eq4.14/step", "(4.14) step s-1 -> s for the mixed derivative", "(4.14)",
            "Enostavno izracunamo tudi mesane odvode", sp.Eq(sp.Derivative(MIX_L, v), MIX_R),
-           Argued(SumIdentity(differentiate(MIX_L, v), MIX_R, (u, v),
+           Argued(SumIdentity(sp.Derivative(MIX_L, v), MIX_R, (u, v),
                               params=(m, n, r, s), param_domain=D_MIX),
                   _deriv_pairs("uv", cap=5)),
            _num_step_mix, MIX1, SEC6,
@@ -1496,7 +1496,7 @@ CLAIMS += [
            "a^{r-1} m!/(m-r+1)! sum sum d_ij B_i^{m-r+1}(s) B_j^n(v) is a^r m!/(m-r)! sum sum "
            "(d_{i+1,j} - d_ij) B_i^{m-r}(s) B_j^n(v)", "(4.17)", "s pomocjo verizhnega pravila",
            sp.Eq(sp.Derivative(CHAIN_SL, u), CHAIN_SR),
-           Argued(SumIdentity(differentiate(CHAIN_SL, u), CHAIN_SR, (u, v, GA, GU, GC),
+           Argued(SumIdentity(sp.Derivative(CHAIN_SL, u), CHAIN_SR, (u, v, GA, GU, GC),
                               params=(m, n, r), param_domain=D_MNR1),
                   _chain_pairs(step=True)),
            _num_chain_step, {**MNR1, **CH_SYMS}, SEC7,

@@ -1,0 +1,236 @@
+"""Sums over control points for symbolic indices: the coefficient of each point, cell by cell.
+
+A side is distributed into pieces ``sum_{u in U} c(u) * b[g(u)]`` (nested sums flattened, bound
+variables renamed apart; distribution over finite sums is exact, an empty sum contributing 0).
+The map ``u -> g(u)`` must be an integer bijection (a unimodular affine map), so the coefficient
+of ``b[k]`` is ``c(g^-1(k))`` on the image of ``U``.  On each cell of (parameters, ``k``) every
+piece is certified inside or outside its range, and the coefficients of the pieces inside must
+cancel (:func:`.normal.terms_vanish`).  Pieces without points are a term identity of their own.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+from itertools import product
+
+from . import polytope as P
+from .normal import LeafFail, NeedSplit, _lin_term, affine, fresh, subst, terms_vanish
+from .terms import Term, Unsupported
+
+Piece = tuple[list[tuple[str, Term, Term]], list[Term]]
+
+
+def _has(t: Term, tags: set[str]) -> bool:
+    if t[0] in tags:
+        return True
+    if t[0] in ("num", "sym"):
+        return False
+    if t[0] in ("add", "mul"):
+        return any(_has(a, tags) for a in t[1])
+    if t[0] == "pt":
+        return any(_has(a, tags) for a in t[2])
+    return any(isinstance(a, tuple) and _has(a, tags) for a in t[1:])
+
+
+def derive(t: Term, x: str) -> Term:
+    """``d/dx t`` as a term: linearity, the product rule, ``d(b**e) = dpow(b, e, 1) db`` (0 when
+    ``e = 0``), ``dB_k^m = m (B_{k-1}^{m-1} - B_k^{m-1})`` (every integer k, m), sums summand by
+    summand; anything else that depends on ``x`` is :class:`Unsupported`."""
+    from .terms import free
+
+    zero = ("num", Fraction(0))
+    if x not in free(t):
+        return zero
+    tag = t[0]
+    if tag == "sym":
+        return ("num", Fraction(1))
+    if tag == "add":
+        return ("add", tuple(derive(a, x) for a in t[1]))
+    if tag == "mul":
+        fs = t[1]
+        return ("add", tuple(("mul", (*fs[:k], derive(f, x), *fs[k + 1:])) for k, f in enumerate(fs)
+                             if x in free(f)))
+    if tag == "pow" and x not in free(t[2]):
+        return ("mul", (("dpow", t[1], t[2], ("num", Fraction(1))), derive(t[1], x)))
+    if tag == "dpow" and x not in free(t[2]) and t[3][0] == "num":
+        return ("mul", (("dpow", t[1], t[2], ("num", t[3][1] + 1)), derive(t[1], x)))
+    if tag == "bern" and x not in free(t[1]) | free(t[2]):
+        k, m, y = t[1:]
+        km1 = ("add", (k, ("num", Fraction(-1))))
+        mm1 = ("add", (m, ("num", Fraction(-1))))
+        return ("mul", (m, ("add", (("bern", km1, mm1, y), ("mul", (("num", Fraction(-1)),
+                                                                      ("bern", k, mm1, y))))),
+                        derive(y, x)))
+    if tag == "sum" and x not in free(t[3]) | free(t[4]) and t[2] != x:
+        return ("sum", derive(t[1], x), t[2], t[3], t[4])
+    if tag == "diff":
+        inner = t[1]
+        for _ in range(t[3]):
+            inner = derive(inner, t[2])
+        return derive(inner, x)
+    raise Unsupported(f"a derivative of {tag} with respect to {x}")
+
+
+def pieces(t: Term) -> list[Piece]:
+    tag = t[0]
+    if tag == "diff":
+        inner = t[1]
+        for _ in range(t[3]):
+            inner = derive(inner, t[2])
+        return pieces(inner)
+    if tag == "add":
+        return [p for a in t[1] for p in pieces(a)]
+    if tag == "mul":
+        out: list[Piece] = [([], [])]
+        for a in t[1]:
+            out = [(u1 + u2, f1 + f2) for (u1, f1), (u2, f2) in product(out, pieces(a))]
+        return out
+    if tag == "pow" and t[2][0] == "num" and t[2][1].denominator == 1 and 0 <= t[2][1] <= 12 \
+            and _has(t[1], {"add", "sum"}):
+        return pieces(("mul", (t[1],) * int(t[2][1])))
+    if tag == "sum":
+        v = fresh(t[2])
+        body = subst(t[1], {t[2]: ("sym", v)})
+        return [([(v, t[3], t[4]), *u], f) for u, f in pieces(body)]
+    if _has(t, {"sum", "pt"}) and tag != "pt":
+        raise Unsupported(f"a sum or point inside {tag}")
+    return [([], [t])]
+
+
+def _integral(f: P.Lin) -> bool:
+    return all(c.denominator == 1 for c in f[0].values()) and f[1].denominator == 1
+
+
+def _inverse(M: list[list[Fraction]]) -> list[list[Fraction]] | None:
+    d = len(M)
+    A = [[Fraction(x) for x in row] + [Fraction(int(i == j)) for j in range(d)] for i, row in enumerate(M)]
+    det = Fraction(1)
+    for c in range(d):
+        piv = next((r for r in range(c, d) if A[r][c]), None)
+        if piv is None:
+            return None
+        if piv != c:
+            A[c], A[piv] = A[piv], A[c]
+            det = -det
+        det *= A[c][c]
+        inv = 1 / A[c][c]
+        A[c] = [x * inv for x in A[c]]
+        for r in range(d):
+            if r != c and A[r][c]:
+                k = A[r][c]
+                A[r] = [x - k * y for x, y in zip(A[r], A[c], strict=True)]
+    if abs(det) != 1:
+        return None
+    return [row[d:] for row in A]
+
+
+class Blocks:
+    """Coefficient blocks of ``lhs - rhs`` per point family, and the point-free terms."""
+
+    def __init__(self, lhs: Term, rhs: Term, params: tuple[str, ...]) -> None:
+        self.params = params
+        self.families: dict[str, list[tuple[Term, list[P.Lin]]]] = {}
+        self.free_terms: list[Term] = []
+        for sign, side in ((1, lhs), (-1, rhs)):
+            for u, fs in pieces(side):
+                self._add(u, fs if sign > 0 else [("num", Fraction(-1)), *fs])
+
+    def _add(self, u: list[tuple[str, Term, Term]], fs: list[Term]) -> None:
+        pts = [f for f in fs if f[0] == "pt"]
+        rest = [f for f in fs if f[0] != "pt"]
+        if any(_has(f, {"pt", "sum"}) for f in rest):
+            raise Unsupported("a point or sum inside another factor")
+        uvars = [v for v, _, _ in u]
+        ints = frozenset(self.params) | frozenset(uvars)
+        cons: list[P.Lin] = []
+        for v, lo, hi in u:
+            try:
+                lo_f, hi_f = affine(lo, ints), affine(hi, ints)
+            except LeafFail as exc:
+                raise Unsupported(f"a summation bound that is not affine: {exc}") from exc
+            if not (_integral(lo_f) and _integral(hi_f)):
+                raise Unsupported("a summation bound with non-integer coefficients")
+            cons += [P.add(P.lin({v: 1}), P.scale(lo_f, -1)), P.add(hi_f, P.lin({v: -1}))]
+        if not pts:
+            if u:
+                self._unroll(u, rest)
+            else:
+                self.free_terms.append(("mul", tuple(rest)))
+            return
+        if len(pts) > 1:
+            raise Unsupported("a product of two points")
+        base, subs = pts[0][1], pts[0][2]
+        try:
+            g = [affine(s, ints) for s in subs]
+        except LeafFail as exc:
+            raise Unsupported(f"a subscript that is not affine: {exc}") from exc
+        if not all(_integral(gj) for gj in g):
+            raise Unsupported("a subscript with non-integer coefficients")
+        d = len(g)
+        fam = f"{base}/{d}"
+        ks = [f"{base}#{j}" for j in range(d)]
+        if len(uvars) != d:
+            if uvars:
+                raise Unsupported("more (or fewer) summation indices than subscripts")
+        M = [[gj[0].get(v, Fraction(0)) for v in uvars] for gj in g]
+        if uvars:
+            inv = _inverse(M)
+            if inv is None or any(x.denominator != 1 for row in M for x in row):
+                raise Unsupported("the subscripts are not a unimodular map of the summation indices")
+            rest_g = [({v: c for v, c in gj[0].items() if v not in uvars}, gj[1]) for gj in g]
+            sol = {}
+            for i, v in enumerate(uvars):
+                f = P.lin()
+                for j in range(d):
+                    f = P.add(f, P.add(P.lin({ks[j]: 1}), P.scale(rest_g[j], -1)), inv[i][j])
+                sol[v] = f
+            coeff = subst(("mul", tuple(rest)), {v: _lin_term(f) for v, f in sol.items()})
+            cons = [self._subst_lin(c, sol) for c in cons]
+        else:
+            coeff = ("mul", tuple(rest))
+            for j in range(d):
+                h = P.add(P.lin({ks[j]: 1}), P.scale(g[j], -1))
+                cons += [h, P.scale(h, -1)]
+        self.families.setdefault(fam, []).append((coeff, cons))
+
+    @staticmethod
+    def _subst_lin(c: P.Lin, sol: dict[str, P.Lin]) -> P.Lin:
+        for v, f in sol.items():
+            c = P.subs(c, v, f)
+        return c
+
+    def _unroll(self, u: list[tuple[str, Term, Term]], rest: list[Term]) -> None:
+        v, lo, hi = u[0]
+        if lo[0] != "num" or hi[0] != "num":
+            raise Unsupported("a sum without points and with symbolic bounds (no method here)")
+        for k in range(int(lo[1]), int(hi[1]) + 1):
+            m = {v: ("num", Fraction(k))}
+            u2 = [(w, subst(a, m), subst(b, m)) for w, a, b in u[1:]]
+            r2 = [subst(f, m) for f in rest]
+            if u2:
+                self._unroll(u2, r2)
+            else:
+                self.free_terms.append(("mul", tuple(r2)))
+
+    def family_cell(self, fam: str, base: P.Cell) -> P.Cell:
+        base_name, d = fam.rsplit("/", 1)
+        return P.Cell(base.variables + tuple(f"{base_name}#{j}" for j in range(int(d))), base.ineqs)
+
+    def leaf(self, fam: str, cell: P.Cell, reals: dict) -> str:
+        active = []
+        for coeff, cons in self.families[fam]:
+            state = "in"
+            for c in cons:
+                if cell.implies(c):
+                    continue
+                if cell.implies(P.add(P.scale(c, -1), P.lin(const=-1))):
+                    state = "out"
+                    break
+                if not c[0]:
+                    raise LeafFail("a constant range condition")
+                raise NeedSplit(c, "a summation range boundary")
+            if state == "in":
+                active.append(coeff)
+        if not active:
+            return "no point of this family here"
+        return terms_vanish(active, cell, reals)

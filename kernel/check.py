@@ -1,0 +1,347 @@
+"""Certificates and the kernel's verdict on them: the only code that can say PROVED.
+
+A :class:`Statement` is ``lhs == rhs`` (kernel terms) on a declared domain: integer symbols with
+affine bounds (in dependency order), real symbols with their domains, control-point families.
+The kernel checks, with exact arithmetic only, a certificate of one of these kinds:
+
+``{"kind": "exact"}``
+    no index symbols: both sides are equal rational functions, defined on the whole domain;
+    this is a proof for all values.
+``{"kind": "fixed", "max_n": N}``
+    every integer point of the domain with each unbounded integer ``<= N`` (the polytope, listed
+    by the kernel itself, never a box or a sample): both sides defined and equal there.
+``{"kind": "cover", "trees": {family: tree}}``
+    symbolic indices: for each point family (and ``""`` for the point-free terms) a split tree
+    (``["leaf"]`` or ``["split", form, [below, above]]`` cutting on ``form <= -1`` / ``form >= 0``;
+    the two halves cover every integer point) whose leaves each pass :mod:`.normal` /
+    :mod:`.blocks`.
+``{"kind": "refute", "point": {...}}``
+    a point of the domain where a side is undefined or the sides differ (REFUTED).
+``{"kind": "deduction", "premises": [...], "assumed": [...]}``
+    premises that are claims of the run (their verdicts are given to the kernel by the run's
+    premise DAG) and the steps argued in words, listed as ``assumed``.
+``{"kind": "all", "parts": [...]}``
+    a conjunction: the weakest part decides.
+``{"kind": "instances", "range": text, "parts": [{"at": {...}, "statement": ...}]}``
+    a statement for fixed degrees given as its instances (each without index symbols, built by
+    the claim's fixed-degree encoding); each must be an exact identity: level ``fixed``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from fractions import Fraction
+from typing import Any
+
+from . import polytope as P
+from .blocks import Blocks
+from .evaluate import Evaluator, RealDomain, sample_value
+from .normal import LeafFail, NeedSplit, affine
+from .terms import Term, Undefined, Unsupported, from_json, show, to_json, validate
+
+GENERAL, FIXED, REFUTED, NONE = "general", "fixed", "refuted", "none"
+_RANK = {GENERAL: 3, FIXED: 2, NONE: 0}
+_SEAL = object()
+
+
+@dataclass(frozen=True)
+class Judgement:
+    """The kernel's decision on one certificate (constructed only in this module)."""
+
+    level: str
+    detail: str
+    assumed: tuple[str, ...] = ()
+    checked: tuple[str, ...] = ()
+    counterexample: dict[str, Any] | None = None
+    seal: object = field(default=None, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        if self.seal is not _SEAL:
+            raise TypeError("only the kernel makes judgements")
+
+    @property
+    def proved(self) -> bool:
+        return self.level in (GENERAL, FIXED)
+
+
+def _j(level: str, detail: str, **kw: Any) -> Judgement:
+    return Judgement(level, detail, seal=_SEAL, **kw)
+
+
+def fail(detail: str) -> Judgement:
+    return _j(NONE, detail)
+
+
+@dataclass(frozen=True)
+class Statement:
+    """``lhs == rhs`` for all integer ``ints`` with every ``cons`` (affine terms) ``>= 0`` and all
+    real symbols in their domains; ``("region",)`` marks a real symbol whose true domain is a
+    region the kernel does not model (then no division by it is accepted and no point outside
+    is used to refute)."""
+
+    lhs: Term
+    rhs: Term
+    ints: tuple[str, ...] = ()
+    cons: tuple[Term, ...] = ()
+    reals: tuple[tuple[str, RealDomain], ...] = ()
+
+    def to_json(self) -> dict[str, Any]:
+        return {"lhs": to_json(self.lhs), "rhs": to_json(self.rhs), "ints": list(self.ints),
+                "cons": [to_json(c) for c in self.cons],
+                "reals": [[n, to_json(d)] for n, d in self.reals]}
+
+    @staticmethod
+    def from_json(j: dict[str, Any]) -> Statement:
+        try:
+            return Statement(validate(from_json(j["lhs"])), validate(from_json(j["rhs"])),
+                             tuple(map(str, j["ints"])),
+                             tuple(validate(from_json(c)) for c in j["cons"]),
+                             tuple((str(n), from_json(d)) for n, d in j["reals"]))
+        except (KeyError, TypeError, ValueError, AttributeError) as exc:
+            raise Unsupported(f"malformed statement: {exc}") from exc
+
+    def real_domains(self) -> dict[str, RealDomain]:
+        for n, d in self.reals:
+            if not (d in (("real",), ("positive",), ("region",)) or (
+                    len(d) == 3 and d[0] == "interval" and isinstance(d[1], Fraction)
+                    and isinstance(d[2], Fraction) and d[1] <= d[2])):
+                raise Unsupported(f"bad domain for {n}: {d}")
+        return dict(self.reals)
+
+    def cell(self, max_n: int | None = None) -> P.Cell:
+        """The index domain; with ``max_n``, every integer without an upper bound is ``<= max_n``."""
+        ints = frozenset(self.ints)
+        try:
+            cons = [affine(c, ints) for c in self.cons]
+        except LeafFail as exc:
+            raise Unsupported("a domain constraint that is not affine in the indices") from exc
+        if max_n is not None:
+            for v in self.ints:
+                if not any(c[0].get(v, 0) < 0 for c in cons):
+                    cons.append(P.lin({v: -1}, max_n))
+        return P.Cell(self.ints, tuple(cons))
+
+
+def _at(st: Statement, env: dict[str, int], ev: Evaluator) -> tuple[bool, dict[str, Any] | None]:
+    """Both sides at one index point: (equal, counterexample)."""
+    where: dict[str, Any] = dict(env)
+    try:
+        a, b = ev.values([st.lhs, st.rhs], env)
+    except Undefined as exc:
+        return False, {**where, "undefined": str(exc)}
+    if a == b:
+        return True, None
+    names = ev.names
+    for k in range(60):  # a rational point where the two rational functions differ
+        pt = {x: Fraction(((7 * k + 3 * j) % 23) + 1, 29 + k) for j, x in enumerate(names)}
+        for x, d in st.reals:
+            if d[0] == "interval":
+                pt[x] = d[1] + (d[2] - d[1]) * Fraction((5 * k + 2) % 17 + 1, 19)
+        va, vb = sample_value(a, names, pt), sample_value(b, names, pt)
+        if va is not None and vb is not None and va != vb:
+            shown = {x: str(v) for x, v in pt.items() if x in {n for n, _ in st.reals} or "[" in x}
+            return False, {**where, **shown, "lhs": str(va), "rhs": str(vb)}
+    return False, {**where, "note": "the sides differ as rational functions"}
+
+
+def check_exact(st: Statement) -> Judgement:
+    if st.ints:
+        return fail("an exact identity certificate needs a statement without index symbols")
+    ev = Evaluator(st.real_domains())
+    ok, cex = _at(st, {}, ev)
+    if ok:
+        return _j(GENERAL, "equal rational functions over Q, defined on the whole domain",
+                  checked=("all values",))
+    return _j(REFUTED, "the sides differ" if "undefined" not in cex else "undefined",
+              counterexample=cex)
+
+
+def check_fixed(st: Statement, max_n: int) -> Judgement:
+    ev = Evaluator(st.real_domains())
+    try:
+        pts = list(st.cell(max_n).points())
+    except P.Unbounded as exc:
+        return fail(f"the domain with n <= {max_n} is unbounded: {exc}")
+    if not pts:
+        return fail(f"no integer point of the domain with n <= {max_n} (never vacuous)")
+    for env in pts:
+        ok, cex = _at(st, env, ev)
+        if not ok:
+            return _j(REFUTED, "a point of the domain where the sides differ or are undefined",
+                      counterexample=cex)
+    names = ", ".join(st.ints)
+    return _j(FIXED, f"exact at all {len(pts)} integer points ({names}) of the domain with "
+                     f"unbounded integers <= {max_n}", checked=(f"{len(pts)} points, max_n = {max_n}",))
+
+
+def check_refute(st: Statement, point: dict[str, Any]) -> Judgement:
+    try:
+        env = {n: int(point[n]) for n in st.ints}
+    except (KeyError, TypeError, ValueError):
+        return fail("a refutation must give every index symbol an integer value")
+    if not st.cell().contains(env):
+        return fail(f"the point {env} is not in the domain")
+    ok, cex = _at(st, env, Evaluator(st.real_domains()))
+    if ok:
+        return fail(f"the sides are equal at {env}")
+    return _j(REFUTED, "a point of the domain where the sides differ or are undefined",
+              counterexample=cex)
+
+
+def lin_from_json(j: Any) -> P.Lin:
+    if not isinstance(j, dict) or set(j) != {"c", "k"} or not isinstance(j["c"], dict):
+        raise Unsupported("malformed split form")
+    return P.lin({str(v): Fraction(str(c)) for v, c in j["c"].items()}, Fraction(str(j["k"])))
+
+
+def lin_to_json(f: P.Lin) -> dict[str, Any]:
+    return {"c": {v: str(c) for v, c in sorted(f[0].items())}, "k": str(f[1])}
+
+
+def walk_tree(tree: Any, cell: P.Cell, leaf: Any, depth: int = 0) -> int:
+    """Check every leaf of a split tree; return the number of leaves (raises LeafFail)."""
+    if depth > 60 or not isinstance(tree, list) or not tree:
+        raise LeafFail("malformed split tree")
+    if tree[0] == "leaf" and len(tree) == 1:
+        try:
+            leaf(cell)
+        except NeedSplit as exc:
+            raise LeafFail(f"a leaf needs a split on {P.show(exc.form)}: {exc.reason}") from None
+        return 1
+    if tree[0] != "split" or len(tree) != 3 or not isinstance(tree[2], list) or len(tree[2]) != 2:
+        raise LeafFail("malformed split tree")
+    f = lin_from_json(tree[1])
+    below = cell.meet(P.add(P.scale(f, -1), P.lin(const=-1)))
+    above = cell.meet(f)
+    return walk_tree(tree[2][0], below, leaf, depth + 1) + walk_tree(tree[2][1], above, leaf, depth + 1)
+
+
+def check_cover(st: Statement, trees: dict[str, Any]) -> Judgement:
+    reals = st.real_domains()
+    base = st.cell()
+    params = base.variables
+    blocks = Blocks(st.lhs, st.rhs, params)
+    need = set(blocks.families) | ({""} if blocks.free_terms else set())
+    if set(trees) != need and not need <= set(trees):
+        return fail(f"the cover certificate has no tree for {sorted(need - set(trees))}")
+    leaves = 0
+    from .normal import terms_vanish
+
+    for fam in sorted(need):
+        if fam == "":
+            leaves += walk_tree(trees[""], base, lambda c: terms_vanish(blocks.free_terms, c, reals))
+        else:
+            cell = blocks.family_cell(fam, base)
+            leaves += walk_tree(trees[fam], cell, lambda c, f=fam: blocks.leaf(f, c, reals))
+    return _j(GENERAL, f"for all integer points of the domain: {leaves} cell(s), each rewrite "
+                       "certified by exact elimination, the remainder 0 over Q",
+              checked=("all " + ", ".join(params) if params else "all values",))
+
+
+def check_nonneg(cert: dict[str, Any]) -> Judgement:
+    """Each polynomial ``>= 0`` on ``[0,1]^k`` (``box``) or on the triangle ``x, y >= 0, x + y <= 1``
+    (``simplex``, through ``y = (1 - x) s``, onto), for all positive ``positive`` parameters:
+    every Bernstein coefficient a polynomial in the parameters with nonnegative coefficients."""
+    from .evaluate import _bernstein_sign
+
+    box = [str(v) for v in cert.get("box") or []]
+    simplex = [str(v) for v in cert.get("simplex") or []]
+    positive = [str(v) for v in cert.get("positive") or []]
+    if bool(box) == bool(simplex) or (simplex and len(simplex) != 2):
+        return fail("a nonnegativity certificate needs a box or a triangle")
+    one = ("num", Fraction(1))
+    reals = {v: ("interval", Fraction(0), one[1]) for v in box + simplex}
+    reals |= {v: ("positive",) for v in positive}
+    terms = [validate(from_json(t)) for t in cert.get("terms") or []]
+    if not terms:
+        return fail("no polynomial (never vacuous)")
+    ev = Evaluator(reals)
+    for t in terms:
+        if simplex:
+            from .normal import subst
+
+            x, y = simplex
+            t = subst(t, {y: ("mul", (("add", (one, ("mul", (("num", Fraction(-1)), ("sym", x))))),
+                                      ("sym", y)))})
+        (v,) = ev.values([t], {})
+        if not v.den.is_constant() or v.den.leading_coefficient() <= 0:
+            return fail("not a polynomial")
+        used = [n for k, n in enumerate(ev.names) if n in reals and v.num.degrees()[k] > 0]
+        if v.num.is_zero():
+            continue
+        if not used:
+            if v.num.leading_coefficient() < 0:
+                return _j(REFUTED, "a negative constant", counterexample={"value": str(v.num)})
+            continue
+        if not _bernstein_sign(v.num, ev.names, reals, used, strict=False):
+            return fail(f"a Bernstein coefficient of {show(t)} is not >= 0")
+    region = f"[0,1]^{len(box)}" if box else "the triangle"
+    return _j(GENERAL, f"{len(terms)} polynomial(s) >= 0 on {region}: Bernstein coefficients >= 0",
+              checked=("all values",))
+
+
+def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] | None = None
+          ) -> Judgement:
+    """The kernel's judgement of ``cert`` for ``st``; ``premises`` maps claim ids to verdicts."""
+    try:
+        kind = cert.get("kind") if isinstance(cert, dict) else None
+        if kind == "all":
+            parts = [check(st if p.get("statement") is None else Statement.from_json(p["statement"]),
+                           p["cert"], premises) for p in cert["parts"]]
+            if not parts:
+                return fail("an empty conjunction")
+            bad = [p for p in parts if p.level == REFUTED]
+            if bad:
+                return bad[0]
+            low = min(parts, key=lambda p: _RANK.get(p.level, 0))
+            if not low.proved:
+                return fail("a part is not proved: " + low.detail)
+            return _j(low.level, f"{len(parts)} parts: " + "; ".join(p.detail for p in parts),
+                      assumed=tuple(a for p in parts for a in p.assumed),
+                      checked=low.checked)
+        if kind == "deduction":
+            prem = list(cert.get("premises", []))
+            assumed = tuple(str(a) for a in cert.get("assumed", []))
+            have = premises or {}
+            missing = [p for p in prem if have.get(p) not in ("PROVED_GENERAL",)]
+            if missing:
+                weaker = [p for p in missing if have.get(p) == "PROVED_FIXED"]
+                if weaker and len(weaker) == len(missing):
+                    return fail("a premise is proved only for fixed values: " + ", ".join(weaker))
+                return fail("premises not proved for all n: " + ", ".join(
+                    f"{p} ({have.get(p, 'not in the run')})" for p in missing))
+            return _j(GENERAL, f"from {len(prem)} premise(s) proved for all n"
+                      + (f"; {len(assumed)} step(s) assumed" if assumed else ""), assumed=assumed,
+                      checked=("all values",))
+        if kind == "instances":
+            parts = cert.get("parts") or []
+            if not parts:
+                return fail("no instances (never vacuous)")
+            for p in parts:
+                j = check_exact(Statement.from_json(p["statement"]))
+                if j.level == REFUTED:
+                    return _j(REFUTED, f"the instance {p.get('at')} fails: {j.detail}",
+                              counterexample={**{str(k): str(v) for k, v in dict(p.get("at") or {}).items()},
+                                              **(j.counterexample or {})})
+                if j.level != GENERAL:
+                    return fail(f"the instance {p.get('at')}: {j.detail}")
+            return _j(FIXED, f"{len(parts)} instance(s) ({cert.get('range', '')}): equal rational "
+                             "functions, defined on the domain", checked=(str(cert.get("range", "")),))
+        if kind == "nonneg":
+            return check_nonneg(cert)
+        if st is None:
+            return fail("no statement for this certificate")
+        if kind == "exact":
+            return check_exact(st)
+        if kind == "fixed":
+            return check_fixed(st, int(cert["max_n"]))
+        if kind == "refute":
+            return check_refute(st, dict(cert["point"]))
+        if kind == "cover":
+            return check_cover(st, dict(cert["trees"]))
+        return fail(f"unknown certificate kind {kind!r}")
+    except (LeafFail, Unsupported, Undefined, KeyError, TypeError, ValueError) as exc:
+        return fail(f"certificate rejected: {type(exc).__name__}: {exc}")
+
+
+__all__ = ["Judgement", "Statement", "check", "GENERAL", "FIXED", "REFUTED", "NONE", "show"]

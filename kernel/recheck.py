@@ -1,0 +1,108 @@
+"""``casteljau recheck RESULTS.json``: every certificate of a results file, re-checked by the
+kernel alone (this module imports nothing but the kernel; the CLI runs it in a fresh process).
+
+For each record whose verdict is PROVED_* or a kernel refutation, each kernel entry
+(``record["kernel"]["general" | "exact"]``) is checked again from its statement and certificate;
+a deduction's premises take their verdicts from the same file, and a premise whose own
+certificate fails makes its dependents fail too.  Entries marked ``legacy`` (a project claim not
+yet under the kernel) are counted, not trusted.  One line per failing claim; exit 1 if any,
+2 for an unreadable file.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from typing import Any
+
+from .check import Statement, check
+from .terms import Unsupported
+
+PROVED = ("PROVED_GENERAL", "PROVED_FIXED")
+
+
+def recheck(records: list[dict[str, Any]]) -> tuple[list[str], int, int]:
+    """(failure lines, entries re-checked, legacy entries)."""
+    by_id = {r.get("id"): r for r in records}
+    state: dict[str, bool] = {}
+    counts = [0, 0]
+    lines: list[str] = []
+
+    def ok(cid: str, depth: int = 0) -> bool:
+        if cid in state:
+            return state[cid]
+        state[cid] = False  # cycles never pass
+        rec = by_id.get(cid)
+        good = rec is not None and depth < 200 and _record_ok(rec, lambda p: ok(p, depth + 1),
+                                                             lines, counts, by_id)
+        state[cid] = good
+        return good
+
+    for r in records:
+        ok(r.get("id"))
+    return lines, counts[0], counts[1]
+
+
+def _record_ok(rec: dict[str, Any], premise_ok: Any, lines: list[str], counts: list[int],
+               by_id: dict[Any, dict[str, Any]]) -> bool:
+    verdict = rec.get("verdict")
+    kern = rec.get("kernel") or {}
+    cid = rec.get("id")
+    if verdict not in PROVED and verdict != "REFUTED":
+        return True
+    need = {"PROVED_GENERAL": ("general",), "PROVED_FIXED": ("exact",)}.get(verdict, ())
+    for which in ("general", "exact"):
+        entry = kern.get(which)
+        if not isinstance(entry, dict):
+            if which in need:
+                lines.append(f"{cid}: {verdict} without a kernel entry for the {which} check")
+                return False
+            continue
+        if entry.get("legacy"):
+            counts[1] += 1
+            continue
+        cert = entry.get("cert")
+        if cert is None:
+            continue
+        counts[0] += 1
+        try:
+            sj = entry.get("statement") or kern.get("statement")
+            st = Statement.from_json(sj) if sj is not None else None
+        except Unsupported as exc:
+            lines.append(f"{cid}: {which}: unreadable statement: {exc}")
+            return False
+        prem = {}
+        for p in (entry.get("premises") or {}):
+            prem[p] = by_id.get(p, {}).get("verdict", "missing") if premise_ok(p) else "FAILED RECHECK"
+        j = check(st, cert, prem)
+        if j.level != entry.get("level"):
+            lines.append(f"{cid}: {which}: recorded {entry.get('level')}, the kernel now says {j.level}"
+                         f" ({j.detail})")
+            return False
+    return True
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if len(argv) != 1:
+        print("casteljau: error: usage: casteljau recheck RESULTS.json", file=sys.stderr)
+        return 2
+    try:
+        with open(argv[0], encoding="utf-8") as fh:
+            data = json.load(fh)
+        records = data["claims"] if isinstance(data, dict) else data
+        if not isinstance(records, list):
+            raise ValueError("no list of claims")
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        print(f"casteljau: error: cannot read {argv[0]}: {exc}", file=sys.stderr)
+        return 2
+    lines, n, legacy = recheck(records)
+    for line in lines:
+        print(line)
+    print(f"recheck: {len(records)} records, {n} kernel certificate(s) re-checked, {len(lines)} "
+          f"failed; {legacy} legacy entr{'y' if legacy == 1 else 'ies'} (not kernel-checked)")
+    return 1 if lines else 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,216 @@
+"""Kernel terms: the statement language the kernel checks, read from SymPy trees structurally.
+
+A term is a nested tuple, JSON-serialisable as nested lists::
+
+    ("num", Fraction)            ("sym", name)             ("pt", base, (index, ...))
+    ("add", (t, ...))            ("mul", (t, ...))         ("pow", base, exponent)
+    ("fact", a)                  ("binom", a, b)           ("sbinom", a, b)
+    ("bern", k, m, x)            ("delta", a, b)           ("diff", f, var, order)
+    ("sum", body, var, lo, hi)   ("prod", body, var, lo, hi)
+    ("dpow", base, e, k)         the k-th derivative of ``x**e`` at ``x = base``:
+                                 ``e (e-1) ... (e-k+1) base**(e-k)``, and 0 when ``0 <= e < k``
+
+``binom`` is the project's zero convention (``a!/(b!(a-b)!)`` for ``0 <= b <= a``, else 0);
+``sbinom`` is ``sympy.binomial`` (a negative upper index is not 0).  :func:`from_sympy` walks a
+SymPy tree through ``.func``/``.args`` only: it never evaluates, simplifies or rebuilds SymPy
+objects, and a node it does not know (``zoo``, ``nan``, ``Piecewise``, ``sin``...) is
+:class:`Unsupported`, never guessed.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+from typing import Any
+
+Term = tuple
+
+
+class Unsupported(ValueError):
+    """A construct outside the kernel's language: the kernel cannot decide, it never guesses."""
+
+
+class Undefined(ArithmeticError):
+    """A value that is undefined at a point (a pole, ``factorial(-1)``, ``0**-1``)."""
+
+
+ZERO: Term = ("num", Fraction(0))
+ONE: Term = ("num", Fraction(1))
+
+
+def num(q: Fraction | int) -> Term:
+    return ("num", Fraction(q))
+
+
+def sym(name: str) -> Term:
+    return ("sym", name)
+
+
+def add(*ts: Term) -> Term:
+    return ("add", tuple(ts))
+
+
+def mul(*ts: Term) -> Term:
+    return ("mul", tuple(ts))
+
+
+def neg(t: Term) -> Term:
+    return ("mul", (num(-1), t))
+
+
+def sub(a: Term, b: Term) -> Term:
+    return add(a, neg(b))
+
+
+# -- SymPy trees, read structurally ----------------------------------------------------------
+_BINOM_CLASSES = {"Binomial", "binom", "C"}
+
+
+def from_sympy(e: Any) -> Term:
+    """The kernel term of a SymPy expression tree (structure only; nothing is evaluated)."""
+    import sympy as sp
+
+    if isinstance(e, (int, Fraction)):
+        return num(e)
+    if not isinstance(e, sp.Basic):
+        raise Unsupported(f"not an expression: {type(e).__name__}")
+    if e.is_Integer or e.is_Rational and not isinstance(e, sp.Float):
+        if e is sp.S.ComplexInfinity or e is sp.S.NaN:
+            raise Unsupported(f"undefined constant {e}")
+        return num(Fraction(int(e.p), int(e.q)))
+    name = type(e).__name__
+    if e.is_Symbol:
+        return sym(e.name)
+    if isinstance(e, sp.Indexed):
+        return ("pt", str(e.base), tuple(from_sympy(i) for i in e.indices))
+    if isinstance(e, sp.Add):
+        return ("add", tuple(from_sympy(a) for a in e.args))
+    if isinstance(e, sp.Mul):
+        return ("mul", tuple(from_sympy(a) for a in e.args))
+    if isinstance(e, sp.Pow):
+        return ("pow", from_sympy(e.args[0]), from_sympy(e.args[1]))
+    if isinstance(e, sp.factorial):
+        return ("fact", from_sympy(e.args[0]))
+    if name in _BINOM_CLASSES:
+        return ("binom", from_sympy(e.args[0]), from_sympy(e.args[1]))
+    if isinstance(e, sp.binomial):
+        return ("sbinom", from_sympy(e.args[0]), from_sympy(e.args[1]))
+    if name == "bern":
+        return ("bern", *(from_sympy(a) for a in e.args))
+    if isinstance(e, sp.KroneckerDelta):
+        return ("delta", from_sympy(e.args[0]), from_sympy(e.args[1]))
+    if isinstance(e, (sp.Sum, sp.Product)):
+        body = from_sympy(e.function)
+        tag = "sum" if isinstance(e, sp.Sum) else "prod"
+        for lim in e.limits:  # the first limit is the innermost
+            if len(lim) != 3:
+                raise Unsupported(f"a {tag} without bounds")
+            body = (tag, body, str(lim[0]), from_sympy(lim[1]), from_sympy(lim[2]))
+        return body
+    if isinstance(e, sp.Derivative):
+        out = from_sympy(e.expr)
+        for var, count in e.variable_count:
+            if not isinstance(count, (int, sp.Integer)):
+                raise Unsupported("a derivative of symbolic order")
+            out = ("diff", out, str(var), int(count))
+        return out
+    raise Unsupported(f"the kernel does not read {name} ({e})")
+
+
+# -- JSON ----------------------------------------------------------------------------------
+def to_json(t: Any) -> Any:
+    if isinstance(t, Fraction):
+        return {"q": str(t)}
+    if isinstance(t, tuple):
+        return [to_json(x) for x in t]
+    return t
+
+
+def from_json(j: Any) -> Any:
+    if isinstance(j, dict):
+        if set(j) != {"q"}:
+            raise Unsupported("bad rational in a certificate")
+        return Fraction(j["q"])
+    if isinstance(j, list):
+        return tuple(from_json(x) for x in j)
+    if isinstance(j, (str, int)) and not isinstance(j, bool):
+        return j
+    raise Unsupported(f"bad certificate value {j!r}")
+
+
+_ARITY = {"num": 1, "sym": 1, "pt": 2, "add": 1, "mul": 1, "pow": 2, "fact": 1, "binom": 2,
+          "sbinom": 2, "bern": 3, "delta": 2, "diff": 3, "sum": 4, "prod": 4, "dpow": 3}
+
+
+def validate(t: Any) -> Term:
+    """``t`` is a well-formed term (certificates from a file are checked before use)."""
+    if not isinstance(t, tuple) or not t or t[0] not in _ARITY or len(t) != _ARITY[t[0]] + 1:
+        raise Unsupported(f"malformed term {t!r:.80}")
+    tag = t[0]
+    if tag == "num":
+        if not isinstance(t[1], Fraction):
+            raise Unsupported("malformed number")
+    elif tag == "sym":
+        if not isinstance(t[1], str):
+            raise Unsupported("malformed symbol")
+    elif tag == "pt":
+        if not isinstance(t[1], str) or not isinstance(t[2], tuple):
+            raise Unsupported("malformed point")
+        for i in t[2]:
+            validate(i)
+    elif tag in ("add", "mul"):
+        if not isinstance(t[1], tuple):
+            raise Unsupported("malformed sum/product")
+        for a in t[1]:
+            validate(a)
+    elif tag in ("sum", "prod"):
+        if not isinstance(t[2], str):
+            raise Unsupported("malformed bound variable")
+        for a in (t[1], t[3], t[4]):
+            validate(a)
+    elif tag == "diff":
+        if not isinstance(t[2], str) or not isinstance(t[3], int) or t[3] < 0:
+            raise Unsupported("malformed derivative")
+        validate(t[1])
+    else:
+        for a in t[1:]:
+            validate(a)
+    return t
+
+
+def free(t: Term, bound: frozenset[str] = frozenset()) -> set[str]:
+    """Free symbol names (bound summation variables excluded)."""
+    tag = t[0]
+    if tag == "sym":
+        return set() if t[1] in bound else {t[1]}
+    if tag == "num":
+        return set()
+    if tag == "pt":
+        return set().union(*(free(i, bound) for i in t[2])) if t[2] else set()
+    if tag in ("add", "mul"):
+        return set().union(*(free(a, bound) for a in t[1])) if t[1] else set()
+    if tag in ("sum", "prod"):
+        return free(t[1], bound | {t[2]}) | free(t[3], bound) | free(t[4], bound)
+    if tag == "diff":
+        return free(t[1], bound) | {t[2]}
+    return set().union(*(free(a, bound) for a in t[1:]))
+
+
+def show(t: Term) -> str:
+    tag = t[0]
+    if tag == "num":
+        return str(t[1])
+    if tag == "sym":
+        return t[1]
+    if tag == "pt":
+        return f"{t[1]}[{', '.join(map(show, t[2]))}]"
+    if tag == "add":
+        return "(" + " + ".join(map(show, t[1])) + ")"
+    if tag == "mul":
+        return "*".join(map(show, t[1]))
+    if tag == "pow":
+        return f"{show(t[1])}^({show(t[2])})"
+    if tag in ("sum", "prod"):
+        return f"{tag}({show(t[1])}, {t[2]} = {show(t[3])}..{show(t[4])})"
+    if tag == "diff":
+        return f"d^{t[3]}/d{t[2]}^{t[3]}({show(t[1])})"
+    return f"{tag}({', '.join(map(show, t[1:]))})"

@@ -1,0 +1,397 @@
+"""Between strategies and the trusted kernel: statements, certificate search, judgements.
+
+Nothing here is trusted.  :func:`statement` reads a claim's strategy into a kernel
+:class:`~casteljau.kernel.Statement` (the sides as SymPy trees, read structurally by the
+kernel); :func:`search_cover` grows the split tree the kernel asks for (the kernel's own leaf
+checks say where to cut) and :func:`search_refutation` looks for a point of a failing cell where
+the sides differ.  Whatever these find, only :func:`casteljau.kernel.check` decides.
+"""
+
+from __future__ import annotations
+
+import time
+from fractions import Fraction
+from typing import Any
+
+import sympy as sp
+
+from casteljau.kernel import Statement, Unsupported, check, from_sympy
+from casteljau.kernel import polytope as P
+from casteljau.kernel.blocks import Blocks
+from casteljau.kernel.check import lin_to_json
+from casteljau.kernel.normal import LeafFail, NeedSplit, terms_vanish
+
+from .claim import IndexRange, Interval, Natural, Positive, Real
+
+MAX_LEAVES = 256
+MAX_DEPTH = 16
+
+
+def _real_domain(dom: Any) -> tuple:
+    if isinstance(dom, Interval):
+        try:
+            lo, hi = sp.Rational(dom.lo), sp.Rational(dom.hi)
+        except (TypeError, ValueError):
+            return ("region",)
+        if lo.is_Rational and hi.is_Rational:
+            return ("interval", Fraction(int(lo.p), int(lo.q)), Fraction(int(hi.p), int(hi.q)))
+        return ("region",)
+    if isinstance(dom, Positive):
+        return ("positive",)
+    if isinstance(dom, Real):
+        return ("real",)
+    return ("region",)
+
+
+def make_statement(lhs: Any, rhs: Any, ints: tuple, cons: list, symbols: dict[Any, Any]) -> Statement:
+    """The kernel statement ``lhs == rhs`` for integers ``ints`` with ``cons >= 0``."""
+    L, R = from_sympy(sp.sympify(lhs)), from_sympy(sp.sympify(rhs))
+    names = {str(s) for s in ints}
+    # the claim's declared ranges of the same integers are part of its statement
+    cons = list(cons)
+    for sym, dom in symbols.items():
+        if isinstance(sym, tuple) or str(sym) not in names:
+            continue
+        if isinstance(dom, Natural):
+            cons.append(sym - dom.lo)
+        elif isinstance(dom, IndexRange):
+            cons += [sym - sp.sympify(dom.lo), sp.sympify(dom.hi) - sym]
+    from casteljau.kernel.terms import free
+
+    reals = []
+    by_name = {str(k): v for k, v in symbols.items() if not isinstance(k, tuple)}
+    for name in sorted((free(L) | free(R)) - names):
+        reals.append((name, _real_domain(by_name.get(name))))
+    return Statement(L, R, tuple(str(s) for s in ints), tuple(from_sympy(sp.sympify(c)) for c in cons),
+                     tuple(reals))
+
+
+def _flat_mul(t: Any) -> list:
+    return [g for f in t[1] for g in (_flat_mul(f) if f[0] == "mul" else [f])]
+
+
+def _same_affine(a: Any, b: Any, ints: frozenset[str]) -> bool:
+    from casteljau.kernel import polytope as PP
+    from casteljau.kernel.normal import LeafFail, affine
+
+    try:
+        d = PP.add(affine(a, ints), PP.scale(affine(b, ints), -1))
+    except LeafFail:
+        return False
+    return not d[0] and d[1] == 0
+
+
+def _one_minus(base: Any, x: str) -> bool:
+    from casteljau.kernel.terms import free
+
+    if free(base) != {x}:
+        return False
+    from casteljau.kernel.normal import Normalizer
+
+    nz = Normalizer(P.Cell((), ()), {x: ("real",)})
+    try:
+        p = nz.poly(base)
+    except Exception:  # noqa: BLE001 - not a polynomial
+        return False
+    g = dict(zip(nz.names, nz.ctx.gens(), strict=True))[x]
+    return p == 1 - g
+
+
+def fold_bernstein(t: Any, ints: frozenset[str]) -> Any:
+    """The claim language's reading (jaklic2013 (3.4)): ``binomial(m, k) x^k (1-x)^(m-k)`` in a
+    product is the Bernstein polynomial ``B(k, m, x)`` (0 outside ``0 <= k <= m``), on kernel
+    terms, without evaluating anything."""
+    tag = t[0]
+    if tag in ("num", "sym"):
+        return t
+    if tag == "pt":
+        return t
+    if tag == "add":
+        return ("add", tuple(fold_bernstein(a, ints) for a in t[1]))
+    if tag in ("sum", "prod"):
+        return (tag, fold_bernstein(t[1], ints | {t[2]}), t[2], t[3], t[4])
+    if tag == "mul":
+        fs = [fold_bernstein(f, ints) for f in _flat_mul(t)]
+        changed = True
+        while changed:
+            changed = False
+            for f in fs:
+                if f[0] != "binom":
+                    continue
+                m, k = f[1], f[2]
+                mk = ("add", (m, ("mul", (("num", Fraction(-1)), k))))
+                for x in sorted({g[1][1] for g in fs if g[0] == "pow" and g[1][0] == "sym"} | {
+                        g[1] for g in fs if g[0] == "sym"}):
+                    if x in ints:
+                        continue
+                    used = [f]
+                    ok = True
+                    for test, want in ((lambda base, x=x: base == ("sym", x), k),
+                                       (lambda base, x=x: _one_minus(base, x), mk)):
+                        hit = None
+                        for g in fs:
+                            if any(g is u for u in used):
+                                continue
+                            base, e = (g[1], g[2]) if g[0] == "pow" else (g, ("num", Fraction(1)))
+                            if test(base) and _same_affine(e, want, ints):
+                                hit = g
+                                break
+                        if hit is not None:
+                            used.append(hit)
+                        elif not _same_affine(want, ("num", Fraction(0)), ints):
+                            ok = False
+                            break
+                    if ok and len(used) > 1:
+                        fs = [g for g in fs if not any(g is u for u in used)] + [("bern", k, m, ("sym", x))]
+                        changed = True
+                        break
+                if changed:
+                    break
+        return ("mul", tuple(fs))
+    if tag == "pow":
+        return ("pow", fold_bernstein(t[1], ints), t[2])
+    if tag == "diff":
+        return ("diff", fold_bernstein(t[1], ints), t[2], t[3])
+    return t
+
+
+def statement(claim: Any, strat: Any) -> Statement | None:
+    """The kernel statement of a claim whose strategy is an identity the kernel reads."""
+    own = getattr(strat, "kernel_statement", None)
+    if callable(own):
+        return own(claim)
+    st = _statement(claim, strat)
+    if st is not None and getattr(strat, "kernel_sides", None) is not None:  # a user's claim file
+        ints = frozenset(st.ints)
+        st = Statement(fold_bernstein(st.lhs, ints), fold_bernstein(st.rhs, ints), st.ints, st.cons,
+                       st.reals)
+    return st
+
+
+def _statement(claim: Any, strat: Any) -> Statement | None:
+    from .strategies import PolyIdentity, SumIdentity, TermIdentity
+
+    symbols = getattr(claim, "symbols", {}) or {}
+    sides = getattr(strat, "kernel_sides", None)
+    try:
+        if isinstance(strat, SumIdentity) and type(strat).__name__ in ("SumIdentity", "UserSumIdentity"):
+            if strat.relations or strat.nonzero:
+                return None
+            pd = strat._pd()
+            st = make_statement(*(sides or (strat.lhs, strat.rhs)), tuple(pd.variables),
+                                [*pd.ineqs, *pd.eqs, *(-h for h in pd.eqs)], symbols)
+            return _substituted(st, strat.subs, symbols) if strat.subs else st
+        if isinstance(strat, TermIdentity) and type(strat).__name__ in ("TermIdentity", "UserTermIdentity"):
+            if strat.nonzero or strat.enumerate_indices is not None:
+                return None
+            d = strat.domain
+            return make_statement(*(sides or (strat.lhs, strat.rhs)), tuple(d.variables),
+                                  [*d.ineqs, *d.eqs, *(-h for h in d.eqs)], symbols)
+        if isinstance(strat, PolyIdentity) and type(strat).__name__ in ("PolyIdentity", "UserPolyIdentity"):
+            if strat.relations:
+                return None
+            st = make_statement(*(sides or (strat.lhs, strat.rhs)), (), [], symbols)
+            return _substituted(st, strat.subs, symbols) if strat.subs else st
+    except (Unsupported, sp.SympifyError, TypeError, ValueError):
+        return None
+    return None
+
+
+def _substituted(st: Statement, subs: dict, symbols: dict, left_only: bool = False) -> Statement:
+    """The statement with the strategy's substitution carried out on kernel terms (no SymPy)."""
+    from casteljau.kernel.normal import subst
+    from casteljau.kernel.terms import free
+
+    m = {str(k): from_sympy(sp.sympify(v)) for k, v in subs.items()}
+    L = subst(st.lhs, m)
+    R = st.rhs if left_only else subst(st.rhs, m)
+    names = set(st.ints)
+    by_name = {str(k): v for k, v in symbols.items() if not isinstance(k, tuple)}
+    reals = tuple((n, _real_domain(by_name.get(n))) for n in sorted((free(L) | free(R)) - names))
+    return Statement(L, R, st.ints, st.cons, reals)
+
+
+# -- search (untrusted) ----------------------------------------------------------------------
+class _Budget:
+    def __init__(self, seconds: float) -> None:
+        self.leaves, self.end = 0, time.perf_counter() + seconds
+
+
+def _grow(cell: P.Cell, leaf: Any, budget: _Budget, failed: list[P.Cell], depth: int = 0) -> Any:
+    if budget.leaves > MAX_LEAVES or time.perf_counter() > budget.end:
+        failed.append(cell)
+        return None
+    try:
+        leaf(cell)
+        budget.leaves += 1
+        return ["leaf"]
+    except NeedSplit as s:
+        if depth >= MAX_DEPTH:
+            failed.append(cell)
+            return None
+        f = s.form
+        below = _grow(cell.meet(P.add(P.scale(f, -1), P.lin(const=-1))), leaf, budget, failed, depth + 1)
+        above = _grow(cell.meet(f), leaf, budget, failed, depth + 1)
+        if below is None or above is None:
+            return None
+        return ["split", lin_to_json(f), [below, above]]
+    except (LeafFail, Unsupported, ArithmeticError):
+        failed.append(cell)
+        return None
+
+
+def search_cover(st: Statement, seconds: float = 60.0) -> tuple[dict[str, Any] | None, list[P.Cell]]:
+    """A cover certificate for ``st`` and the cells where none was found."""
+    reals = st.real_domains()
+    base = st.cell()
+    blocks = Blocks(st.lhs, st.rhs, base.variables)
+    budget, failed = _Budget(seconds), []
+    trees: dict[str, Any] = {}
+    for fam in sorted(blocks.families):
+        tree = _grow(blocks.family_cell(fam, base), lambda c, f=fam: blocks.leaf(f, c, reals), budget,
+                     failed)
+        if tree is None:
+            return None, failed
+        trees[fam] = tree
+    if blocks.free_terms:
+        tree = _grow(base, lambda c: terms_vanish(blocks.free_terms, c, reals), budget, failed)
+        if tree is None:
+            return None, failed
+        trees[""] = tree
+    return {"kind": "cover", "trees": trees}, []
+
+
+def search_refutation(st: Statement, cells: list[P.Cell], radius: int = 40, tries: int = 60,
+                      seconds: float = 30.0) -> dict[str, Any] | None:
+    """A point of one of ``cells`` (restricted to the statement's indices) refuting ``st``."""
+    end = time.perf_counter() + seconds
+    seen: set[tuple] = set()
+    params = st.ints
+
+    def attempt(env: dict[str, int]) -> dict[str, Any] | None:
+        key = tuple(env.get(v) for v in params)
+        if key in seen or None in key:
+            return None
+        seen.add(key)
+        cert = {"kind": "refute", "point": {v: env[v] for v in params}}
+        return cert if check(st, cert).level == "refuted" else None
+
+    for cell in [*cells, st.cell()]:
+        box = _window(_project(cell, params), radius)
+        if box is None:
+            continue
+        try:
+            for _, env in zip(range(tries), box.points(), strict=False):
+                found = attempt(env)
+                if found is not None:
+                    return found
+                if time.perf_counter() > end:
+                    return None
+        except (P.Unbounded, ArithmeticError, Unsupported):
+            continue
+    # the statement's own constants (a factor 0**((n - 1000)**2) is 1 at n = 1000 only)
+    consts = sorted({s * c + d for c in _constants(st.lhs) | _constants(st.rhs) for s in (1, -1)
+                     for d in (-1, 0, 1)},
+                    key=abs)[:40]
+    base = st.cell()
+    import itertools
+
+    for values in itertools.islice(itertools.product(consts, repeat=len(params)), 2000):
+        env = dict(zip(params, values, strict=True))
+        if base.contains(env):
+            found = attempt(env)
+            if found is not None:
+                return found
+        if time.perf_counter() > end:
+            break
+    return None
+
+
+def _project(cell: P.Cell, keep: tuple[str, ...]) -> P.Cell:
+    """The cell's shadow on the variables ``keep`` (exact elimination of the others)."""
+    rows: list | None = list(cell.ineqs)
+    for v in cell.variables:
+        if v not in keep and rows is not None:
+            rows = P._eliminate(rows, v)
+    if rows is None:
+        return P.Cell(tuple(keep), ())
+    return P.Cell(tuple(keep), tuple(rows))
+
+
+def _constants(t: Any) -> set[int]:
+    """The integers written in a term (candidate index values for a refutation)."""
+    out: set[int] = set()
+    if t[0] == "num":
+        if t[1].denominator == 1 and abs(t[1]) <= 10**6:
+            out.add(int(t[1]))
+        return out
+    for a in t[1:]:
+        if isinstance(a, tuple) and a and isinstance(a[0], str):
+            out |= _constants(a)
+        elif isinstance(a, tuple):
+            for x in a:
+                if isinstance(x, tuple) and x and isinstance(x[0], str):
+                    out |= _constants(x)
+    return out
+
+
+def _window(cell: P.Cell, radius: int) -> P.Cell | None:
+    """The cell cut to a window of ``radius`` points per variable, placed at the cell's own
+    bounds (``n >= 200`` is searched from 200 on, not around 0)."""
+    box = cell
+    for v in cell.variables:
+        try:
+            lo, hi = box._bounds(v, list(box.ineqs))
+        except P.Unbounded:
+            lo = hi = None
+            try:  # one side may still be bounded
+                lo = box.meet(P.lin({v: -1}, 10**9))._bounds(v, list(box.ineqs) + [P.lin({v: -1}, 10**9)])[0]
+            except P.Unbounded:
+                pass
+            try:
+                hi = box.meet(P.lin({v: 1}, 10**9))._bounds(v, list(box.ineqs) + [P.lin({v: 1}, 10**9)])[1]
+            except P.Unbounded:
+                pass
+            if lo is not None and lo <= -10**9:
+                lo = None
+            if hi is not None and hi >= 10**9:
+                hi = None
+        if lo is not None and hi is not None and lo > hi:
+            return None
+        if lo is None and hi is None:
+            lo, hi = -radius, radius
+        elif lo is None:
+            lo = hi - 2 * radius
+        elif hi is None or hi > lo + 2 * radius:
+            hi = lo + 2 * radius
+        box = box.meet(P.lin({v: 1}, -lo), P.lin({v: -1}, hi))
+    return box
+
+
+def general(st: Statement, seconds: float = 60.0) -> tuple[dict[str, Any] | None, Any]:
+    """(certificate, judgement) of the kernel's general route for ``st``."""
+    if not st.ints:
+        cert = {"kind": "exact"}
+        return cert, check(st, cert)
+    try:
+        cert, failed = search_cover(st, seconds)
+    except (Unsupported, LeafFail) as exc:
+        cert, failed = None, []
+        why = str(exc)
+    else:
+        why = "no cover certificate found"
+    if cert is not None:
+        j = check(st, cert)
+        if j.proved:
+            return cert, j
+        why = j.detail
+    try:
+        cells = failed or [st.cell()]
+        ref = search_refutation(st, cells)
+    except (Unsupported, LeafFail):
+        ref = None
+    if ref is not None:
+        return ref, check(st, ref)
+    from casteljau.kernel.check import fail
+
+    return None, fail(why)

@@ -1,0 +1,143 @@
+"""The trusted kernel alone: its language, its cells, its certificates (no prover involved)."""
+
+from __future__ import annotations
+
+import ast
+from fractions import Fraction
+from pathlib import Path
+
+import pytest
+import sympy as sp
+
+from casteljau.kernel import FIXED, GENERAL, NONE, REFUTED, Judgement, Statement, check, from_sympy
+from casteljau.kernel import polytope as P
+from casteljau.proofs import kernel_bridge as kb
+
+n, i, j = sp.symbols("n i j", integer=True)
+t = sp.Symbol("t")
+b = sp.IndexedBase("b")
+I01 = ("interval", Fraction(0), Fraction(1))
+
+
+def S(lhs, rhs, ints=(), cons=(), reals=()):
+    return Statement(from_sympy(lhs), from_sympy(rhs), tuple(map(str, ints)),
+                     tuple(from_sympy(sp.sympify(c)) for c in cons), tuple(reals))
+
+
+def general(st):
+    cert, j = kb.general(st, seconds=20)
+    return j
+
+
+def test_only_the_kernel_makes_judgements():
+    with pytest.raises(TypeError):
+        Judgement(GENERAL, "forged")
+    root = Path(__file__).resolve().parent.parent
+    for f in root.rglob("*.py"):
+        if "kernel" in f.parts or ".git" in f.parts or f.name == Path(__file__).name:
+            continue
+        text = f.read_text(encoding="utf-8")
+        assert "_SEAL" not in text and "kernel.check._j" not in text, f
+
+
+def test_kernel_imports_no_other_layer():
+    root = Path(__file__).resolve().parent.parent / "kernel"
+    for f in root.glob("*.py"):
+        tree = ast.parse(f.read_text(encoding="utf-8"))
+        for node in ast.walk(tree):
+            if isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+                assert not node.module.startswith("casteljau"), f
+            if isinstance(node, ast.Import):
+                assert not any(a.name.startswith("casteljau") for a in node.names), f
+
+
+def test_cells_cover_and_imply():
+    c = P.Cell(("n", "i"), (P.lin({"n": 1}), P.lin({"i": 1}), P.lin({"n": 1, "i": -1})))
+    assert c.implies(P.lin({"n": 1, "i": 1}))
+    assert not c.implies(P.lin({"i": 1}, -1))
+    assert len(list(c.meet(P.lin({"n": -1}, 3)).points())) == 10
+    deep = P.Cell(("i",), (P.lin({"i": 1}, 200), P.lin({"i": -1}, 5)))
+    assert len(list(deep.points())) == 206  # i = -200 .. 5: the polytope, not a box
+
+
+def test_poles_are_never_cancelled():
+    with sp.evaluate(False):
+        e = (2 * t - 1) / (2 * t - 1)
+    j1 = check(S(e, 1, reals=(("t", I01),)), {"kind": "exact"})
+    assert j1.level == REFUTED and "1/2" in j1.counterexample["undefined"]
+    j2 = check(S(e, 1, reals=(("t", ("interval", Fraction(1), Fraction(2))),)), {"kind": "exact"})
+    assert j2.level == GENERAL
+    with sp.evaluate(False):
+        f = sp.binomial(20, n) * (1 / sp.binomial(20, n))
+    assert general(S(f, 1, (n,), (n,))).level == REFUTED
+
+
+def test_undefined_is_never_zero_and_empty_sums_are_zero():
+    with sp.evaluate(False):
+        g = sp.factorial(i - 1) * 0
+    assert check(S(g, 0, (i,), (i,)), {"kind": "fixed", "max_n": 5}).level == REFUTED
+    with sp.evaluate(False):
+        e = sp.Sum(t**j, (j, 3, 0)) + t
+    assert check(S(e, t, reals=(("t", I01),)), {"kind": "exact"}).level == GENERAL
+
+
+def test_case_splits_keep_every_cell():
+    lhs = sp.Sum(sp.S.Zero ** (n - 21) * b[j], (j, 0, n - 21))
+    st = S(lhs, lhs + sp.binomial(n, 17) * sp.binomial(17, n) * b[1], (n,), (n,))
+    jg = general(st)
+    assert jg.level == REFUTED and jg.counterexample["n"] == 17
+
+
+def test_values_past_max_n():
+    assert general(S(sp.binomial(n, 14), 0, (n,), (n,))).level == REFUTED
+    assert check(S(sp.binomial(n, 14), 0, (n,), (n,)), {"kind": "fixed", "max_n": 12}).level == FIXED
+
+
+def test_fixed_check_is_never_vacuous():
+    j1 = check(S(n, n + 1, (n,), (n - 50,)), {"kind": "fixed", "max_n": 12})
+    assert j1.level == NONE and "never vacuous" in j1.detail
+
+
+def test_forged_trees_are_rejected():
+    st = S(sp.binomial(n, i), sp.binomial(n - 1, i) + sp.binomial(n - 1, i - 1), (n, i), (n, i, n - i))
+    # Pascal for n >= 0 is false at n = i = 0 with SymPy's binomial? (binomial(-1, 0) = 1): true;
+    # the zero-convention form is false there; a bare leaf is no proof either way
+    assert check(st, {"kind": "cover", "trees": {"": ["leaf"]}}).level == NONE
+    assert check(st, {"kind": "cover", "trees": {"": ["split", {"c": {"n": "1"}, "k": "0"},
+                                                       [["leaf"]]]}}).level == NONE
+
+
+def test_pascal_and_sums_for_all_n():
+    st = S(sp.binomial(n, i), sp.binomial(n - 1, i) + sp.binomial(n - 1, i - 1), (n, i),
+           (n - 1, i, n - i))
+    assert general(st).level == GENERAL
+    st2 = S(sp.Sum(b[j + 1], (j, 0, n - 1)), sp.Sum(b[j], (j, 1, n)), (n,), (n,))
+    assert general(st2).level == GENERAL
+    st3 = S(sp.Sum(b[j + 1], (j, 0, n)), sp.Sum(b[j], (j, 1, n)), (n,), (n,))
+    assert general(st3).level == REFUTED
+
+
+def test_recheck_reads_only_the_kernel(tmp_path):
+    import json
+    import subprocess
+    import sys
+
+    st = S(sp.Sum(b[j + 1], (j, 0, n - 1)), sp.Sum(b[j], (j, 1, n)), (n,), (n,))
+    cert, judged = kb.general(st)
+    rec = {"id": "x:1", "verdict": "PROVED_GENERAL",
+           "kernel": {"statement": st.to_json(), "general": {"cert": cert, "level": judged.level}}}
+    bad = {"id": "x:2", "verdict": "PROVED_GENERAL",
+           "kernel": {"statement": st.to_json(), "general": {"cert": {"kind": "cover", "trees": {
+               "b/1": ["leaf"]}}, "level": "general"}}}
+    f = tmp_path / "r.json"
+    f.write_text(json.dumps({"claims": [rec]}))
+    code = "import sys; from casteljau.kernel.recheck import main; r = main([sys.argv[1]]); " \
+           "assert not any(m.startswith('casteljau.proofs') or m.startswith('casteljau.symbolic') " \
+           "for m in sys.modules), sorted(sys.modules); sys.exit(r)"
+    assert subprocess.run([sys.executable, "-c", code, str(f)]).returncode == 0
+    f.write_text(json.dumps({"claims": [rec, bad]}))
+    out = subprocess.run([sys.executable, "-m", "casteljau.kernel.recheck", str(f)], capture_output=True,
+                         text=True)
+    assert out.returncode == 1 and "x:2" in out.stdout
+    f.write_text("{")
+    assert subprocess.run([sys.executable, "-m", "casteljau.kernel.recheck", str(f)]).returncode == 2
