@@ -105,49 +105,51 @@ def _safe(fn, *args) -> tuple[Any, str | None]:
 
 
 def numeric_at(claim: Claim, cex: dict[str, Any], cfg: Config) -> bool | None:
-    """The numeric encoding at a counterexample's point: True if its sides agree there."""
+    """The numeric encoding at a kernel counterexample's point (its index and real values): True
+    if the numeric values contradict the kernel's exact ones there, False if they confirm them,
+    None if the point cannot be rebuilt numerically (control points are not)."""
     from fractions import Fraction
 
     from . import numcheck
 
-    if claim.numeric is None:
+    if claim.numeric is None or "lhs" not in cex or "rhs" not in cex:
+        return None
+    if any("[" in str(k) for k in cex):  # control points: not rebuilt here (no comparison)
         return None
     rng = random.Random(f"{cfg.seed}:{claim.id}:at")
     base = numcheck.samples(claim.symbols, rng, 1)
     if not base:
         return None
     env = dict(base[0])
-    for sym, dom in claim.symbols.items():
-        name = str(sym)
-        if name not in cex or isinstance(sym, tuple):
-            if type(dom).__name__ in ("Natural", "IndexRange") and name in env:
-                return None  # the point is not fully known
-            continue
-        try:
+    try:
+        for sym, dom in claim.symbols.items():
+            name = str(sym)
+            if isinstance(sym, tuple):
+                continue
+            if name not in cex:
+                if type(dom).__name__ in ("Natural", "IndexRange", "Interval", "Real", "Positive"):
+                    return None  # the point is not fully known
+                continue
             val = Fraction(str(cex[name]))
-        except (ValueError, ZeroDivisionError):
-            return None
-        env[name] = int(val) if type(dom).__name__ in ("Natural", "IndexRange") else val
-    ns = numcheck.namespace(env, rng)
+            env[name] = int(val) if type(dom).__name__ in ("Natural", "IndexRange") else val
+        want = (Fraction(str(cex["lhs"])), Fraction(str(cex["rhs"])))
+    except (ValueError, ZeroDivisionError, TypeError):
+        return None
     tol = numcheck.tolerance(cfg.digits)
     with mpmath.workdps(cfg.digits):
+        ns = numcheck.namespace(env, rng)
         try:
             lhs, rhs, scale = numcheck.sides(claim.numeric, ns)
-            err = numcheck.error(lhs, rhs, scale)
         except (ZeroDivisionError, ValueError, ArithmeticError):
-            return False
-        if err > tol:
-            return False
-        # the numeric sides agree there: a conflict only if the kernel's exact difference is one
-        # the numeric check resolves (a difference of 10^-60 is below 50 digits: no conflict)
-        try:
-            a, b = Fraction(str(cex["lhs"])), Fraction(str(cex["rhs"]))
-        except (KeyError, ValueError, ZeroDivisionError):
             return None
-        size = max(mpmath.mpf(1), abs(mpmath.mpf(a.numerator) / a.denominator),
-                   abs(mpmath.mpf(b.numerator) / b.denominator), mpmath.mpf(scale))
-        gap = abs(mpmath.mpf((a - b).numerator) / (a - b).denominator) / size
-    return True if gap > 1000 * tol else None
+
+        def first(v: Any) -> Any:
+            return v[0] if hasattr(v, "__len__") and not isinstance(v, str) and len(v) else v
+
+        got = [mpmath.mpf(first(lhs)), mpmath.mpf(first(rhs))]
+        size = max([mpmath.mpf(1), mpmath.mpf(scale)] + [abs(x) for x in got])
+        off = max(abs(g - mpmath.mpf(w.numerator) / w.denominator) for g, w in zip(got, want, strict=True))
+    return bool(off > tol * size * 1000)
 
 
 def premises_of(strat: Any) -> tuple[str, ...]:
@@ -204,8 +206,10 @@ def run_claim(claim: Claim, cfg: Config) -> dict[str, Any]:
             exact = attest(exact, claim, strat, "exact", cfg, kernel_rec)
     numeric, err3 = _safe(strat.numeric, claim, cfg.digits, cfg.seed) if claim.numeric or getattr(
         strat, "numeric_check", None) else (None, None)
-    if exact is not None and exact.status == REFUTED and numeric is not None and (
-            claim.numeric or getattr(strat, "numeric_check", None)):
+    # a user's claim: its numeric encoding reads the same formula, so it can be evaluated at the
+    # kernel's counterexample (same point, same control-point values) and must confirm it
+    if exact is not None and exact.status == REFUTED and numeric is not None and claim.numeric \
+            and st is not None and not is_project_claim(claim):
         exact.numeric_at, _ = _safe(numeric_at, claim, exact.counterexample or {}, cfg)
     errors = [e for e in (err1, err2, err3) if e]
     general = general or Outcome(FAILED, "error")

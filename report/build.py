@@ -133,6 +133,18 @@ def _numeric(num: dict | None) -> str:
     return text
 
 
+def _trust(rec: dict[str, Any]) -> str:
+    """What a PROVED verdict rests on: the kernel's check, assumed steps, or a legacy prover."""
+    if rec.get("verdict") not in ("PROVED_GENERAL", "PROVED_FIXED"):
+        return ""
+    n = len(rec.get("assumed") or [])
+    parts = ["checked by the kernel" if rec.get("kernel_checked") else
+             "not yet checked by the kernel (legacy prover)"]
+    if n:
+        parts.append(f"{n} assumed step{'s' if n > 1 else ''} (argued in words)")
+    return "[" + "; ".join(parts) + "] "
+
+
 def _claim_view(rec: dict[str, Any], by_id: dict[str, dict[str, Any]]) -> dict[str, Any]:
     corrected = by_id.get(rec.get("corrected_by") or "")
     ev = rec.get("evidence") or {}
@@ -147,7 +159,8 @@ def _claim_view(rec: dict[str, Any], by_id: dict[str, dict[str, Any]]) -> dict[s
     return {
         "id": rec["id"], "title": rec["title"], "location": rec["location"],
         "statement": Tex(rec["statement_latex"]), "badge": badge(rec["verdict"]),
-        "method": rec.get("method") or "", "certificate": _short(rec.get("certificate") or ""),
+        "method": _trust(rec) + (rec.get("method") or ""),
+        "certificate": _short(rec.get("certificate") or ""),
         "exact": exact_text, "numeric": _numeric(rec.get("numeric")),
         "reason": rec.get("reason") or "", "counterexample": _cex(rec.get("counterexample")),
         "difference": _short(difference, 1, 200),
