@@ -216,7 +216,7 @@ class Blocks:
         base_name, d = fam.rsplit("/", 1)
         return P.Cell(base.variables + tuple(f"{base_name}#{j}" for j in range(int(d))), base.ineqs)
 
-    def leaf(self, fam: str, cell: P.Cell, reals: dict) -> str:
+    def leaf(self, fam: str, cell: P.Cell, reals: dict, hyps: tuple = ()) -> str:
         active = []
         for coeff, cons in self.families[fam]:
             state = "in"
@@ -233,4 +233,4 @@ class Blocks:
                 active.append(coeff)
         if not active:
             return "no point of this family here"
-        return terms_vanish(active, cell, reals)
+        return terms_vanish(active, cell, reals, hyps)

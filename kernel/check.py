@@ -35,7 +35,7 @@ from typing import Any
 
 from . import polytope as P
 from .blocks import Blocks
-from .evaluate import Evaluator, RealDomain, sample_value
+from .evaluate import Evaluator, Excluded, RealDomain, sample_value
 from .normal import LeafFail, NeedSplit, affine
 from .terms import Term, Undefined, Unsupported, from_json, show, to_json, validate
 
@@ -75,20 +75,22 @@ def fail(detail: str) -> Judgement:
 @dataclass(frozen=True)
 class Statement:
     """``lhs == rhs`` for all integer ``ints`` with every ``cons`` (affine terms) ``>= 0`` and all
-    real symbols in their domains; ``("region",)`` marks a real symbol whose true domain is a
-    region the kernel does not model (then no division by it is accepted and no point outside
-    is used to refute)."""
+    real symbols in their domains at which every ``hyps`` term (each defined on the whole domain)
+    is nonzero; ``("region",)`` marks a real symbol whose true domain is a region the kernel does
+    not model (then no division by it is accepted and no point outside is used to refute)."""
 
     lhs: Term
     rhs: Term
     ints: tuple[str, ...] = ()
     cons: tuple[Term, ...] = ()
     reals: tuple[tuple[str, RealDomain], ...] = ()
+    hyps: tuple[Term, ...] = ()
 
     def to_json(self) -> dict[str, Any]:
         return {"lhs": to_json(self.lhs), "rhs": to_json(self.rhs), "ints": list(self.ints),
                 "cons": [to_json(c) for c in self.cons],
-                "reals": [[n, to_json(d)] for n, d in self.reals]}
+                "reals": [[n, to_json(d)] for n, d in self.reals],
+                "hyps": [to_json(h) for h in self.hyps]}
 
     @staticmethod
     def from_json(j: dict[str, Any]) -> Statement:
@@ -96,7 +98,8 @@ class Statement:
             return Statement(validate(from_json(j["lhs"])), validate(from_json(j["rhs"])),
                              tuple(map(str, j["ints"])),
                              tuple(validate(from_json(c)) for c in j["cons"]),
-                             tuple((str(n), from_json(d)) for n, d in j["reals"]))
+                             tuple((str(n), from_json(d)) for n, d in j["reals"]),
+                             tuple(validate(from_json(h)) for h in j.get("hyps", [])))
         except (KeyError, TypeError, ValueError, AttributeError) as exc:
             raise Unsupported(f"malformed statement: {exc}") from exc
 
@@ -123,7 +126,8 @@ class Statement:
 
 
 def _at(st: Statement, env: dict[str, int], ev: Evaluator) -> tuple[bool, dict[str, Any] | None]:
-    """Both sides at one index point: (equal, counterexample)."""
+    """Both sides at one index point: (equal, counterexample); raises :class:`Excluded` where a
+    hypothesis is 0."""
     where: dict[str, Any] = dict(env)
     try:
         a, b = ev.values([st.lhs, st.rhs], env)
@@ -138,7 +142,7 @@ def _at(st: Statement, env: dict[str, int], ev: Evaluator) -> tuple[bool, dict[s
             if d[0] == "interval":
                 pt[x] = d[1] + (d[2] - d[1]) * Fraction((5 * k + 2) % 17 + 1, 19)
         va, vb = sample_value(a, names, pt), sample_value(b, names, pt)
-        if va is not None and vb is not None and va != vb:
+        if ev.hyps_hold(pt) and va is not None and vb is not None and va != vb:
             shown = {x: str(v) for x, v in pt.items() if x in {n for n, _ in st.reals} or "[" in x}
             return False, {**where, **shown, "lhs": str(va), "rhs": str(vb)}
     return False, {**where, "note": "the sides differ as rational functions"}
@@ -147,8 +151,11 @@ def _at(st: Statement, env: dict[str, int], ev: Evaluator) -> tuple[bool, dict[s
 def check_exact(st: Statement) -> Judgement:
     if st.ints:
         return fail("an exact identity certificate needs a statement without index symbols")
-    ev = Evaluator(st.real_domains())
-    ok, cex = _at(st, {}, ev)
+    ev = Evaluator(st.real_domains(), st.hyps)
+    try:
+        ok, cex = _at(st, {}, ev)
+    except Excluded:
+        return fail("a nonzero hypothesis is identically 0 (never vacuous)")
     if ok:
         return _j(GENERAL, "equal rational functions over Q, defined on the whole domain",
                   checked=("all values",))
@@ -157,21 +164,29 @@ def check_exact(st: Statement) -> Judgement:
 
 
 def check_fixed(st: Statement, max_n: int) -> Judgement:
-    ev = Evaluator(st.real_domains())
+    ev = Evaluator(st.real_domains(), st.hyps)
     try:
         pts = list(st.cell(max_n).points())
     except P.Unbounded as exc:
         return fail(f"the domain with n <= {max_n} is unbounded: {exc}")
     if not pts:
         return fail(f"no integer point of the domain with n <= {max_n} (never vacuous)")
+    out = 0
     for env in pts:
-        ok, cex = _at(st, env, ev)
+        try:
+            ok, cex = _at(st, env, ev)
+        except Excluded:
+            out += 1
+            continue
         if not ok:
             return _j(REFUTED, "a point of the domain where the sides differ or are undefined",
                       counterexample=cex)
-    names = ", ".join(st.ints)
-    return _j(FIXED, f"exact at all {len(pts)} integer points ({names}) of the domain with "
-                     f"unbounded integers <= {max_n}", checked=(f"{len(pts)} points, max_n = {max_n}",))
+    if out == len(pts):
+        return fail(f"a nonzero hypothesis is 0 at every point with n <= {max_n} (never vacuous)")
+    names, n = ", ".join(st.ints), len(pts) - out
+    return _j(FIXED, f"exact at all {n} integer points ({names}) of the domain with unbounded "
+                     f"integers <= {max_n}" + (f" ({out} excluded by a hypothesis)" if out else ""),
+              checked=(f"{n} points, max_n = {max_n}",))
 
 
 def check_refute(st: Statement, point: dict[str, Any]) -> Judgement:
@@ -181,7 +196,10 @@ def check_refute(st: Statement, point: dict[str, Any]) -> Judgement:
         return fail("a refutation must give every index symbol an integer value")
     if not st.cell().contains(env):
         return fail(f"the point {env} is not in the domain")
-    ok, cex = _at(st, env, Evaluator(st.real_domains()))
+    try:
+        ok, cex = _at(st, env, Evaluator(st.real_domains(), st.hyps))
+    except Excluded:
+        return fail(f"a nonzero hypothesis is 0 at {env}")
     if ok:
         return fail(f"the sides are equal at {env}")
     return _j(REFUTED, "a point of the domain where the sides differ or are undefined",
@@ -216,6 +234,23 @@ def walk_tree(tree: Any, cell: P.Cell, leaf: Any, depth: int = 0) -> int:
     return walk_tree(tree[2][0], below, leaf, depth + 1) + walk_tree(tree[2][1], above, leaf, depth + 1)
 
 
+def _real_hyps(st: Statement, reals: dict[str, RealDomain]) -> tuple:
+    """The hypotheses as polynomials in the real symbols (a cover reads no other kind)."""
+    from .terms import free
+
+    if not st.hyps:
+        return ()
+    if any(free(h) - set(reals) or _has_point(h) for h in st.hyps):
+        raise Unsupported("a cover with a hypothesis on indices or points")
+    ev = Evaluator(reals, st.hyps)
+    ev.values([], {})
+    return ev.hyp_polys
+
+
+def _has_point(t: Any) -> bool:
+    return isinstance(t, tuple) and (t[:1] == ("pt",) or any(_has_point(a) for a in t))
+
+
 def check_cover(st: Statement, trees: dict[str, Any]) -> Judgement:
     reals = st.real_domains()
     base = st.cell()
@@ -227,12 +262,14 @@ def check_cover(st: Statement, trees: dict[str, Any]) -> Judgement:
     leaves = 0
     from .normal import terms_vanish
 
+    hyps = _real_hyps(st, reals)
     for fam in sorted(need):
         if fam == "":
-            leaves += walk_tree(trees[""], base, lambda c: terms_vanish(blocks.free_terms, c, reals))
+            leaves += walk_tree(trees[""], base, lambda c: terms_vanish(blocks.free_terms, c, reals,
+                                                                        hyps))
         else:
             cell = blocks.family_cell(fam, base)
-            leaves += walk_tree(trees[fam], cell, lambda c, f=fam: blocks.leaf(f, c, reals))
+            leaves += walk_tree(trees[fam], cell, lambda c, f=fam: blocks.leaf(f, c, reals, hyps))
     return _j(GENERAL, f"for all integer points of the domain: {leaves} cell(s), each rewrite "
                        "certified by exact elimination, the remainder 0 over Q",
               checked=("all " + ", ".join(params) if params else "all values",))
@@ -340,7 +377,7 @@ def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] |
         if kind == "cover":
             return check_cover(st, dict(cert["trees"]))
         return fail(f"unknown certificate kind {kind!r}")
-    except (LeafFail, Unsupported, Undefined, KeyError, TypeError, ValueError) as exc:
+    except (LeafFail, Unsupported, Undefined, Excluded, KeyError, TypeError, ValueError) as exc:
         return fail(f"certificate rejected: {type(exc).__name__}: {exc}")
 
 

@@ -8,7 +8,8 @@ coordinate an independent symbol).  Every partial operation is checked where it 
   needs an integer exponent;
 * a division by ``N/D`` needs ``N != 0`` on the **whole** declared domain of the real symbols
   (:func:`nonzero_on`: exact root isolation by Sturm sequences for one variable, sign of the
-  coefficients for positive variables); a zero in the domain is :class:`Undefined` with the point;
+  coefficients for positive variables) once the irreducible factors of the statement's nonzero
+  hypotheses are divided out; a zero in the domain is :class:`Undefined` with the point;
 * an empty sum is 0 and an empty product 1 (never Karr's convention);
 * ``binom`` is 0 outside ``0 <= b <= a``; ``sbinom`` is SymPy's ``binomial`` for integers.
 
@@ -156,12 +157,32 @@ def _root_in(p: flint.fmpq_poly, dom: RealDomain) -> str | None:
     return None
 
 
+class Excluded(Exception):
+    """The point is outside the statement's domain: a nonzero hypothesis is 0 there."""
+
+
+def _hyp_free(poly: flint.fmpq_mpoly, hyps: tuple[flint.fmpq_mpoly, ...]) -> flint.fmpq_mpoly:
+    """``poly`` without its irreducible factors that divide a hypothesis (nonzero by hypothesis)."""
+    if not hyps or poly.is_constant():
+        return poly
+    known = {str(f / f.leading_coefficient()) for h in hyps for f, _ in h.factor()[1]}
+    c, facs = poly.factor()
+    out = poly.context().constant(c)
+    for f, e in facs:
+        if str(f / f.leading_coefficient()) not in known:
+            out *= f ** e
+    return out
+
+
 def nonzero_on(poly: flint.fmpq_mpoly, names: tuple[str, ...], reals: dict[str, RealDomain],
-               what: str) -> None:
+               what: str, hyps: tuple[flint.fmpq_mpoly, ...] = ()) -> None:
     """Raise :class:`Undefined` if ``poly`` vanishes somewhere on the domain,
-    :class:`Unsupported` if that cannot be decided; return if it is nonzero everywhere."""
+    :class:`Unsupported` if that cannot be decided; return if it is nonzero everywhere.
+    ``hyps`` (polynomials of the same ring) are nonzero by hypothesis, and so is every
+    irreducible factor of theirs."""
     if poly.is_zero():
         raise Undefined(f"division by {what} = 0")
+    poly = _hyp_free(poly, hyps)
     degs = poly.degrees()
     used = [names[k] for k, d in enumerate(degs) if d > 0]
     if not used:
@@ -252,8 +273,9 @@ class RF:
 class Evaluator:
     """Evaluates terms of one statement; ``reals`` are the declared real symbols."""
 
-    def __init__(self, reals: dict[str, RealDomain]) -> None:
-        self.reals = reals
+    def __init__(self, reals: dict[str, RealDomain], hyps: tuple[Term, ...] = ()) -> None:
+        self.reals, self.hyps = reals, hyps
+        self.hyp_polys: tuple[flint.fmpq_mpoly, ...] = ()
 
     def atoms(self, t: Term, env: dict[str, int], out: set[str]) -> set[str]:
         tag = t[0]
@@ -278,18 +300,28 @@ class Evaluator:
     def values(self, terms: list[Term], env: dict[str, int]) -> list[RF]:
         """Each term's value at ``env`` (all in one polynomial ring)."""
         atoms: set[str] = set()
-        for t in terms:
+        for t in (*terms, *self.hyps):
             self.atoms(t, env, atoms)
         names = (tuple(sorted(self.reals)) + tuple(sorted(atoms))) or ("_",)
         self.names, self.ctx = names, _ctx(names)
         self.gens = dict(zip(names, self.ctx.gens(), strict=True))
+        self.hyp_polys = ()
+        hv = [self.val(h, env) for h in self.hyps]  # each defined on the whole domain
+        if any(v.num.is_zero() for v in hv):
+            raise Excluded("a nonzero hypothesis is 0 here")
+        self.hyp_polys = tuple(v.num for v in hv)
         return [self.val(t, env) for t in terms]
+
+    def hyps_hold(self, point: dict[str, Fraction]) -> bool:
+        """Every hypothesis is nonzero at a rational point (of the ring of the last values)."""
+        args = [_q(point.get(x, Fraction(0))) for x in self.names]
+        return all(h(*args) != 0 for h in self.hyp_polys)
 
     def const(self, q: Fraction) -> RF:
         return RF(self.ctx.constant(_q(q)), self.ctx.constant(1))
 
     def _div(self, a: RF, b: RF, what: str) -> RF:
-        nonzero_on(b.num, self.names, self.reals, what)
+        nonzero_on(b.num, self.names, self.reals, what, self.hyp_polys)
         return RF(a.num * b.den, a.den * b.num)
 
     def val(self, t: Term, env: dict[str, int]) -> RF:

@@ -84,8 +84,8 @@ class Normal:
 class Normalizer:
     """Normal forms on one cell; ``ints`` index symbols, ``reals`` the real symbols' domains."""
 
-    def __init__(self, cell: P.Cell, reals: dict[str, RealDomain]) -> None:
-        self.cell, self.reals = cell, reals
+    def __init__(self, cell: P.Cell, reals: dict[str, RealDomain], hyps: tuple = ()) -> None:
+        self.cell, self.reals, self.hyps = cell, reals, hyps  # hyps: nonzero, in the reals' ring
         self.ints = frozenset(cell.variables)
         names = tuple(sorted(self.ints)) + tuple(sorted(reals))
         self.names, self.ctx = names or ("_",), _ctx(names)
@@ -155,7 +155,7 @@ class Normalizer:
         for mon, c in p.to_dict().items():
             d[tuple(mon[offs:])] = c
         try:
-            nonzero_on(rctx.from_dict(d), reals, self.reals, str(p))
+            nonzero_on(rctx.from_dict(d), reals, self.reals, str(p), self.hyps)
             return True
         except (Undefined, Unsupported):
             return False
@@ -392,12 +392,14 @@ def eliminate_equalities(terms: list[Term], cell: P.Cell) -> tuple[list[Term], P
     return terms, cell
 
 
-def terms_vanish(terms: list[Term], cell: P.Cell, reals: dict[str, RealDomain]) -> str:
-    """``sum(terms) == 0`` at every integer point of ``cell`` (raises LeafFail / NeedSplit)."""
+def terms_vanish(terms: list[Term], cell: P.Cell, reals: dict[str, RealDomain],
+                 hyps: tuple = ()) -> str:
+    """``sum(terms) == 0`` at every integer point of ``cell`` (raises LeafFail / NeedSplit);
+    ``hyps``: polynomials in the real symbols that are nonzero by hypothesis."""
     if cell.empty():
         return "empty cell"
     terms, cell = eliminate_equalities(terms, cell)
-    nz = Normalizer(cell, reals)
+    nz = Normalizer(cell, reals, hyps)
     nts = [nt for nt in (nz.normal(t) for t in terms) if not nt.zero]
     if not nts:
         return "every term is 0"

@@ -43,9 +43,32 @@ def _real_domain(dom: Any) -> tuple:
     return ("region",)
 
 
-def make_statement(lhs: Any, rhs: Any, ints: tuple, cons: list, symbols: dict[Any, Any]) -> Statement:
-    """The kernel statement ``lhs == rhs`` for integers ``ints`` with ``cons >= 0``."""
-    L, R = from_sympy(sp.sympify(lhs)), from_sympy(sp.sympify(rhs))
+def _domains_by_name(symbols: dict[Any, Any]) -> dict[str, Any]:
+    """Each declared symbol's domain by name; a symbol of a joint region (a tuple key) has the
+    region (never its SymPy assumptions alone)."""
+    out: dict[str, Any] = {}
+    for k, v in symbols.items():
+        for x in (k if isinstance(k, tuple) else (k,)):
+            out.setdefault(str(x), v if not isinstance(k, tuple) else "a joint region")
+    return out
+
+
+def _assumed_domain(sym: Any) -> tuple:
+    """A real symbol's domain from its SymPy assumptions (``positive=True``, ``real=True``)."""
+    if getattr(sym, "is_positive", None) is True:
+        return ("positive",)
+    if getattr(sym, "is_real", None) is True:
+        return ("real",)
+    return ("region",)
+
+
+def make_statement(lhs: Any, rhs: Any, ints: tuple, cons: list, symbols: dict[Any, Any],
+                   nonzero: tuple = ()) -> Statement:
+    """The kernel statement ``lhs == rhs`` for integers ``ints`` with ``cons >= 0`` where every
+    ``nonzero`` expression (a hypothesis the claim states) is nonzero."""
+    lhs, rhs = sp.sympify(lhs), sp.sympify(rhs)
+    L, R = from_sympy(lhs), from_sympy(rhs)
+    H = tuple(from_sympy(sp.sympify(h)) for h in nonzero)
     names = {str(s) for s in ints}
     # the claim's declared ranges of the same integers are part of its statement
     cons = list(cons)
@@ -58,12 +81,19 @@ def make_statement(lhs: Any, rhs: Any, ints: tuple, cons: list, symbols: dict[An
             cons += [sym - sp.sympify(dom.lo), sp.sympify(dom.hi) - sym]
     from casteljau.kernel.terms import free
 
+    # an integer symbol a bound mentions is an index of the statement (n in 0 <= i <= n)
+    extra = sorted({x for c in cons for x in sp.sympify(c).free_symbols
+                    if x.is_integer and str(x) not in names}, key=str)
+    ints = (*extra, *ints)
+    names |= {str(x) for x in extra}
     reals = []
-    by_name = {str(k): v for k, v in symbols.items() if not isinstance(k, tuple)}
-    for name in sorted((free(L) | free(R)) - names):
-        reals.append((name, _real_domain(by_name.get(name))))
+    by_name = _domains_by_name(symbols)
+    syms = {str(x): x for e in (lhs, rhs, *map(sp.sympify, nonzero)) for x in e.free_symbols}
+    for name in sorted(set().union(free(L), free(R), *map(free, H)) - names):
+        reals.append((name, _real_domain(by_name[name]) if name in by_name
+                      else _assumed_domain(syms.get(name))))
     return Statement(L, R, tuple(str(s) for s in ints), tuple(from_sympy(sp.sympify(c)) for c in cons),
-                     tuple(reals))
+                     tuple(reals), H)
 
 
 def _flat_mul(t: Any) -> list:
@@ -175,22 +205,23 @@ def _statement(claim: Any, strat: Any) -> Statement | None:
     sides = getattr(strat, "kernel_sides", None)
     try:
         if isinstance(strat, SumIdentity) and type(strat).__name__ in ("SumIdentity", "UserSumIdentity"):
-            if strat.relations or strat.nonzero:
+            if strat.relations:
                 return None
             pd = strat._pd()
+            hyps = (*strat.nonzero, *((strat.den,) if strat.den is not None else ()))
             st = make_statement(*(sides or (strat.lhs, strat.rhs)), tuple(pd.variables),
-                                [*pd.ineqs, *pd.eqs, *(-h for h in pd.eqs)], symbols)
+                                [*pd.ineqs, *pd.eqs, *(-h for h in pd.eqs)], symbols, hyps)
             return _substituted(st, strat.subs, symbols) if strat.subs else st
         if isinstance(strat, TermIdentity) and type(strat).__name__ in ("TermIdentity", "UserTermIdentity"):
-            if strat.nonzero or strat.enumerate_indices is not None:
+            if strat.enumerate_indices is not None:
                 return None
             d = strat.domain
             return make_statement(*(sides or (strat.lhs, strat.rhs)), tuple(d.variables),
-                                  [*d.ineqs, *d.eqs, *(-h for h in d.eqs)], symbols)
+                                  [*d.ineqs, *d.eqs, *(-h for h in d.eqs)], symbols, strat.nonzero)
         if isinstance(strat, PolyIdentity) and type(strat).__name__ in ("PolyIdentity", "UserPolyIdentity"):
             if strat.relations:
                 return None
-            st = make_statement(*(sides or (strat.lhs, strat.rhs)), (), [], symbols)
+            st = make_statement(*(sides or (strat.lhs, strat.rhs)), (), [], symbols, strat.nonzero)
             return _substituted(st, strat.subs, symbols) if strat.subs else st
     except (Unsupported, sp.SympifyError, TypeError, ValueError):
         return None
@@ -205,10 +236,19 @@ def _substituted(st: Statement, subs: dict, symbols: dict, left_only: bool = Fal
     m = {str(k): from_sympy(sp.sympify(v)) for k, v in subs.items()}
     L = subst(st.lhs, m)
     R = st.rhs if left_only else subst(st.rhs, m)
+    H = tuple(subst(h, m) for h in st.hyps)
     names = set(st.ints)
-    by_name = {str(k): v for k, v in symbols.items() if not isinstance(k, tuple)}
-    reals = tuple((n, _real_domain(by_name.get(n))) for n in sorted((free(L) | free(R)) - names))
-    return Statement(L, R, st.ints, st.cons, reals)
+    by_name = _domains_by_name(symbols)
+    syms = {str(x): x for v in subs.values() for x in sp.sympify(v).free_symbols}
+    old = dict(st.reals)
+
+    def dom(n: str) -> tuple:
+        if n in by_name:
+            return _real_domain(by_name[n])
+        return old[n] if n in old else _assumed_domain(syms.get(n))
+
+    reals = tuple((n, dom(n)) for n in sorted(set().union(free(L), free(R), *map(free, H)) - names))
+    return Statement(L, R, st.ints, st.cons, reals, H)
 
 
 # -- search (untrusted) ----------------------------------------------------------------------

@@ -349,7 +349,7 @@ class TermIdentity:
 @dataclass
 class PolyIdentity:
     """``lhs == rhs`` as rational functions of continuous variables (no indices), possibly after
-    a substitution ``subs`` or under polynomial ``relations``."""
+    a substitution ``subs`` or under polynomial ``relations``, where every ``nonzero`` is."""
 
     lhs: sp.Expr
     rhs: sp.Expr
@@ -357,6 +357,8 @@ class PolyIdentity:
     subs: dict[sp.Symbol, sp.Expr] = field(default_factory=dict)
     relations: tuple[sp.Expr, ...] = ()
     exact_points: Callable[[random.Random], dict[sp.Symbol, sp.Rational]] | None = None
+    #: hypotheses the source states (``x < 1`` in a triangle as ``1 - x``): nonzero expressions
+    nonzero: tuple[sp.Expr, ...] = ()
 
     @staticmethod
     def _derive(e: sp.Expr) -> sp.Expr:

@@ -141,3 +141,49 @@ def test_recheck_reads_only_the_kernel(tmp_path):
     assert out.returncode == 1 and "x:2" in out.stdout
     f.write_text("{")
     assert subprocess.run([sys.executable, "-m", "casteljau.kernel.recheck", str(f)]).returncode == 2
+
+
+def H(lhs, rhs, hyps, ints=(), cons=(), reals=()):
+    st = S(lhs, rhs, ints, cons, reals)
+    return Statement(st.lhs, st.rhs, st.ints, st.cons, st.reals,
+                     tuple(from_sympy(sp.sympify(h)) for h in hyps))
+
+
+def test_nonzero_hypotheses_restrict_the_domain_and_nothing_else():
+    x, y = sp.symbols("x y")
+    one_over = sp.Mul(x - 1, sp.Pow(x - 1, -1, evaluate=False), evaluate=False)
+    I02 = ("interval", Fraction(0), Fraction(2))
+    # without the hypothesis: undefined at x = 1, refuted
+    assert check(S(one_over, 1, reals=[("x", I02)]), {"kind": "exact"}).level == REFUTED
+    # with it: an identity where x != 1
+    assert check(H(one_over, 1, [x - 1], reals=[("x", I02)]), {"kind": "exact"}).level == GENERAL
+    # a multiple of the hypothesis is covered by its irreducible factors; another factor is not
+    q = sp.Mul(3 * (x - 1) ** 2 * (y + 2), sp.Pow((2 * x - 2) * (y + 2), -1, evaluate=False),
+               evaluate=False)
+    reals = [("x", I02), ("y", ("real",))]
+    assert check(H(q, sp.Rational(3, 2) * (x - 1), [x - 1], reals=reals),
+                 {"kind": "exact"}).level in (REFUTED, NONE)
+    assert check(H(q, sp.Rational(3, 2) * (x - 1), [x - 1, y + 2], reals=reals),
+                 {"kind": "exact"}).level == GENERAL
+    # false statements stay false under a hypothesis
+    j = check(H(one_over, 2, [x - 1], reals=[("x", I02)]), {"kind": "exact"})
+    assert j.level == REFUTED and j.counterexample.get("x") != "1"
+    # a hypothesis that never holds is never a pass (vacuous)
+    assert check(H(x, x, [x - x], reals=[("x", I02)]), {"kind": "exact"}).level == NONE
+    assert check(H(n, n, [sp.Integer(0) * n], ints=[n], cons=[n]),
+                 {"kind": "fixed", "max_n": 4}).level == NONE
+
+
+def test_index_hypotheses_exclude_points_of_the_fixed_check():
+    f = sp.Mul(n - 3, sp.Pow(n - 3, -1, evaluate=False), evaluate=False)
+    assert check(S(f, 1, [n], [n]), {"kind": "fixed", "max_n": 6}).level == REFUTED
+    j = check(H(f, 1, [n - 3], [n], [n]), {"kind": "fixed", "max_n": 6})
+    assert j.level == FIXED and "1 excluded" in j.detail
+    assert check(H(f, 2, [n - 3], [n], [n]), {"kind": "fixed", "max_n": 6}).level == REFUTED
+    assert check(H(f, 1, [n - 3], [n], [n]), {"kind": "refute", "point": {"n": 3}}).level == NONE
+
+
+def test_hypotheses_survive_the_json_round_trip():
+    x = sp.Symbol("x")
+    st = H(x, x, [x - 1], reals=[("x", I01)])
+    assert Statement.from_json(st.to_json()) == st

@@ -88,6 +88,13 @@ def sdist(p: sp.Matrix, q: sp.Matrix, d: sp.Matrix) -> sp.Expr:
     return (q - p).dot(d) / sp.sqrt(d.dot(d))
 
 
+def ratio_defined(a: sp.Matrix, x: sp.Matrix, bb: sp.Matrix) -> tuple[sp.Expr, ...]:
+    """Where (2.5) is defined: a != b (a line) and x != b (``dist(x, b) != 0``), as nonzero
+    hypotheses."""
+    d = bb - a
+    return (d.dot(d), (bb - x).dot(d))
+
+
 def ratio(a: sp.Matrix, x: sp.Matrix, bb: sp.Matrix) -> sp.Expr:
     """(2.5) ratio(a, x, b) = dist(a, x) / dist(x, b) on the line oriented from a to b."""
     d = bb - a
@@ -633,9 +640,9 @@ CLAIMS: list[Claim] = [
           sp.And(eq(al, sdist(XB, PB, PB - PA) / sdist(PA, PB, PB - PA)),
                  eq(be, sdist(PA, XB, PB - PA) / sdist(PA, PB, PB - PA))),
           AllOf((PolyIdentity(al, sdist(XB, PB, PB - PA) / sdist(PA, PB, PB - PA), (),
-                              subs={al: 1 - be}),
+                              subs={al: 1 - be}, nonzero=ratio_defined(PA, PA, PB)[:1]),
                  PolyIdentity(be, sdist(PA, XB, PB - PA) / sdist(PA, PB, PB - PA), (),
-                              subs={al: 1 - be}))),
+                              subs={al: 1 - be}, nonzero=ratio_defined(PA, PA, PB)[:1]))),
           _num_bary_dist, {**SYM_AB, be: Real()},
           latex=r"\alpha = \frac{\operatorname{dist}(\mathbf{x},\mathbf{b})}"
           r"{\operatorname{dist}(\mathbf{a},\mathbf{b})},\quad \beta = "
@@ -645,7 +652,7 @@ CLAIMS: list[Claim] = [
           "orientation of the line", "(2.5)", "Razmerje treh kolinearnih točk",
           eq(ratio(PA, XB, PB), sdist(PA, XB, PA - PB) / sdist(XB, PB, PA - PB)),
           PolyIdentity(ratio(PA, XB, PB), sdist(PA, XB, PA - PB) / sdist(XB, PB, PA - PB), (),
-                       subs={al: 1 - be}),
+                       subs={al: 1 - be}, nonzero=ratio_defined(PA, XB, PB)),
           _num_eq25, {**SYM_AB, be: Interval(-3, "9/10")}, kind=Kind.DEFINITION,
           note="A definition with signed distances: checked that it is well defined (the same "
                "for both orientations of the line)."),
@@ -659,13 +666,15 @@ CLAIMS: list[Claim] = [
           _num_eq25_inf, SYM_AB, note="|b - a|^2 > 0 since a != b."),
     claim("eq2.6", "(2.6): ratio(a, x, b) = beta/alpha", "(2.6)",
           "Če sta alpha in beta baricentrični koordinati", eq(ratio(PA, XB, PB), be / al),
-          PolyIdentity(ratio(PA, XB, PB), be / al, (), subs={al: 1 - be}),
+          PolyIdentity(ratio(PA, XB, PB), be / al, (), subs={al: 1 - be},
+                       nonzero=ratio_defined(PA, XB, PB)),
           _num_eq26, {**SYM_AB, be: Interval(-3, "9/10")},
           latex=r"\operatorname{ratio}(\mathbf{a},\mathbf{x},\mathbf{b}) = \frac{\beta}{\alpha}"),
     claim("eq2.7", "(2.7): the ratio is affinely invariant: ratio(Phi a, Phi x, Phi b) = "
           "beta/alpha", "(2.7)", "razmerje (ratio) treh kolinearnih točk invariantno",
           eq(ratio(Phi(PA), Phi(XB), Phi(PB)), be / al),
-          PolyIdentity(ratio(Phi(PA), Phi(XB), Phi(PB)), be / al, (), subs={al: 1 - be}),
+          PolyIdentity(ratio(Phi(PA), Phi(XB), Phi(PB)), be / al, (), subs={al: 1 - be},
+                       nonzero=ratio_defined(Phi(PA), Phi(XB), Phi(PB))),
           _num_eq27, {**SYM_AB, be: Interval(-3, "9/10")},
           latex=r"\operatorname{ratio}(\Phi\mathbf{a},\Phi\mathbf{x},\Phi\mathbf{b}) = "
           r"\frac{\beta}{\alpha}",
@@ -727,7 +736,8 @@ CLAIMS: list[Claim] = [
           _num_step2, SYM_MEN),
     claim("eq2.11", "(2.11): ratio(a_t, c, b_t) = s/(1-s)", "(2.11)", "Izrek 2",
           eq(ratio(AT, C_ON_S, BT), s / (1 - s)),
-          PolyIdentity(ratio(AT, C_ON_S, BT), s / (1 - s), ()), _num_eq211, SYM_MEN,
+          PolyIdentity(ratio(AT, C_ON_S, BT), s / (1 - s), (),
+                       nonzero=ratio_defined(AT, C_ON_S, BT)), _num_eq211, SYM_MEN,
           uses=("jaklic2013:thm2/proof/step1",),
           latex=r"\operatorname{ratio}(\mathbf{a}_t,\mathbf{c},\mathbf{b}_t) = \frac{s}{1-s},"
           r"\quad \mathbf{c} = (1-t)\mathbf{a}_s + t\mathbf{b}_s",
@@ -736,7 +746,8 @@ CLAIMS: list[Claim] = [
                "intersection. " + MEN_NOTE),
     claim("eq2.12", "(2.12): ratio(a_s, c, b_s) = t/(1-t)", "(2.12)", "Izrek 2",
           eq(ratio(AS, C_ON_T, BS), t / (1 - t)),
-          PolyIdentity(ratio(AS, C_ON_T, BS), t / (1 - t), ()), _num_eq212, SYM_MEN,
+          PolyIdentity(ratio(AS, C_ON_T, BS), t / (1 - t), (),
+                       nonzero=ratio_defined(AS, C_ON_T, BS)), _num_eq212, SYM_MEN,
           uses=("jaklic2013:thm2/proof/step1",),
           latex=r"\operatorname{ratio}(\mathbf{a}_s,\mathbf{c},\mathbf{b}_s) = \frac{t}{1-t},"
           r"\quad \mathbf{c} = (1-s)\mathbf{a}_t + s\mathbf{b}_t",
@@ -764,7 +775,8 @@ CLAIMS: list[Claim] = [
           "(2.13)", "CAGD različici originalnega Menelajevega izreka",
           eq(ratio(BS, BT, P2) * ratio(P2, AT, AS) * ratio(AS, C_ON_T, BS), -1),
           PolyIdentity(ratio(BS, BT, P2) * ratio(P2, AT, AS) * ratio(AS, C_ON_T, BS),
-                       sp.Integer(-1), ()), _num_eq213, {**SYM_MEN, s: Interval("1/10", "2/5")},
+                       sp.Integer(-1), (), nonzero=(*ratio_defined(BS, BT, P2), *ratio_defined(
+                           P2, AT, AS), *ratio_defined(AS, C_ON_T, BS))), _num_eq213, {**SYM_MEN, s: Interval("1/10", "2/5")},
           uses=("jaklic2013:thm2/proof/step1",),
           latex=r"\operatorname{ratio}(\mathbf{b}_s,\mathbf{b}_t,\mathbf{p}_2)\cdot"
           r"\operatorname{ratio}(\mathbf{p}_2,\mathbf{a}_t,\mathbf{a}_s)\cdot"

@@ -1281,7 +1281,8 @@ CLAIMS += [
     claim("eq3.53/q0", "at r = 0, (3.53) gives q_i = (w_i b_i + w_{i+1} b_{i+1})/(w_i + w_{i+1})",
           S317, "after (3.53)", "Pri r = 0 iz (3.53) sledi",
           sp.Eq((Q_ - A_) / (D_ - Q_), W1 / W0, evaluate=False),
-          PolyIdentity((Q_ - A_) / (D_ - Q_), W1 / W0, (A_, D_, W0, W1)), symbols=SYM_CR,
+          PolyIdentity((Q_ - A_) / (D_ - Q_), W1 / W0, (A_, D_, W0, W1), nonzero=(D_ - A_,)),
+          symbols=SYM_CR,
           expect=Verdict.PROVED_GENERAL,
           numeric=lambda S: (_ratio(S.a, (S.W0 * S.a + S.W1 * S.d) / (S.W0 + S.W1), S.d),
                              S.W1 / S.W0),
@@ -1291,7 +1292,8 @@ CLAIMS += [
           "after (3.53)", "iz (3.52) z uporabo (3.53) in (3.50)",
           sp.Eq(((Q_ - A_) / (D_ - Q_)) / ((C_ - A_) / (D_ - C_)), (1 - t) / t, evaluate=False),
           PolyIdentity(((Q_ - A_) / (D_ - Q_)) / ((C_ - A_) / (D_ - C_)), (1 - t) / t,
-                       (A_, D_, W0, W1, t)), symbols=SYM_CR, expect=Verdict.PROVED_GENERAL,
+                       (A_, D_, W0, W1, t), nonzero=(D_ - A_,)), symbols=SYM_CR,
+          expect=Verdict.PROVED_GENERAL,
           numeric=lambda S: (_ratio(S.a, (S.W0 * S.a + S.W1 * S.d) / (S.W0 + S.W1), S.d)
                              / _ratio(S.a, ((1 - S.t) * S.W0 * S.a + S.t * S.W1 * S.d)
                                       / ((1 - S.t) * S.W0 + S.t * S.W1), S.d), (1 - S.t) / S.t),
@@ -1540,7 +1542,8 @@ CLAIMS += [
     claim("eq3.62/ratio", "(3.62): b_{n-1}, b_n, b_{n+1} collinear, ordered, in ratio Δu0 : Δu1",
           S318, "after (3.62)", "v razmerju Δu_0 : Δu_1",
           sp.Eq((BN - BM) / (BP - BN), h0 / h1, evaluate=False),
-          PolyIdentity((BN - BM) / (BP - BN), h0 / h1, (BM, BN, h0, h1), subs={BP: SOLVED_BP}),
+          PolyIdentity((BN - BM) / (BP - BN), h0 / h1, (BM, BN, h0, h1), subs={BP: SOLVED_BP},
+                       nonzero=(BN - BM,)),
           symbols=SYM_C1, expect=Verdict.PROVED_GENERAL,
           numeric=lambda S: (_ratio(_bm(S), _bn(S), SOLVED_N(S)), S.h0 / S.h1),
           note="b_{n+1} from (3.62) (coefficient 1/Δu1 != 0): b_{n+1} - b_n = (h1/h0)(b_n - b_{n-1}),"

@@ -261,6 +261,7 @@ A_, B_, C_, P_ = (ax, ay), (bx, by), (cx, cy), (px, py)
 DET51 = sp.Matrix([[ax, bx, cx], [ay, by, cy], [1, 1, 1]]).det()
 EQ51 = PolyIdentity(DET51, 2 * pl(A_, B_, C_), PLANE)
 BARY = (pl(P_, B_, C_) / pl(A_, B_, C_), pl(A_, P_, C_) / pl(A_, B_, C_), pl(A_, B_, P_) / pl(A_, B_, C_))
+NONDEGENERATE = (pl(A_, B_, C_),)  # the triangle a, b, c is not degenerate (§5.1)
 REAL_PTS = {s: Real() for s in (*PLANE, px, py)}
 
 
@@ -420,6 +421,7 @@ AFFMAP = PolyIdentity(
     lin_interp(MIX),
     lam_ * lin_interp((xx, xy)) + (1 - lam_) * lin_interp((yx, yy)),
     (*PLANE, xx, xy, yx, yy, lam_, p1s, p2s, p3s),
+    nonzero=NONDEGENERATE,
 )
 
 
@@ -520,9 +522,12 @@ CLAIMS: list[Claim] = [
         eq(sym(r"u\mathbf{a}+v\mathbf{b}+w\mathbf{c}"), sym(r"\mathbf{p}")),
         AllOf(
             (
-                PolyIdentity(BARY[0] * ax + BARY[1] * bx + BARY[2] * cx, px, (*PLANE, px, py)),
-                PolyIdentity(BARY[0] * ay + BARY[1] * by + BARY[2] * cy, py, (*PLANE, px, py)),
-                PolyIdentity(BARY[0] + BARY[1] + BARY[2], sp.S.One, (*PLANE, px, py)),
+                PolyIdentity(BARY[0] * ax + BARY[1] * bx + BARY[2] * cx, px, (*PLANE, px, py),
+                             nonzero=NONDEGENERATE),
+                PolyIdentity(BARY[0] * ay + BARY[1] * by + BARY[2] * cy, py, (*PLANE, px, py),
+                             nonzero=NONDEGENERATE),
+                PolyIdentity(BARY[0] + BARY[1] + BARY[2], sp.S.One, (*PLANE, px, py),
+                             nonzero=NONDEGENERATE),
             )
         ),
         expect=Verdict.PROVED_GENERAL,
@@ -832,7 +837,8 @@ CLAIMS += [
             sym(r"\mathbf{u}(\Psi\mathbf{p};\Psi\mathbf{a},\Psi\mathbf{b},\Psi\mathbf{c})"),
             sym(r"\mathbf{u}(\mathbf{p};\mathbf{a},\mathbf{b},\mathbf{c})"),
         ),
-        AllOf(tuple(PolyIdentity(c.subs(PSI, simultaneous=True), c, PARAM_CONT) for c in BARY)),
+        AllOf(tuple(PolyIdentity(c.subs(PSI, simultaneous=True), c, PARAM_CONT,
+                                 nonzero=(*NONDEGENERATE, gA.det())) for c in BARY)),
         expect=Verdict.PROVED_GENERAL,
         symbols={},
         numeric=lambda S: _n_param(srng(S))[0],

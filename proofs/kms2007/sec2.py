@@ -175,7 +175,7 @@ CLAIMS: list[Claim] = [
         kind=Kind.IDENTITY, latex=r"x < 1:\ (u, (1-u)v)\big|_{u=x,\ v=y/(1-x)} = (x, y)",
         statement=sp.Eq((1 - u) * v, y).subs({u: x, v: y / (1 - x)}, simultaneous=True),
         symbols=TRI,
-        strategy=PolyIdentity((1 - u) * v, y, (x, y), subs={u: x, v: y / (1 - x)},
+        strategy=PolyIdentity((1 - u) * v, y, (x, y), subs={u: x, v: y / (1 - x)}, nonzero=(1 - x,),
                               exact_points=lambda r: {x: sp.Rational(r.randint(0, 90), 97),
                                                       y: sp.Rational(r.randint(0, 5), 97)}),
         numeric=lambda S: ((nm.map3(*nm.map3_inverse(S.x, S.y)) if S.exact["x"] != 1

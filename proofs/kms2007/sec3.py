@@ -158,7 +158,7 @@ CLAIMS: list[Claim] = [
         statement=sp.Tuple(*REL6).subs({u: (1 - s) * t, v: V6}, simultaneous=True),
         symbols=SQ_ST,
         strategy=PolyIdentity(REL6[0] ** 2 + REL6[1] ** 2, sp.Integer(0), (s, t),
-                              subs={u: (1 - s) * t, v: V6}),
+                              subs={u: (1 - s) * t, v: V6}, nonzero=(sp.denom(V6),)),
         numeric=lambda S: (nm.map6(*nm.map6_inverse(S.exact["s"], S.exact["t"]))[0], S.s),
     ),
     Claim(

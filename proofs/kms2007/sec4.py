@@ -185,7 +185,7 @@ CLAIMS: list[Claim] = [
         latex=r"s = (1-u)(1-v),\ (1-s)t = u \text{ at } u = (1-s)t,\ v = " + sp.latex(V8),
         statement=sp.Tuple(*REL8).subs({u: (1 - s) * t, v: V8}, simultaneous=True), symbols=SQ_ST,
         strategy=PolyIdentity(REL8[0] ** 2 + REL8[1] ** 2, sp.Integer(0), (s, t),
-                              subs={u: (1 - s) * t, v: V8}),
+                              subs={u: (1 - s) * t, v: V8}, nonzero=(sp.denom(V8),)),
         numeric=lambda S: (nm.map8(*nm.map8_inverse(S.exact["s"], S.exact["t"]))[0], S.s),
     ),
     Claim(
