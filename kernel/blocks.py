@@ -2,8 +2,9 @@
 
 A side is distributed into pieces ``sum_{u in U} c(u) * b[g(u)]`` (nested sums flattened, bound
 variables renamed apart; distribution over finite sums is exact, an empty sum contributing 0).
-The map ``u -> g(u)`` must be an integer bijection (a unimodular affine map), so the coefficient
-of ``b[k]`` is ``c(g^-1(k))`` on the image of ``U``.  On each cell of (parameters, ``k``) every
+The map ``u -> g(u)`` must be injective with a unimodular block (the other subscripts are then
+equalities), so the coefficient of ``b[k]`` is ``c(g^-1(k))`` on the image of ``U``; a summation
+index with constant bounds is unrolled.  On each cell of (parameters, ``k``) every
 piece is certified inside or outside its range, and the coefficients of the pieces inside must
 cancel (:func:`.normal.terms_vanish`).  Pieces without points are a term identity of their own.
 """
@@ -11,7 +12,7 @@ cancel (:func:`.normal.terms_vanish`).  Pieces without points are a term identit
 from __future__ import annotations
 
 from fractions import Fraction
-from itertools import product
+from itertools import combinations, product
 
 from . import polytope as P
 from .normal import LeafFail, NeedSplit, _lin_term, affine, fresh, subst, terms_vanish
@@ -169,23 +170,39 @@ class Blocks:
         d = len(g)
         fam = f"{base}/{d}"
         ks = [f"{base}#{j}" for j in range(d)]
-        if len(uvars) != d:
-            if uvars:
-                raise Unsupported("more (or fewer) summation indices than subscripts")
+        if len(uvars) > d:  # a summation index with constant bounds is unrolled, value by value
+            for k, (v, lo, hi) in enumerate(u):
+                a, b = affine(lo, ints), affine(hi, ints)
+                if not a[0] and not b[0] and b[1] - a[1] < 64:
+                    for val in range(int(a[1]), int(b[1]) + 1):
+                        m = {v: ("num", Fraction(val))}
+                        self._add([(w, subst(x, m), subst(y, m)) for w, x, y in u[:k] + u[k + 1:]],
+                                  [subst(f, m) for f in fs])
+                    return
+            raise Unsupported("more summation indices than subscripts")
         M = [[gj[0].get(v, Fraction(0)) for v in uvars] for gj in g]
+        if any(x.denominator != 1 for row in M for x in row):
+            raise Unsupported("a subscript with non-integer coefficients")
         if uvars:
-            inv = _inverse(M)
-            if inv is None or any(x.denominator != 1 for row in M for x in row):
+            # the summation indices from len(uvars) of the subscripts (a unimodular block); the
+            # other subscripts are then determined: equalities of the family's cell
+            rows = next((r for r in combinations(range(d), len(uvars))
+                         if _inverse([M[j] for j in r]) is not None), None)
+            if rows is None:
                 raise Unsupported("the subscripts are not a unimodular map of the summation indices")
+            inv = _inverse([M[j] for j in rows])
             rest_g = [({v: c for v, c in gj[0].items() if v not in uvars}, gj[1]) for gj in g]
             sol = {}
             for i, v in enumerate(uvars):
                 f = P.lin()
-                for j in range(d):
-                    f = P.add(f, P.add(P.lin({ks[j]: 1}), P.scale(rest_g[j], -1)), inv[i][j])
+                for jj, j in enumerate(rows):
+                    f = P.add(f, P.add(P.lin({ks[j]: 1}), P.scale(rest_g[j], -1)), inv[i][jj])
                 sol[v] = f
             coeff = subst(("mul", tuple(rest)), {v: _lin_term(f) for v, f in sol.items()})
             cons = [self._subst_lin(c, sol) for c in cons]
+            for j in set(range(d)) - set(rows):
+                h = P.add(P.lin({ks[j]: 1}), P.scale(self._subst_lin(g[j], sol), -1))
+                cons += [h, P.scale(h, -1)]
         else:
             coeff = ("mul", tuple(rest))
             for j in range(d):

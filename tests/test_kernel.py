@@ -187,3 +187,24 @@ def test_hypotheses_survive_the_json_round_trip():
     x = sp.Symbol("x")
     st = H(x, x, [x - 1], reals=[("x", I01)])
     assert Statement.from_json(st.to_json()) == st
+
+
+def test_fewer_summation_indices_than_subscripts_and_unrolled_constant_ranges():
+    m = sp.Symbol("m", integer=True)
+    k = sp.Symbol("k", integer=True)
+    x = sp.Symbol("x")
+    bb = sp.IndexedBase("bb")
+    # sum_j bb[i, j] x^j (x = 0 keeps only j = 0): both subscripts, one summation index
+    lhs = sp.Sum(bb[i, j] * sp.Pow(0, j, evaluate=False), (j, 0, n))
+    ok = S(lhs, bb[i, 0], [n, i], [n, i])
+    assert general(ok).level == GENERAL
+    assert general(S(lhs, bb[i, 1], [n, i], [n, i])).level != GENERAL
+    assert general(S(sp.Sum(bb[i, 2 * j], (j, 0, n)), sp.Sum(bb[i, j], (j, 0, n)), [n, i],
+                     [n, i])).level != GENERAL
+    # a summation index with constant bounds is unrolled
+    two = sp.Sum(sp.Sum(b[m + k] * x**k, (k, 0, 1)), (m, 0, n))
+    assert general(S(two, sp.Sum(b[m] + x * b[m + 1], (m, 0, n)), [n], [n],
+                     [("x", ("real",))])).level == GENERAL
+    assert general(S(two, sp.Sum(b[m] + x * b[m + 2], (m, 0, n)), [n], [n],
+                     [("x", ("real",))])).level != GENERAL
+    assert general(S(sp.Sum(sp.Sum(b[m + k], (k, 1, 0)), (m, 0, n)), 0, [n], [n])).level == GENERAL
