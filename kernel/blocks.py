@@ -172,7 +172,10 @@ class Blocks:
         ks = [f"{base}#{j}" for j in range(d)]
         if len(uvars) > d:  # a summation index with constant bounds is unrolled, value by value
             for k, (v, lo, hi) in enumerate(u):
-                a, b = affine(lo, ints), affine(hi, ints)
+                try:
+                    a, b = affine(lo, ints), affine(hi, ints)
+                except LeafFail as exc:
+                    raise Unsupported(f"a summation bound that is not affine: {exc}") from exc
                 if not a[0] and not b[0] and b[1] - a[1] < 64:
                     for val in range(int(a[1]), int(b[1]) + 1):
                         m = {v: ("num", Fraction(val))}

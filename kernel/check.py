@@ -15,6 +15,9 @@ The kernel checks, with exact arithmetic only, a certificate of one of these kin
     (``["leaf"]`` or ``["split", form, [below, above]]`` cutting on ``form <= -1`` / ``form >= 0``;
     the two halves cover every integer point) whose leaves each pass :mod:`.normal` /
     :mod:`.blocks`.
+``{"kind": "ideal", "cofactors": [...]}``
+    a statement under relations ``r_k = 0`` without index symbols: ``lhs - rhs = sum c_k r_k``
+    as rational functions, every term defined on the whole domain.
 ``{"kind": "refute", "point": {...}}``
     a point of the domain where a side is undefined or the sides differ (REFUTED).
 ``{"kind": "deduction", "premises": [...], "assumed": [...]}``
@@ -35,7 +38,7 @@ from typing import Any
 
 from . import polytope as P
 from .blocks import Blocks
-from .evaluate import Evaluator, Excluded, RealDomain, sample_value
+from .evaluate import RF, Evaluator, Excluded, RealDomain, sample_value
 from .normal import LeafFail, NeedSplit, affine
 from .terms import Term, Undefined, Unsupported, from_json, show, to_json, validate
 
@@ -76,7 +79,7 @@ def fail(detail: str) -> Judgement:
 class Statement:
     """``lhs == rhs`` for all integer ``ints`` with every ``cons`` (affine terms) ``>= 0`` and all
     real symbols in their domains at which every ``hyps`` term (each defined on the whole domain)
-    is nonzero; ``("region",)`` marks a real symbol whose true domain is a region the kernel does
+    is nonzero and every ``rels`` term is 0 (then only an ``ideal`` certificate applies); ``("region",)`` marks a real symbol whose true domain is a region the kernel does
     not model (then no division by it is accepted and no point outside is used to refute)."""
 
     lhs: Term
@@ -85,12 +88,13 @@ class Statement:
     cons: tuple[Term, ...] = ()
     reals: tuple[tuple[str, RealDomain], ...] = ()
     hyps: tuple[Term, ...] = ()
+    rels: tuple[Term, ...] = ()  # relations: the statement is claimed where every one is 0
 
     def to_json(self) -> dict[str, Any]:
         return {"lhs": to_json(self.lhs), "rhs": to_json(self.rhs), "ints": list(self.ints),
                 "cons": [to_json(c) for c in self.cons],
                 "reals": [[n, to_json(d)] for n, d in self.reals],
-                "hyps": [to_json(h) for h in self.hyps]}
+                "hyps": [to_json(h) for h in self.hyps], "rels": [to_json(r) for r in self.rels]}
 
     @staticmethod
     def from_json(j: dict[str, Any]) -> Statement:
@@ -99,7 +103,8 @@ class Statement:
                              tuple(map(str, j["ints"])),
                              tuple(validate(from_json(c)) for c in j["cons"]),
                              tuple((str(n), from_json(d)) for n, d in j["reals"]),
-                             tuple(validate(from_json(h)) for h in j.get("hyps", [])))
+                             tuple(validate(from_json(h)) for h in j.get("hyps", [])),
+                             tuple(validate(from_json(r)) for r in j.get("rels", [])))
         except (KeyError, TypeError, ValueError, AttributeError) as exc:
             raise Unsupported(f"malformed statement: {exc}") from exc
 
@@ -187,6 +192,30 @@ def check_fixed(st: Statement, max_n: int) -> Judgement:
     return _j(FIXED, f"exact at all {n} integer points ({names}) of the domain with unbounded "
                      f"integers <= {max_n}" + (f" ({out} excluded by a hypothesis)" if out else ""),
               checked=(f"{n} points, max_n = {max_n}",))
+
+
+def check_ideal(st: Statement, cofactors: list[Any]) -> Judgement:
+    """``lhs - rhs`` lies in the ideal of the relations: an explicit cofactor representation."""
+    if st.ints or not st.rels:
+        return fail("an ideal certificate needs relations and no index symbols")
+    cs = [validate(from_json(c)) for c in cofactors]
+    if len(cs) != len(st.rels):
+        return fail("one cofactor per relation")
+    ev = Evaluator(st.real_domains(), st.hyps)
+    try:
+        L, R, *rest = ev.values([st.lhs, st.rhs, *st.rels, *cs], {})
+    except Excluded:
+        return fail("a nonzero hypothesis is identically 0 (never vacuous)")
+    except Undefined as exc:
+        return fail(f"a term is undefined somewhere on the domain: {exc}")
+    rs, cv = rest[:len(cs)], rest[len(cs):]
+    acc = RF(L.num * R.den - R.num * L.den, L.den * R.den)
+    for r, c in zip(rs, cv, strict=True):
+        acc = RF(acc.num * r.den * c.den - r.num * c.num * acc.den, acc.den * r.den * c.den)
+    if not acc.num.is_zero():
+        return fail("lhs - rhs - sum(c_k r_k) is not 0")
+    return _j(GENERAL, f"lhs - rhs = sum of {len(cs)} cofactor(s) times the relations, exactly over Q",
+              checked=("all values on the relations",))
 
 
 def check_refute(st: Statement, point: dict[str, Any]) -> Judgement:
@@ -317,6 +346,108 @@ def check_nonneg(cert: dict[str, Any]) -> Judgement:
               checked=("all values",))
 
 
+def _sign_of(p: Any, ev: Evaluator, reals: dict[str, RealDomain], strict: bool, elevate: int
+             ) -> int:
+    """+1 / -1 if the polynomial ``p`` is > 0 / < 0 (``>= 0`` / ``<= 0`` unless strict) on the
+    box times the positive orthant (Bernstein coefficients), 0 if that is not shown."""
+    from .evaluate import _bernstein_sign
+
+    used = [x for k, x in enumerate(ev.names) if p.degrees()[k] > 0]
+    if any(x not in reals for x in used):
+        return 0
+    if not used:
+        if p.is_zero():
+            return 0 if strict else 1
+        return 1 if p.leading_coefficient() > 0 else -1
+    if strict:  # one strict sign; which one: the value at a point of the domain
+        if not _bernstein_sign(p, ev.names, reals, used, True, elevate):
+            return 0
+        pt = {x: Fraction(1, 2) if reals[x][0] == "interval" else Fraction(1) for x in used}
+        val = sample_value(RF(p, ev.ctx.constant(1)), ev.names, pt)
+        return 1 if val is not None and val > 0 else -1
+    for sgn in (1, -1):
+        if _bernstein_sign(sgn * p, ev.names, reals, used, False, elevate):
+            return sgn
+    return 0
+
+
+def check_sign(cert: dict[str, Any]) -> Judgement:
+    """``term >= 0`` (``> 0`` if ``strict``) for ``var`` in [0, 1] (``(0, 1)`` if ``open``: the
+    factors ``var^a (1 - var)^b`` of the numerator are split off) and all ``positive`` values:
+    the denominator of one strict sign, the numerator of the same sign (Bernstein coefficients,
+    after ``elevate`` degree elevations)."""
+    var, positive = str(cert["var"]), [str(p) for p in cert.get("positive") or []]
+    strict, opened, elevate = bool(cert.get("strict")), bool(cert.get("open")), int(cert.get("elevate", 0))
+    if not 0 <= elevate <= 8:
+        return fail("elevation between 0 and 8")
+    reals = {var: ("interval", Fraction(0), Fraction(1)), **{p: ("positive",) for p in positive}}
+    t = validate(from_json(cert["term"]))
+    ev = Evaluator(reals)
+    (v,) = ev.values([t], {})  # defined: every divisor nonzero on the domain
+    den_sign = _sign_of(v.den, ev, reals, True, elevate)
+    if den_sign == 0:
+        return fail("the denominator is not shown of one strict sign")
+    num = v.num * den_sign
+    x = ev.gens[var]
+    if opened:
+        for f in (x, 1 - x):
+            while not num.is_zero():
+                q, r = divmod(num, f)
+                if not r.is_zero():
+                    break
+                num = q
+    if _sign_of(num, ev, reals, strict, elevate) != 1:
+        return fail(f"the numerator is not shown {'>' if strict else '>='} 0 by its Bernstein "
+                    "coefficients")
+    where = f"{var} in {'(0, 1)' if opened else '[0, 1]'}" + (
+        f", {', '.join(positive)} > 0" if positive else "")
+    return _j(GENERAL, f"{show(t)} {'>' if strict else '>='} 0 for {where}: Bernstein coefficients",
+              checked=("all values",))
+
+
+def check_squares(cert: dict[str, Any]) -> Judgement:
+    """``sign * term = sum c_k q_k^2`` exactly, each ``c_k`` a polynomial in the ``positive``
+    parameters with nonnegative coefficients, hence ``sign * term >= 0`` everywhere; ``> 0`` if
+    ``strict`` and some ``c_k`` is nonzero with ``q_k`` a nonzero monomial in the parameters."""
+    positive = [str(p) for p in cert.get("positive") or []]
+    sign, strict = int(cert.get("sign", 1)), bool(cert.get("strict"))
+    if sign not in (1, -1):
+        return fail("sign must be 1 or -1")
+    t = validate(from_json(cert["term"]))
+    pairs = [(validate(from_json(c)), validate(from_json(q))) for c, q in cert["squares"]]
+    if not pairs:
+        return fail("no squares (never vacuous)")
+    from .terms import free
+
+    names = set(free(t)).union(*(free(c) | free(q) for c, q in pairs))
+    reals = {x: ("positive",) if x in positive else ("real",) for x in names}
+    ev = Evaluator(reals)
+    vals = ev.values([t, *[a for pq in pairs for a in pq]], {})
+    tv, rest = vals[0], vals[1:]
+    total = RF(ev.ctx.constant(0), ev.ctx.constant(1))
+    positive_term = False
+    for c, q in zip(rest[0::2], rest[1::2], strict=True):
+        if not (c.den.is_constant() and q.den.is_constant()):
+            return fail("cofactors and squares must be polynomials")
+        cn = c.num * c.den.leading_coefficient() ** -1
+        used = {ev.names[k] for k, d in enumerate(cn.degrees()) if d > 0}
+        if used - set(positive) or any(a < 0 for a in cn.coeffs()):
+            return fail("a coefficient is not a polynomial in the parameters with coefficients >= 0")
+        qn = q.num
+        qused = {ev.names[k] for k, d in enumerate(qn.degrees()) if d > 0}
+        if not cn.is_zero() and len(qn.coeffs()) == 1 and not qn.is_zero() and qused <= set(positive):
+            positive_term = True
+        total = RF(total.num * q.den ** 2 * c.den + c.num * q.num ** 2 * total.den,
+                   total.den * q.den ** 2 * c.den)
+    if not RF(sign * tv.num, tv.den) == total:
+        return fail("the squares do not add up to the term")
+    if strict and not positive_term:
+        return fail("no term is strictly positive")
+    return _j(GENERAL, f"{'' if sign > 0 else '-'}({show(t)}) is a sum of {len(pairs)} square(s) with "
+                       f"coefficients >= 0 in the parameters: {'> 0' if strict else '>= 0'}",
+              checked=("all values",))
+
+
 def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] | None = None
           ) -> Judgement:
     """The kernel's judgement of ``cert`` for ``st``; ``premises`` maps claim ids to verdicts."""
@@ -366,8 +497,16 @@ def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] |
                              "functions, defined on the domain", checked=(str(cert.get("range", "")),))
         if kind == "nonneg":
             return check_nonneg(cert)
+        if kind == "sign":
+            return check_sign(cert)
+        if kind == "squares":
+            return check_squares(cert)
         if st is None:
             return fail("no statement for this certificate")
+        if kind == "ideal":
+            return check_ideal(st, list(cert["cofactors"]))
+        if st.rels:
+            return fail("a statement under relations needs an ideal certificate")
         if kind == "exact":
             return check_exact(st)
         if kind == "fixed":

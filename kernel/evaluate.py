@@ -213,7 +213,7 @@ def nonzero_on(poly: flint.fmpq_mpoly, names: tuple[str, ...], reals: dict[str, 
 
 
 def _bernstein_sign(poly: flint.fmpq_mpoly, names: tuple[str, ...], reals: dict[str, RealDomain],
-                    used: list[str], strict: bool = True) -> bool:
+                    used: list[str], strict: bool = True, elevate: int = 0) -> bool:
     """``poly`` has one strict sign on the box of its interval variables times the open orthant
     of its positive ones: every coefficient of its tensor Bernstein form (interval variables
     mapped to [0, 1]) is a nonzero polynomial in the positive variables whose coefficients all
@@ -230,7 +230,7 @@ def _bernstein_sign(poly: flint.fmpq_mpoly, names: tuple[str, ...], reals: dict[
         poly_d[key] = poly_d.get(key, Fraction(0)) + _fr(c)
     for pos, v in enumerate(box):
         lo, w = reals[v][1], reals[v][2] - reals[v][1]
-        deg = max(k[pos] for k in poly_d)
+        deg = max(k[pos] for k in poly_d) + elevate  # degree elevation: the same polynomial
         # x = lo + w s, then the power basis in s to the Bernstein basis of degree deg
         shifted: dict[tuple, Fraction] = {}
         for k, c in poly_d.items():

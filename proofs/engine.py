@@ -192,7 +192,8 @@ def run_claim(claim: Claim, cfg: Config) -> dict[str, Any]:
                 if old is not None and old.status == PROVED:
                     general = old
                     kernel_rec["general"] = {**kernel_rec.get("general", {}), "legacy": True}
-            if exact.status != PROVED:
+            if exact.status != PROVED and not (general.status == PROVED and not st.ints
+                                               and not kernel_rec.get("general", {}).get("legacy")):
                 old, _ = _safe(strat.exact, claim, cfg.max_n, rng)
                 if old is not None and old.status in (PROVED, REFUTED):
                     exact = old
@@ -404,14 +405,14 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
 
     st = kernel_bridge.statement(claim, strat) if strat is not claim.strategy else None
     if st is not None:
-        if which == "general":
+        if which == "general" or not st.ints:  # no indices: the general proof is exact
             cert, _ = kernel_bridge.general(st, seconds=min(cfg.timeout / 8, 45))
         else:
             cert = {"kind": "fixed", "max_n": cfg.max_n}
         return (st, cert) if cert is not None else None
     from .strategies import Box, Nonnegative, Simplex
 
-    if isinstance(strat, Nonnegative) and which == "general":
+    if isinstance(strat, Nonnegative):
         from casteljau.kernel.terms import to_json
 
         region = strat.region
@@ -419,6 +420,24 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
                       "box": [str(v) for v in region.variables] if isinstance(region, Box) else [],
                       "simplex": [str(region.x), str(region.y)] if isinstance(region, Simplex) else [],
                       "positive": []}
+    from .strategies_rational import Sign, Squares
+
+    # statements without indices: the certificate of the general proof covers every value
+    if isinstance(strat, Sign):
+        base = {"kind": "sign", "term": kernel_bridge.to_json_term(strat._e()), "var": str(strat.var),
+                "positive": [str(p) for p in strat.positive], "strict": strat.strict,
+                "open": strat.open}
+        for e in range(5):  # the search: the least degree elevation the kernel accepts
+            cert = {**base, "elevate": e}
+            if kernel.check(None, cert).proved:
+                return None, cert
+        return None, base
+    if isinstance(strat, Squares):
+        return None, {"kind": "squares", "term": kernel_bridge.to_json_term(strat.expr),
+                      "squares": [[kernel_bridge.to_json_term(c), kernel_bridge.to_json_term(q)]
+                                  for c, q in strat.terms],
+                      "positive": [str(p) for p in strat.positive], "sign": strat.sign,
+                      "strict": strat.strict}
     inst = getattr(strat, "kernel_instances", None)
     if callable(inst) and which == "exact":
         got = inst(claim, cfg.max_n)
@@ -428,7 +447,8 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
         parts = []
         for at, lhs, rhs in items:
             st_i = kernel_bridge.make_statement(lhs, rhs, (), [], claim.symbols
-                                                | getattr(strat, "kernel_domains", {}))
+                                                | getattr(strat, "kernel_domains", {}),
+                                                tuple(getattr(strat, "nonzero", ()) or ()))
             parts.append({"at": at, "statement": st_i.to_json()})
         return None, {"kind": "instances", "range": rng_text, "parts": parts}
     if isinstance(strat, Deduction) and which == "general":

@@ -63,13 +63,19 @@ def _assumed_domain(sym: Any) -> tuple:
 
 
 def make_statement(lhs: Any, rhs: Any, ints: tuple, cons: list, symbols: dict[Any, Any],
-                   nonzero: tuple = ()) -> Statement:
+                   nonzero: tuple = (), relations: tuple = ()) -> Statement:
     """The kernel statement ``lhs == rhs`` for integers ``ints`` with ``cons >= 0`` where every
-    ``nonzero`` expression (a hypothesis the claim states) is nonzero."""
+    ``nonzero`` expression (a hypothesis the claim states) is nonzero and every relation 0."""
     lhs, rhs = sp.sympify(lhs), sp.sympify(rhs)
     L, R = from_sympy(lhs), from_sympy(rhs)
     H = tuple(from_sympy(sp.sympify(h)) for h in nonzero)
+    Rel = tuple(from_sympy(sp.sympify(r)) for r in relations)
     names = {str(s) for s in ints}
+    # an integer symbol a bound mentions is an index of the statement (n in 0 <= i <= n)
+    extra = sorted({x for c in cons for x in sp.sympify(c).free_symbols
+                    if x.is_integer and str(x) not in names}, key=str)
+    ints = (*extra, *ints)
+    names |= {str(x) for x in extra}
     # the claim's declared ranges of the same integers are part of its statement
     cons = list(cons)
     for sym, dom in symbols.items():
@@ -81,19 +87,15 @@ def make_statement(lhs: Any, rhs: Any, ints: tuple, cons: list, symbols: dict[An
             cons += [sym - sp.sympify(dom.lo), sp.sympify(dom.hi) - sym]
     from casteljau.kernel.terms import free
 
-    # an integer symbol a bound mentions is an index of the statement (n in 0 <= i <= n)
-    extra = sorted({x for c in cons for x in sp.sympify(c).free_symbols
-                    if x.is_integer and str(x) not in names}, key=str)
-    ints = (*extra, *ints)
-    names |= {str(x) for x in extra}
     reals = []
     by_name = _domains_by_name(symbols)
-    syms = {str(x): x for e in (lhs, rhs, *map(sp.sympify, nonzero)) for x in e.free_symbols}
-    for name in sorted(set().union(free(L), free(R), *map(free, H)) - names):
+    syms = {str(x): x for e in (lhs, rhs, *map(sp.sympify, (*nonzero, *relations)))
+            for x in e.free_symbols}
+    for name in sorted(set().union(free(L), free(R), *map(free, H), *map(free, Rel)) - names):
         reals.append((name, _real_domain(by_name[name]) if name in by_name
                       else _assumed_domain(syms.get(name))))
     return Statement(L, R, tuple(str(s) for s in ints), tuple(from_sympy(sp.sympify(c)) for c in cons),
-                     tuple(reals), H)
+                     tuple(reals), H, Rel)
 
 
 def _flat_mul(t: Any) -> list:
@@ -219,9 +221,10 @@ def _statement(claim: Any, strat: Any) -> Statement | None:
             return make_statement(*(sides or (strat.lhs, strat.rhs)), tuple(d.variables),
                                   [*d.ineqs, *d.eqs, *(-h for h in d.eqs)], symbols, strat.nonzero)
         if isinstance(strat, PolyIdentity) and type(strat).__name__ in ("PolyIdentity", "UserPolyIdentity"):
-            if strat.relations:
+            if strat.relations and strat.subs:
                 return None
-            st = make_statement(*(sides or (strat.lhs, strat.rhs)), (), [], symbols, strat.nonzero)
+            st = make_statement(*(sides or (strat.lhs, strat.rhs)), (), [], symbols, strat.nonzero,
+                                tuple(strat.relations))
             return _substituted(st, strat.subs, symbols) if strat.subs else st
     except (Unsupported, sp.SympifyError, TypeError, ValueError):
         return None
@@ -408,8 +411,86 @@ def _window(cell: P.Cell, radius: int) -> P.Cell | None:
     return box
 
 
+def to_json_term(e: Any) -> Any:
+    """A SymPy expression as a kernel term in JSON (for certificates built by the search)."""
+    from casteljau.kernel.terms import to_json
+
+    return to_json(from_sympy(sp.sympify(e)))
+
+
+def search_ideal(st: Statement) -> dict[str, Any] | None:
+    """Cofactors ``c_k`` with ``lhs - rhs = sum c_k r_k`` (division of the numerator by the
+    relations' numerators, SymPy's ``reduced`` in a few monomial orders); None if not found."""
+    from casteljau.kernel.evaluate import Evaluator
+    from casteljau.kernel.terms import to_json
+
+    ev = Evaluator(st.real_domains(), st.hyps)
+    L, R, *rs = ev.values([st.lhs, st.rhs, *st.rels], {})
+    if any("[" in x for x in ev.names):
+        return None
+    gens = sp.symbols(ev.names)
+
+    def expr(p: Any) -> sp.Expr:
+        return sp.Poly.from_dict({tuple(int(e) for e in m): sp.Rational(int(c.p), int(c.q))
+                                  for m, c in p.to_dict().items()}, *gens).as_expr()
+
+    N, D = expr(L.num * R.den - R.num * L.den), expr(L.den * R.den)
+    rn = [expr(r.num) for r in rs]
+    found = None
+    for order in ("grevlex", "lex", "grlex"):
+        q, rem = sp.reduced(N, rn, *gens, order=order)
+        if rem == 0:
+            found = q
+            break
+    if found is None:
+        found = _cofactors_by_degree(N, rn, gens)
+    if found is None:
+        return None
+    return {"kind": "ideal", "cofactors": [to_json(from_sympy(sp.Mul(
+        qk * expr(r.den), sp.Pow(D, -1, evaluate=False), evaluate=False)))
+        for qk, r in zip(found, rs, strict=True)]}
+
+
+def _cofactors_by_degree(N: sp.Expr, rels: list[sp.Expr], gens: tuple, slack: int = 2,
+                         max_unknowns: int = 600) -> list[sp.Expr] | None:
+    """``N = sum c_k r_k`` with unknown polynomial cofactors of bounded degree: linear algebra
+    over Q on the coefficients (the search; the kernel checks the result)."""
+    from itertools import combinations_with_replacement
+
+    dN = sp.Poly(N, *gens).total_degree()
+    for extra in range(slack + 1):
+        unknowns, cofs = [], []
+        for k, r in enumerate(rels):
+            d = max(dN - sp.Poly(r, *gens).total_degree(), 0) + extra
+            mons = [sp.Mul(*c) for deg in range(d + 1) for c in combinations_with_replacement(gens, deg)]
+            cs = sp.symbols(f"c{k}_0:{len(mons)}")
+            unknowns += cs
+            cofs.append(sum((c * m for c, m in zip(cs, mons, strict=True)), sp.Integer(0)))
+        if len(unknowns) > max_unknowns:
+            return None
+        eqs = sp.Poly(sp.expand(sum((c * r for c, r in zip(cofs, rels, strict=True)),
+                                    sp.Integer(0)) - N), *gens).coeffs()
+        sol = sp.linsolve(eqs, unknowns)
+        if sol:
+            (vals,) = sol
+            zero = dict.fromkeys(unknowns, 0)
+            sub = {u: v.subs(zero) for u, v in zip(unknowns, vals, strict=True)}
+            return [sp.expand(c.subs(sub)) for c in cofs]
+    return None
+
+
 def general(st: Statement, seconds: float = 60.0) -> tuple[dict[str, Any] | None, Any]:
     """(certificate, judgement) of the kernel's general route for ``st``."""
+    if st.rels:
+        from casteljau.kernel.check import fail
+
+        try:
+            cert = search_ideal(st)
+        except Exception as exc:  # noqa: BLE001 - a failed search is no certificate
+            return None, fail(f"no ideal certificate found: {type(exc).__name__}: {exc}")
+        if cert is None:
+            return None, fail("no cofactor representation found")
+        return cert, check(st, cert)
     if not st.ints:
         cert = {"kind": "exact"}
         return cert, check(st, cert)

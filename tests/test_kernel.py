@@ -208,3 +208,57 @@ def test_fewer_summation_indices_than_subscripts_and_unrolled_constant_ranges():
     assert general(S(two, sp.Sum(b[m] + x * b[m + 2], (m, 0, n)), [n], [n],
                      [("x", ("real",))])).level != GENERAL
     assert general(S(sp.Sum(sp.Sum(b[m + k], (k, 1, 0)), (m, 0, n)), 0, [n], [n])).level == GENERAL
+
+
+def test_ideal_certificates_need_the_statements_own_relations():
+    x, y = sp.symbols("x y")
+    base = S(x**2, 1, reals=[("x", ("real",)), ("y", ("real",))])
+    st = Statement(base.lhs, base.rhs, (), (), base.reals, (), (from_sympy(x - 1),))
+    good = {"kind": "ideal", "cofactors": [kb.to_json_term(x + 1)]}
+    assert check(st, good).level == GENERAL
+    assert check(st, {"kind": "ideal", "cofactors": [kb.to_json_term(x)]}).level == NONE
+    # the other certificates never apply under relations
+    for cert in ({"kind": "exact"}, {"kind": "fixed", "max_n": 3}, {"kind": "refute", "point": {}}):
+        assert check(st, cert).level == NONE
+    # a certificate cannot bring its own relations: without them x^2 = 1 is refuted
+    assert check(base, good).level == NONE and check(base, {"kind": "exact"}).level == REFUTED
+    # the search finds cofactors beyond plain division (a Groebner-type combination)
+    l0, l1, l2, mu = sp.symbols("l0 l1 l2 mu")
+    R = [("l0", ("real",)), ("l1", ("real",)), ("l2", ("real",)), ("mu", ("real",))]
+    st2 = Statement(from_sympy(l1**2), from_sympy(sp.Integer(0)), (), (), tuple(R), (),
+                    tuple(from_sympy(r) for r in (l0, l0 + l1 + l2 - 1, 4 * l0 * l2 * mu - l1**2)))
+    cert, j = kb.general(st2)
+    assert j.level == GENERAL and cert["kind"] == "ideal"
+    # the JSON round trip keeps the relations
+    assert Statement.from_json(st2.to_json()) == st2
+
+
+def test_sign_and_squares_certificates():
+    x, w, a, c = sp.symbols("x w a c")
+    J = kb.to_json_term
+
+    def sign(e, **kw):
+        return check(None, {"kind": "sign", "term": J(e), "var": "x", **kw}).level
+
+    assert sign(x * (1 - x) / (1 + x)) == GENERAL
+    assert sign(x * (1 - x) / (1 + x), strict=True) == NONE  # 0 at the ends
+    assert sign(x * (1 - x) / (1 + x), strict=True, open=True) == GENERAL
+    assert sign(-x / (1 + x)) == NONE and sign(x / (x - 2)) == NONE  # negative
+    assert sign((x - sp.Rational(1, 2)) ** 2) in (NONE, GENERAL)
+    assert sign(w * x + (1 - x), positive=["w"], strict=True) == GENERAL
+    assert sign(w * x - (1 - x), positive=["w"]) == NONE
+    assert sign(1 / (x - sp.Rational(1, 2))) == NONE  # a pole inside: never a sign
+    # (x - 1/2)^2 + 1/4 > 0: Bernstein coefficients (1/2, 0, 1/2), after one elevation all > 0
+    e = (x - sp.Rational(1, 2)) ** 2 + sp.Rational(1, 4)
+    assert sign(e, strict=True) == NONE and sign(e, strict=True, elevate=1) == GENERAL
+    assert sign(e, strict=True, elevate=9) == NONE  # the elevation is bounded
+
+    def squares(e, sq, **kw):
+        return check(None, {"kind": "squares", "term": J(e), "squares": [[J(p), J(q)] for p, q in sq],
+                            **kw}).level
+
+    assert squares(a**2 + 2 * a * c + 2 * c**2, [(1, a + c), (1, c)]) == GENERAL
+    assert squares(a**2 + 2 * a * c + 2 * c**2, [(1, a + c), (1, c)], strict=True) == NONE
+    assert squares(a**2 + w, [(1, a), (w, 1)], positive=["w"], strict=True) == GENERAL
+    assert squares(a**2 - w, [(1, a), (-w, 1)], positive=["w"]) == NONE
+    assert squares(a**2 + 1, [(1, a)]) == NONE  # does not add up

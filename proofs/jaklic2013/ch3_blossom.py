@@ -515,7 +515,7 @@ BLOSSOM = [
           note="Exact for n = 1..4, each argument position."),
     claim("eq3.25", "(3.25): on [a, b] the Bézier points are b_i = b[a^<n-i>, b^<i>]", S36,
           "(3.25)", "razcvet krivulje nad intervalom [a, b]", Kind.IDENTITY,
-          sp.Symbol("(3.25)"), _bl_syms(SYM_R), BlossomFixed(_eq325, DEG), _bl_num(_num_325),
+          sp.Symbol("(3.25)"), _bl_syms(SYM_R), BlossomFixed(_eq325, DEG, (B_ - A_,)), _bl_num(_num_325),
           Verdict.PROVED_FIXED,
           latex=r"\mathbf{b}_i = \mathbf{b}[a^{\langle n-i\rangle}, b^{\langle i\rangle}]",
           note="The generalized de Casteljau algorithm over [a, b] uses the local parameter "

@@ -109,6 +109,7 @@ class BlossomFixed:
 
     check: Callable[[int], list[tuple[sp.Expr, sp.Expr, str]]]
     degrees: tuple[int, ...] = (1, 2, 3, 4)
+    nonzero: tuple[sp.Expr, ...] = ()  # hypotheses the source states (a != b for [a, b])
 
     def prove(self, claim: Any) -> Outcome:
         return Outcome(NA, f"statement for fixed degrees {list(self.degrees)} only")
@@ -135,6 +136,12 @@ class BlossomFixed:
                        "with symbolic points and arguments)",
                        f"{count} identities for n in {list(self.degrees)}",
                        checked=list(self.degrees))
+
+    def kernel_instances(self, claim: Any, max_n: int) -> tuple[str, list[tuple[dict, Any, Any]]]:
+        """The instances the kernel checks: every pair ``check(deg)``."""
+        return f"n in {list(self.degrees)}", [({"n": deg, "where": where}, lhs, rhs)
+                                             for deg in self.degrees
+                                             for lhs, rhs, where in self.check(deg)]
 
     def numeric(self, claim: Any, digits: int, seed: int) -> NumericOutcome:
         return numcheck.check(claim, digits, seed)

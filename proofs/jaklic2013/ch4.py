@@ -130,7 +130,11 @@ def _sum_pairs(lhs: sp.Expr, rhs: sp.Expr, cont: tuple, cap: int = 8, lo=(0, 0),
         ok = E.equal(E.evaluate(lhs, env), E.evaluate(rhs, env))
         return ok, None if ok else {"m": a, "n": cc}
 
-    return PairCheck(check, "exact for fixed degrees only", cap, lo)
+    def sides(a: int, cc: int) -> tuple[sp.Expr, sp.Expr]:
+        env = {m: a, n: cc, **(extra or {})}
+        return lhs.subs(env), rhs.subs(env)
+
+    return PairCheck(check, "exact for fixed degrees only", cap, lo, sides)
 
 
 def _ring(a: int, cc: int, cont=("u", "v"), nets=None) -> tuple[Poly, list]:

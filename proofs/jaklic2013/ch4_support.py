@@ -133,6 +133,16 @@ class PairCheck:
     reason: str
     cap: int = CAP
     lo: tuple[int, int] = (0, 0)
+    #: ``(m, n) -> (lhs, rhs)`` SymPy sides of the instance, when the check compares two sides
+    sides: Callable[[int, int], tuple[Any, Any]] | None = None
+
+    def kernel_instances(self, claim: Any, max_n: int) -> tuple[str, list] | None:
+        """The instances the kernel checks (every ``(m, n)`` of :func:`pairs`), if given as sides."""
+        if self.sides is None:
+            return None
+        top = min(max_n, self.cap)
+        return (f"{self.lo[0]} <= m <= {top}, {self.lo[1]} <= n <= {top}",
+                [({"m": a, "n": c}, *self.sides(a, c)) for a, c in pairs(max_n, self.cap, self.lo)])
 
     def prove(self, claim: Any) -> Outcome:
         return Outcome(NA, self.reason)
