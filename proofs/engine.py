@@ -32,6 +32,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import mpmath
+import sympy as sp
 
 from casteljau import kernel
 
@@ -420,7 +421,17 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
                       "box": [str(v) for v in region.variables] if isinstance(region, Box) else [],
                       "simplex": [str(region.x), str(region.y)] if isinstance(region, Simplex) else [],
                       "positive": []}
+    from .strategies import Definition
     from .strategies_rational import Sign, Squares
+
+    if isinstance(strat, Definition) and which == "exact":
+        # the mathematical content: an affine combination (weights summing to 1) for every
+        # degree; the net and the evaluator's value are checks of the encoding (strategy's own)
+        weights = strat.expr.replace(lambda e: isinstance(e, sp.Indexed) and e.base == strat.base,
+                                     lambda e: sp.S.One)
+        st_w = kernel_bridge.make_statement(weights, sp.S.One, tuple(strat.params), list(strat.params),
+                                            claim.symbols)
+        return st_w, {"kind": "fixed", "max_n": cfg.max_n}
 
     # statements without indices: the certificate of the general proof covers every value
     if isinstance(strat, Sign):
