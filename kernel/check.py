@@ -39,7 +39,7 @@ from typing import Any
 from . import polytope as P
 from .blocks import Blocks
 from .evaluate import RF, Evaluator, Excluded, RealDomain, sample_value
-from .normal import LeafFail, NeedSplit, affine
+from .normal import LeafFail, NeedSplit, _has_point, affine
 from .terms import Term, Undefined, Unsupported, from_json, show, to_json, validate
 
 GENERAL, FIXED, REFUTED, NONE = "general", "fixed", "refuted", "none"
@@ -276,10 +276,6 @@ def _real_hyps(st: Statement, reals: dict[str, RealDomain]) -> tuple:
     return ev.hyp_polys
 
 
-def _has_point(t: Any) -> bool:
-    return isinstance(t, tuple) and (t[:1] == ("pt",) or any(_has_point(a) for a in t))
-
-
 def check_cover(st: Statement, trees: dict[str, Any]) -> Judgement:
     reals = st.real_domains()
     base = st.cell()
@@ -448,6 +444,89 @@ def check_squares(cert: dict[str, Any]) -> Judgement:
               checked=("all values",))
 
 
+def check_maps(cert: dict[str, Any]) -> Judgement:
+    """Each piece of a map sends its part of the region (``[0,1]^k`` or the triangle ``x, y >= 0,
+    x + y <= 1``) into the target ``{constraints >= 0}``.  Pieces: ``nonzero`` (where a term is
+    nonzero), ``zero`` (where ``v = c``), or unconditional; ``free`` symbols range over [0, 1].
+    Whether the pieces cover the region (an unconditional piece, or ``nonzero = k (v - c)`` next
+    to the piece ``v = c``) is reported, and required with ``cover``.  On each piece every constraint at the map is ``N / D`` with every divisor
+    nonzero where the piece's hypothesis holds and ``N * D >= 0`` by Bernstein coefficients; the
+    triangle is reached from the square by ``y = (1 - x) s`` (onto)."""
+    from .evaluate import _bernstein_sign
+    from .normal import subst
+
+    region = cert["region"]
+    box, simplex = [str(v) for v in region.get("box") or []], [str(v) for v in region.get("simplex") or []]
+    if bool(box) == bool(simplex) or (simplex and len(simplex) != 2):
+        return fail("a region is a box or a triangle")
+    tvars = [str(v) for v in cert["target"]["vars"]]
+    cons = [validate(from_json(g)) for g in cert["target"]["constraints"]]
+    pieces = cert.get("pieces") or []
+    if not pieces or not cons:
+        return fail("no pieces or no constraints (never vacuous)")
+    one, rv = ("num", Fraction(1)), box or simplex
+    unit = ("interval", Fraction(0), Fraction(1))
+    # coverage (reported: a claim may restrict itself to its pieces, as "x < 1: ...")
+    covers = True
+    if not any(not p.get("nonzero") and not p.get("zero") for p in pieces):
+        zeros = [(v, validate(from_json(c))) for p in pieces for v, c in (p.get("zero") or {}).items()]
+        ok = False
+        for p in pieces:
+            if not p.get("nonzero") or len(zeros) != len(pieces) - 1:
+                continue
+            ev = Evaluator({v: unit for v in rv})
+            (h,) = ev.values([validate(from_json(p["nonzero"]))], {})
+            for v, c in zeros:
+                (cv,) = ev.values([c], {})
+                if v in ev.gens and h.den.is_constant() and cv.den.is_constant() and not h.num.is_zero():
+                    lin = ev.gens[v] * cv.den - cv.num
+                    ok = ok or h.num * lin.leading_coefficient() == lin * h.num.leading_coefficient()
+        covers = ok
+    if cert.get("cover") and not covers:
+        return fail("the pieces are not shown to cover the region")
+    checked = 0
+    for p in pieces:
+        value = [validate(from_json(x)) for x in p["value"]]
+        if len(value) != len(tvars):
+            return fail("a value per target variable")
+        free = [str(v) for v in p.get("free") or []]
+        fix = {str(v): validate(from_json(c)) for v, c in (p.get("zero") or {}).items()}
+        hyp = [validate(from_json(p["nonzero"]))] if p.get("nonzero") else []
+        if set(fix) - set(rv) or (fix and hyp):
+            return fail("a zero piece fixes region variables only, with no other condition")
+        m: dict[str, Term] = dict(fix)
+        if simplex:  # y = (1 - x) s with s in [0, 1]; on x = c the same with x fixed
+            x, y = simplex
+            if y in fix:
+                x, y = y, x
+            if y in fix:
+                return fail("both triangle variables fixed")
+            s = f"{y}~s"
+            xt = fix.get(x, ("sym", x))
+            m[y] = ("mul", (("add", (one, ("mul", (("num", Fraction(-1)), xt)))), ("sym", s)))
+            vars_ = [v for v in (x, s) if v not in fix] + free
+        else:
+            vars_ = [v for v in box if v not in fix] + free
+        reals = {v: unit for v in vars_}
+        ev = Evaluator(reals, tuple(subst(h, m) for h in hyp))
+        for g in cons:
+            h = subst(subst(g, dict(zip(tvars, value, strict=True))), m)
+            (val,) = ev.values([h], {})  # divisors nonzero where the hypothesis holds
+            q = val.num * val.den
+            used = [v for k, v in enumerate(ev.names) if q.degrees()[k] > 0]
+            if set(used) - set(reals):
+                return fail(f"a constraint at the map depends on {sorted(set(used) - set(reals))}")
+            if q.is_zero() or (not used and q.leading_coefficient() >= 0):
+                checked += 1
+                continue
+            if not used or not _bernstein_sign(q, ev.names, reals, used, strict=False):
+                return fail(f"{show(g)} >= 0 at the map is not shown on a piece")
+            checked += 1
+    return _j(GENERAL, f"{len(pieces)} piece(s) ({'covering the region' if covers else 'each on its part'}"
+                       f"), {checked} constraint(s) >= 0 at the map: Bernstein coefficients",
+              checked=("all values",))
+
+
 def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] | None = None
           ) -> Judgement:
     """The kernel's judgement of ``cert`` for ``st``; ``premises`` maps claim ids to verdicts."""
@@ -499,6 +578,8 @@ def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] |
             return check_nonneg(cert)
         if kind == "sign":
             return check_sign(cert)
+        if kind == "maps":
+            return check_maps(cert)
         if kind == "squares":
             return check_squares(cert)
         if st is None:

@@ -206,9 +206,18 @@ def nonzero_on(poly: flint.fmpq_mpoly, names: tuple[str, ...], reals: dict[str, 
         if root is not None:
             raise Undefined(f"division by {what}, which is 0 at {v} {root}")
         return
-    if all(reals[v][0] in ("positive", "interval") for v in used) and _bernstein_sign(
-            poly, names, reals, used):
-        return
+    if all(reals[v][0] in ("positive", "interval") for v in used):
+        if _bernstein_sign(poly, names, reals, used):
+            return
+        # domination: h >= 0 and +-poly - h >= 0 on the domain, so +-poly >= h > 0 where h != 0
+        for h in hyps:
+            hu = [names[k] for k, d in enumerate(h.degrees()) if d > 0]
+            if set(hu) <= set(reals) and all(reals[v][0] in ("positive", "interval") for v in hu):
+                every = sorted(set(hu) | set(used), key=names.index)
+                for s in (poly, -poly):
+                    if _bernstein_sign(h, names, reals, every, False) and _bernstein_sign(
+                            s - h, names, reals, every, False):
+                        return
     raise Unsupported(f"cannot show {what} nonzero on the domain of {', '.join(used)}")
 
 

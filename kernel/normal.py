@@ -146,6 +146,26 @@ class Normalizer:
             return None
         return self.poly(t)
 
+    def _real_fraction(self, t: Term) -> tuple[Term, Term] | None:
+        """A rational function of the real symbols alone as (numerator, denominator) polynomial
+        terms; its own divisions are checked by the evaluator (nonzero where the hypotheses
+        hold), so it equals N/D wherever it is defined.  None if it is not one."""
+        from .evaluate import Evaluator
+
+        fs = free(t)
+        if not fs or not fs <= set(self.reals) or _has_point(t):
+            return None
+        ev = Evaluator(self.reals)
+        ev.values([], {})
+        ev.hyp_polys = self.hyps
+        try:
+            v = ev.val(t, {})
+        except (Undefined, Unsupported):
+            return None
+        if v.den.is_constant():
+            return None
+        return _poly_term(v.num, ev.names), _poly_term(v.den, ev.names)
+
     def _base_nonzero(self, p: flint.fmpq_mpoly) -> bool:
         reals = tuple(sorted(self.reals))
         rctx = _ctx(reals)
@@ -216,6 +236,9 @@ class Normalizer:
                 return
             if fs and self._is_poly(t) and m >= 0:
                 nt.num.append((t, m))
+                return
+            if fs and fs <= set(self.reals) and self._real_fraction(t) is not None:
+                self._power(t, P.lin(const=m))
                 return
             raise LeafFail("a sum inside a product term (not distributed)")
         if tag == "fact":
@@ -323,6 +346,11 @@ class Normalizer:
                 self._power(a, e)
             return
         p = self._real_base(base)
+        frac = self._real_fraction(base) if p is None else None
+        if frac is not None:  # (N/D)^e = N^e D^(-e): the base is N/D wherever it is defined
+            self._power(frac[0], e)
+            self._power(frac[1], P.scale(e, -1))
+            return
         if p is None:
             raise LeafFail("a power whose base is not a polynomial in the real symbols")
         nz = self._base_nonzero(p)
@@ -469,6 +497,20 @@ def terms_vanish(terms: list[Term], cell: P.Cell, reals: dict[str, RealDomain],
     if not total.is_zero():
         raise LeafFail(f"the terms do not cancel: remainder {str(total)[:120]}")
     return f"{len(nts)} term(s) cancel"
+
+
+def _has_point(t: object) -> bool:
+    return isinstance(t, tuple) and (t[:1] == ("pt",) or any(_has_point(a) for a in t))
+
+
+def _poly_term(p: flint.fmpq_mpoly, names: tuple[str, ...]) -> Term:
+    """A polynomial as a kernel term (a sum of monomials)."""
+    mons = []
+    for mon, c in p.to_dict().items():
+        fs: list[Term] = [("num", Fraction(int(c.p), int(c.q)))]
+        fs += [("pow", ("sym", names[k]), ("num", Fraction(int(d)))) for k, d in enumerate(mon) if d]
+        mons.append(("mul", tuple(fs)))
+    return ("add", tuple(mons)) if mons else ("num", Fraction(0))
 
 
 def _lift(p: flint.fmpq_mpoly, ctx: flint.fmpq_mpoly_ctx, names: tuple[str, ...]) -> flint.fmpq_mpoly:

@@ -397,7 +397,7 @@ def _cert_for(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any, d
     """(statement, certificate) for the kernel, for strategies built of checkable parts."""
     try:
         return _cert_search(claim, strat, which, cfg)
-    except (kernel.Unsupported, ValueError, TypeError):
+    except Exception:  # noqa: BLE001 - the search is untrusted: a failure is no certificate
         return None
 
 
@@ -421,7 +421,25 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
                       "box": [str(v) for v in region.variables] if isinstance(region, Box) else [],
                       "simplex": [str(region.x), str(region.y)] if isinstance(region, Simplex) else [],
                       "positive": []}
-    from .strategies import Definition
+    from .strategies import Definition, Inclusion, MapsInto, SetEquality
+
+    if isinstance(strat, MapsInto):  # no indices: one certificate for both methods
+        return None, maps_certificate(strat.A, strat.B, strat.pieces)
+    if isinstance(strat, SetEquality):
+        # each inclusion: the pieces cover A and map it into B, and G(m(a)) = F(a) on each piece
+        parts = []
+        for inc in (strat.forward, strat.backward):
+            if not isinstance(inc, Inclusion):
+                return None
+            parts.append({"statement": None, "cert": {**maps_certificate(inc.A, inc.B, inc.pieces),
+                                                      "cover": True}})
+            for piece in inc.pieces:
+                sub = _cert_search(claim, inc._identity(piece), which, cfg)
+                if sub is None:
+                    return None
+                parts.append({"statement": None if sub[0] is None else sub[0].to_json(),
+                              "cert": sub[1]})
+        return None, {"kind": "all", "parts": parts}
     from .strategies_rational import Sign, Squares
 
     if isinstance(strat, Definition) and which == "exact":
@@ -482,6 +500,25 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
             parts.append({"statement": None if sub[0] is None else sub[0].to_json(), "cert": sub[1]})
         return None, {"kind": "all", "parts": parts}
     return None
+
+
+def maps_certificate(A: Any, B: Any, pieces: Any) -> dict[str, Any]:
+    """The kernel's ``maps`` certificate of a piecewise map ``A -> B`` (see ``check_maps``)."""
+    from .strategies import Box
+
+    J = kernel_bridge.to_json_term
+
+    def region(R: Any) -> dict[str, Any]:
+        names = [str(v) for v in R.variables]
+        return {"box": names} if isinstance(R, Box) else {"simplex": names}
+
+    return {"kind": "maps", "region": region(A),
+            "target": {"vars": [str(v) for v in B.variables],
+                       "constraints": [J(g) for g in B.constraints()]},
+            "pieces": [{"value": [J(x) for x in p.value],
+                        "nonzero": None if p.nonzero is None else J(p.nonzero),
+                        "zero": {str(k): J(v) for k, v in p.zero.items()},
+                        "free": [str(v) for v in p.free]} for p in pieces]}
 
 
 def attest(out: Outcome, claim: Claim, strat: Any, which: str, cfg: Config,

@@ -285,19 +285,22 @@ def _grow(cell: P.Cell, leaf: Any, budget: _Budget, failed: list[P.Cell], depth:
 
 def search_cover(st: Statement, seconds: float = 60.0) -> tuple[dict[str, Any] | None, list[P.Cell]]:
     """A cover certificate for ``st`` and the cells where none was found."""
+    from casteljau.kernel.check import _real_hyps
+
     reals = st.real_domains()
+    hyps = _real_hyps(st, reals)  # the statement's nonzero hypotheses, as the kernel reads them
     base = st.cell()
     blocks = Blocks(st.lhs, st.rhs, base.variables)
     budget, failed = _Budget(seconds), []
     trees: dict[str, Any] = {}
     for fam in sorted(blocks.families):
-        tree = _grow(blocks.family_cell(fam, base), lambda c, f=fam: blocks.leaf(f, c, reals), budget,
-                     failed)
+        tree = _grow(blocks.family_cell(fam, base), lambda c, f=fam: blocks.leaf(f, c, reals, hyps),
+                     budget, failed)
         if tree is None:
             return None, failed
         trees[fam] = tree
     if blocks.free_terms:
-        tree = _grow(base, lambda c: terms_vanish(blocks.free_terms, c, reals), budget, failed)
+        tree = _grow(base, lambda c: terms_vanish(blocks.free_terms, c, reals, hyps), budget, failed)
         if tree is None:
             return None, failed
         trees[""] = tree

@@ -825,15 +825,17 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--check-n", type=int, default=6, dest="check_n",
                    help="parameters up to N in the independent check of survivors")
     p.add_argument("--seed", type=int, default=20070310)
+    p.add_argument("--sample", type=int, default=0, metavar="K",
+                   help="mutate only K of the selected claims, drawn with --seed (0: all)")
     p.add_argument("--trust-expected", action="store_true",
                    help="mutate the claims expected PROVED_* without running the originals")
     try:
         args = p.parse_args(argv)
     except SystemExit as exc:
         return 0 if exc.code == 0 else 2
-    if args.jobs < 1 or args.timeout <= 0 or args.max_n < 0 or args.per_claim < 1:
-        print("casteljau: error: --jobs, --per-claim must be >= 1, --timeout > 0, --max-n >= 0",
-              file=sys.stderr)
+    if args.jobs < 1 or args.timeout <= 0 or args.max_n < 0 or args.per_claim < 1 or args.sample < 0:
+        print("casteljau: error: --jobs, --per-claim must be >= 1, --timeout > 0, --max-n >= 0, "
+              "--sample >= 0", file=sys.stderr)
         return 2
     from .registry import UnknownClaim
 
@@ -842,6 +844,11 @@ def main(argv: list[str] | None = None) -> int:
     except UnknownClaim as exc:
         print(f"casteljau: error: {exc}", file=sys.stderr)
         return 2
+    if args.sample and args.sample < len(claims):  # a seeded sample: the same claims every run
+        import random
+
+        keep = set(random.Random(args.seed).sample(range(len(claims)), args.sample))
+        claims = [c for k, c in enumerate(claims) if k in keep]
     if args.json:
         import os
 

@@ -262,3 +262,35 @@ def test_sign_and_squares_certificates():
     assert squares(a**2 + w, [(1, a), (w, 1)], positive=["w"], strict=True) == GENERAL
     assert squares(a**2 - w, [(1, a), (-w, 1)], positive=["w"]) == NONE
     assert squares(a**2 + 1, [(1, a)]) == NONE  # does not add up
+
+
+def test_maps_certificates_and_their_pieces():
+    J = kb.to_json_term
+    u, v, s_ = sp.symbols("u v s")
+    sq = {"vars": ["s", "t"], "constraints": [J(s_), J(1 - s_), J(sp.Symbol("t")),
+                                               J(1 - sp.Symbol("t"))]}
+
+    def maps(value, region=None, **piece):
+        cert = {"kind": "maps", "region": region or {"box": ["u", "v"]}, "target": sq,
+                "pieces": [{"value": [J(x) for x in value], "nonzero": piece.get("nonzero"),
+                            "zero": piece.get("zero", {}), "free": []}]}
+        return check(None, cert)
+
+    assert maps(((1 - u) * v, u * v)).level == GENERAL
+    assert maps(((1 - u) * v, u + v)).level == NONE  # u + v > 1 somewhere
+    # a rational piece: t = u / (1 - (1-u) v) where u != 0 (the denominator dominates u)
+    t6 = sp.Mul(u, sp.Pow(1 - (1 - u) * v, -1, evaluate=False), evaluate=False)
+    assert maps(((1 - u) * v, t6), nonzero=J(u)).level == GENERAL
+    assert maps(((1 - u) * v, t6)).level == NONE  # undefined at u = 0, v = 1
+    # on the triangle x, y >= 0, x + y <= 1, with x != 1: (x, y / (1 - x)) lies in the square
+    x, y = sp.symbols("x y")
+    sq2 = {**sq, "vars": ["s", "t"]}
+    tri = {"kind": "maps", "region": {"simplex": ["x", "y"]}, "target": sq2,
+           "pieces": [{"value": [J(x), J(sp.Mul(y, sp.Pow(1 - x, -1, evaluate=False),
+                                                evaluate=False))],
+                       "nonzero": J(1 - x), "zero": {}, "free": []}]}
+    j = check(None, tri)
+    assert j.level == GENERAL and "each on its part" in j.detail
+    assert check(None, {**tri, "cover": True}).level == NONE  # x = 1 is not covered
+    bad = {**tri, "pieces": [{**tri["pieces"][0], "value": [J(x), J(2 * y)], "nonzero": None}]}
+    assert check(None, bad).level == NONE  # 2y > 1 at (0, 1)

@@ -122,6 +122,7 @@ def test_non_equivalent_detected() -> None:
 
 def test_main_bad_input(tmp_path) -> None:
     assert st.main(["--claim", "nope:*"]) == 2
+    assert st.main(["--sample", "-1"]) == 2
     assert st.main(["--claim", "kms2007:eq1", "--json", str(tmp_path / "no" / "x.json")]) == 2
 
 
