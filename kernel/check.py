@@ -79,8 +79,9 @@ def fail(detail: str) -> Judgement:
 class Statement:
     """``lhs == rhs`` for all integer ``ints`` with every ``cons`` (affine terms) ``>= 0`` and all
     real symbols in their domains at which every ``hyps`` term (each defined on the whole domain)
-    is nonzero and every ``rels`` term is 0 (then only an ``ideal`` certificate applies); ``("region",)`` marks a real symbol whose true domain is a region the kernel does
-    not model (then no division by it is accepted and no point outside is used to refute)."""
+    is nonzero and every ``rels`` term is 0 (then only an ``ideal`` certificate applies);
+    ``("region",)`` marks a real symbol whose true domain is a region the kernel does not model
+    (then no division by it is accepted and no point outside is used to refute)."""
 
     lhs: Term
     rhs: Term
@@ -449,9 +450,10 @@ def check_maps(cert: dict[str, Any]) -> Judgement:
     x + y <= 1``) into the target ``{constraints >= 0}``.  Pieces: ``nonzero`` (where a term is
     nonzero), ``zero`` (where ``v = c``), or unconditional; ``free`` symbols range over [0, 1].
     Whether the pieces cover the region (an unconditional piece, or ``nonzero = k (v - c)`` next
-    to the piece ``v = c``) is reported, and required with ``cover``.  On each piece every constraint at the map is ``N / D`` with every divisor
-    nonzero where the piece's hypothesis holds and ``N * D >= 0`` by Bernstein coefficients; the
-    triangle is reached from the square by ``y = (1 - x) s`` (onto)."""
+    to the piece ``v = c``) is reported, and required with ``cover``.  On each piece every
+    constraint at the map is ``N / D`` with every divisor nonzero where the piece's hypothesis
+    holds and ``N * D >= 0`` by Bernstein coefficients; the triangle is reached from the square
+    by ``y = (1 - x) s`` (onto)."""
     from .evaluate import _bernstein_sign
     from .normal import subst
 

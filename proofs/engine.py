@@ -484,13 +484,24 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
         return None, {"kind": "deduction", "premises": list(strat.premises),
                       "assumed": [f"the step argued in words: {strat.argument}"]}
     if isinstance(strat, Argued):
-        if which == "exact":  # the general proof's own statement, checked at every fixed point
-            st_p = kernel_bridge.statement(claim, strat.proof)
-            if st_p is not None:
-                j = kernel.check(st_p, {"kind": "fixed", "max_n": cfg.max_n})
-                if j.level != kernel.NONE:
-                    return st_p, {"kind": "fixed", "max_n": cfg.max_n}
-        return _cert_search(claim, strat.proof if which == "general" else strat.check, which, cfg)
+        if which == "general":
+            return _cert_search(claim, strat.proof, which, cfg)
+        # exact: the fixed-degree encoding, and the general proof's own statements checked at
+        # every fixed point (two encodings of one claim must both hold)
+        fixed = {"kind": "fixed", "max_n": cfg.max_n}
+        own = [strat.proof, *(getattr(strat.proof, "parts", ()) or ())]
+        parts = []
+        for p in own:
+            st_p = kernel_bridge.statement(claim, p)
+            if st_p is not None and kernel.check(st_p, fixed).level != kernel.NONE:
+                parts.append({"statement": st_p.to_json(), "cert": fixed})
+        sub = _cert_search(claim, strat.check, which, cfg)
+        if sub is not None:
+            parts.append({"statement": None if sub[0] is None else sub[0].to_json(), "cert": sub[1]})
+        if not parts:
+            return None
+        return (None, parts[0]["cert"]) if len(parts) == 1 and parts[0]["statement"] is None else \
+            (None, {"kind": "all", "parts": parts})
     if isinstance(strat, AllOf):
         parts = []
         for p in strat.parts:

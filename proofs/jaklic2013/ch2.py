@@ -776,7 +776,8 @@ CLAIMS: list[Claim] = [
           eq(ratio(BS, BT, P2) * ratio(P2, AT, AS) * ratio(AS, C_ON_T, BS), -1),
           PolyIdentity(ratio(BS, BT, P2) * ratio(P2, AT, AS) * ratio(AS, C_ON_T, BS),
                        sp.Integer(-1), (), nonzero=(*ratio_defined(BS, BT, P2), *ratio_defined(
-                           P2, AT, AS), *ratio_defined(AS, C_ON_T, BS))), _num_eq213, {**SYM_MEN, s: Interval("1/10", "2/5")},
+                           P2, AT, AS), *ratio_defined(AS, C_ON_T, BS))),
+          _num_eq213, {**SYM_MEN, s: Interval("1/10", "2/5")},
           uses=("jaklic2013:thm2/proof/step1",),
           latex=r"\operatorname{ratio}(\mathbf{b}_s,\mathbf{b}_t,\mathbf{p}_2)\cdot"
           r"\operatorname{ratio}(\mathbf{p}_2,\mathbf{a}_t,\mathbf{a}_s)\cdot"
