@@ -32,6 +32,7 @@ The kernel checks, with exact arithmetic only, a certificate of one of these kin
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Any
@@ -56,6 +57,7 @@ class Judgement:
     assumed: tuple[str, ...] = ()
     checked: tuple[str, ...] = ()
     counterexample: dict[str, Any] | None = None
+    max_n: int | None = None  #: the degree a fixed check reached
     seal: object = field(default=None, repr=False, compare=False)
 
     def __post_init__(self) -> None:
@@ -169,16 +171,29 @@ def check_exact(st: Statement) -> Judgement:
               counterexample=cex)
 
 
-def check_fixed(st: Statement, max_n: int) -> Judgement:
+def check_fixed(st: Statement, max_n: int, seconds: float | None = None) -> Judgement:
+    """Exact at every point with unbounded integers ``<= max_n``.  With ``seconds``, the points
+    are taken level by level (the largest unbounded integer) and the check stops after the first
+    whole level past the budget: the judgement's ``max_n`` is the level reached."""
     ev = Evaluator(st.real_domains(), st.hyps)
     try:
-        pts = list(st.cell(max_n).points())
+        cell = st.cell(max_n)
+        pts = list(cell.points())
     except P.Unbounded as exc:
         return fail(f"the domain with n <= {max_n} is unbounded: {exc}")
     if not pts:
         return fail(f"no integer point of the domain with n <= {max_n} (never vacuous)")
-    out = 0
-    for env in pts:
+    free = [v for v in st.ints if not any(c[0].get(v, 0) < 0 for c in st.cell().ineqs)]
+    level = (lambda env: max(env[v] for v in free)) if free else (lambda env: max_n)
+    pts.sort(key=level)
+    out = n = 0
+    reached = max_n
+    t0 = time.monotonic()
+    for k, env in enumerate(pts):
+        if (seconds is not None and k and n and level(env) > level(pts[k - 1])
+                and time.monotonic() - t0 > seconds):
+            reached = level(pts[k - 1])
+            break
         try:
             ok, cex = _at(st, env, ev)
         except Excluded:
@@ -187,12 +202,14 @@ def check_fixed(st: Statement, max_n: int) -> Judgement:
         if not ok:
             return _j(REFUTED, "a point of the domain where the sides differ or are undefined",
                       counterexample=cex)
-    if out == len(pts):
+        n += 1
+    if not n:
         return fail(f"a nonzero hypothesis is 0 at every point with n <= {max_n} (never vacuous)")
-    names, n = ", ".join(st.ints), len(pts) - out
+    names = ", ".join(st.ints)
     return _j(FIXED, f"exact at all {n} integer points ({names}) of the domain with unbounded "
-                     f"integers <= {max_n}" + (f" ({out} excluded by a hypothesis)" if out else ""),
-              checked=(f"{n} points, max_n = {max_n}",))
+                     f"integers <= {reached}" + (f" ({out} excluded by a hypothesis)" if out else "")
+              + (f" (time budget; max_n = {max_n} asked)" if reached < max_n else ""),
+              checked=(f"{n} points, max_n = {reached}",), max_n=reached)
 
 
 def check_ideal(st: Statement, cofactors: list[Any]) -> Judgement:
@@ -529,9 +546,10 @@ def check_maps(cert: dict[str, Any]) -> Judgement:
               checked=("all values",))
 
 
-def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] | None = None
-          ) -> Judgement:
-    """The kernel's judgement of ``cert`` for ``st``; ``premises`` maps claim ids to verdicts."""
+def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] | None = None,
+          seconds: float | None = None) -> Judgement:
+    """The kernel's judgement of ``cert`` for ``st``; ``premises`` maps claim ids to verdicts.
+    ``seconds`` is the budget of a top-level fixed check (its judgement's ``max_n`` is reached)."""
     try:
         kind = cert.get("kind") if isinstance(cert, dict) else None
         if kind == "all":
@@ -593,7 +611,7 @@ def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] |
         if kind == "exact":
             return check_exact(st)
         if kind == "fixed":
-            return check_fixed(st, int(cert["max_n"]))
+            return check_fixed(st, int(cert["max_n"]), seconds)
         if kind == "refute":
             return check_refute(st, dict(cert["point"]))
         if kind == "cover":

@@ -345,14 +345,27 @@ def _judgement_json(j: Any) -> dict[str, Any]:
             "checked": list(j.checked), "counterexample": j.counterexample}
 
 
+def fixed_budget(cfg: Config) -> float:
+    """Seconds for one exact fixed check before it stops at the last whole degree."""
+    return min(cfg.timeout / 10, 20.0)
+
+
+def fixed_cert(st: Any, cfg: Config) -> dict[str, Any]:
+    """A fixed-degree certificate: ``max_n`` as set, or the degree reached within the budget."""
+    fj = kernel.check(st, {"kind": "fixed", "max_n": cfg.max_n}, seconds=fixed_budget(cfg))
+    return {"kind": "fixed", "max_n": cfg.max_n if fj.max_n is None else fj.max_n}
+
+
 def kernel_outcomes(st: Any, cfg: Config, rec: dict[str, Any]) -> tuple[Outcome, Outcome]:
     """The kernel's general proof (or refutation) and its fixed check of one statement."""
     cert, gj = kernel_bridge.general(st, seconds=min(cfg.timeout / 4, 90))
     sj = st.to_json()
     rec["statement"] = sj
     rec["general"] = {"cert": cert, **_judgement_json(gj)}
-    fj = kernel.check(st, {"kind": "fixed", "max_n": cfg.max_n})
-    rec["exact"] = {"cert": {"kind": "fixed", "max_n": cfg.max_n}, **_judgement_json(fj)}
+    # the fixed check within a time budget: the certificate records the degree it reached
+    fj = kernel.check(st, {"kind": "fixed", "max_n": cfg.max_n}, seconds=fixed_budget(cfg))
+    reached = cfg.max_n if fj.max_n is None else fj.max_n
+    rec["exact"] = {"cert": {"kind": "fixed", "max_n": reached}, **_judgement_json(fj)}
     if gj.level == kernel.GENERAL:
         general = Outcome(PROVED, "kernel: " + ("exact rational-function identity" if not st.ints
                           else "cover of the index domain, normal forms, remainder 0 over Q"),
@@ -409,7 +422,7 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
         if which == "general" or not st.ints:  # no indices: the general proof is exact
             cert, _ = kernel_bridge.general(st, seconds=min(cfg.timeout / 8, 45))
         else:
-            cert = {"kind": "fixed", "max_n": cfg.max_n}
+            cert = fixed_cert(st, cfg)
         return (st, cert) if cert is not None else None
     from .strategies import Box, Nonnegative, Simplex
 
@@ -449,7 +462,7 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
                                      lambda e: sp.S.One)
         st_w = kernel_bridge.make_statement(weights, sp.S.One, tuple(strat.params), list(strat.params),
                                             claim.symbols)
-        return st_w, {"kind": "fixed", "max_n": cfg.max_n}
+        return st_w, fixed_cert(st_w, cfg)
 
     # statements without indices: the certificate of the general proof covers every value
     if isinstance(strat, Sign):
@@ -467,6 +480,15 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
                                   for c, q in strat.terms],
                       "positive": [str(p) for p in strat.positive], "sign": strat.sign,
                       "strict": strat.strict}
+    fam = getattr(strat, "kernel_family", None)
+    if callable(fam) and which == "exact":  # fixed degrees: one statement over a box of indices
+        got = fam(claim, cfg.max_n)
+        if got is None:
+            return None
+        lhs, rhs, ints, cons = got
+        st_f = kernel_bridge.make_statement(lhs, rhs, ints, cons, claim.symbols,
+                                            tuple(getattr(strat, "nonzero", ()) or ()))
+        return st_f, fixed_cert(st_f, cfg)
     inst = getattr(strat, "kernel_instances", None)
     if callable(inst) and which == "exact":
         got = inst(claim, cfg.max_n)
@@ -488,13 +510,16 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
             return _cert_search(claim, strat.proof, which, cfg)
         # exact: the fixed-degree encoding, and the general proof's own statements checked at
         # every fixed point (two encodings of one claim must both hold)
-        fixed = {"kind": "fixed", "max_n": cfg.max_n}
         own = [strat.proof, *(getattr(strat.proof, "parts", ()) or ())]
         parts = []
         for p in own:
             st_p = kernel_bridge.statement(claim, p)
-            if st_p is not None and kernel.check(st_p, fixed).level != kernel.NONE:
-                parts.append({"statement": st_p.to_json(), "cert": fixed})
+            if st_p is None:
+                continue
+            fj = kernel.check(st_p, {"kind": "fixed", "max_n": cfg.max_n}, seconds=fixed_budget(cfg))
+            if fj.level != kernel.NONE:
+                parts.append({"statement": st_p.to_json(),
+                              "cert": {"kind": "fixed", "max_n": cfg.max_n if fj.max_n is None else fj.max_n}})
         sub = _cert_search(claim, strat.check, which, cfg)
         if sub is not None:
             parts.append({"statement": None if sub[0] is None else sub[0].to_json(), "cert": sub[1]})
@@ -627,6 +652,7 @@ def run_claims(claims: list[Claim], cfg: Config, progress=None) -> list[dict[str
                                               f"no verdict within {cfg.timeout:g} s", elapsed)
                 done.append(cid)
         for cid in done:
+            KNOWN[cid] = results[cid]["verdict"]  # a TIMEOUT/ERROR premise is decided too
             proc, conn, _, _ = running.pop(cid)
             proc.join(timeout=5)
             conn.close()

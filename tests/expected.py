@@ -3,18 +3,40 @@ refuted printed formula carries a separating counterexample and is linked to its
 
 The claims of a module are run once, in the order of the text, through the engine's
 ``run_claims`` (one worker process at a time), as ``casteljau run`` runs them: a deduction finds
-the verdicts of premises decided earlier in the run (``engine.KNOWN``)."""
+the verdicts of premises decided earlier in the run (``engine.KNOWN``).
+
+With ``CASTELJAU_TEST_RECORDS`` set to the JSON of a ``casteljau run`` of the same commit (CI runs
+the whole suite once, then the tests), a claim whose record there has the claim's own statement
+hash is not proved again: its record is checked.  Every other claim is run here."""
 
 from __future__ import annotations
 
+import json
+import os
 from typing import Any
 
-from casteljau.proofs.engine import Config, run_claims
+from casteljau.proofs.engine import KNOWN, Config, canonical_hash, run_claims
 from casteljau.proofs.registry import by_id
 
 
+def recorded(claims: list[Any]) -> dict[str, dict[str, Any]]:
+    """The records of ``claims`` in ``$CASTELJAU_TEST_RECORDS`` with the claims' statement hashes."""
+    path = os.environ.get("CASTELJAU_TEST_RECORDS")
+    if not path:
+        return {}
+    with open(path, encoding="utf-8") as fh:
+        by = {r["id"]: r for r in json.load(fh)["claims"]}
+    out = {c.id: by[c.id] for c in claims
+           if c.id in by and by[c.id].get("statement_hash") == canonical_hash(c)}
+    for rec in out.values():  # premises decided in that run
+        KNOWN[rec["id"]] = rec["verdict"]
+    return out
+
+
 def run_once(claims: list[Any], cfg: Config) -> dict[str, dict[str, Any]]:
-    return {rec["id"]: rec for rec in run_claims(list(claims), cfg)}
+    out = recorded(claims)
+    todo = [c for c in claims if c.id not in out]
+    return {**out, **{rec["id"]: rec for rec in run_claims(todo, cfg)}}
 
 
 def assert_expected(claim: Any, rec: dict[str, Any]) -> None:

@@ -98,6 +98,23 @@ def test_fixed_check_is_never_vacuous():
     assert j1.level == NONE and "never vacuous" in j1.detail
 
 
+def test_a_timed_fixed_check_stops_at_a_whole_degree_and_says_so():
+    # sum_i binom(n, i) = 2^n on 0 <= i <= n: with no time at all the check still finishes the
+    # first degree with a point, and names the degree it reached (the certificate re-checks it)
+    st = S(sp.Sum(sp.binomial(n, i), (i, 0, n)), 2**n, (n,), (n,))
+    j0 = check(st, {"kind": "fixed", "max_n": 12}, seconds=0)
+    assert j0.level == FIXED and j0.max_n == 0 and "time budget" in j0.detail
+    assert check(st, {"kind": "fixed", "max_n": j0.max_n}).level == FIXED
+    assert check(st, {"kind": "fixed", "max_n": 12}).max_n == 12
+    # a degree below the domain's first point is never the stop: n >= 3 reaches n = 3 at least
+    st3 = S(sp.Sum(sp.binomial(n, i), (i, 0, n)), 2**n, (n,), (n - 3,))
+    assert check(st3, {"kind": "fixed", "max_n": 12}, seconds=0).max_n == 3
+    # and a false statement is refuted at the first bad point, budget or not
+    bad = S(sp.binomial(n, 9), 0, (n,), (n,))
+    assert check(bad, {"kind": "fixed", "max_n": 12}, seconds=0).level == FIXED  # stops at n = 0
+    assert check(bad, {"kind": "fixed", "max_n": 12}).level == REFUTED
+
+
 def test_forged_trees_are_rejected():
     st = S(sp.binomial(n, i), sp.binomial(n - 1, i) + sp.binomial(n - 1, i - 1), (n, i), (n, i, n - i))
     # Pascal for n >= 0 is false at n = i = 0 with SymPy's binomial? (binomial(-1, 0) = 1): true;

@@ -130,11 +130,14 @@ def _sum_pairs(lhs: sp.Expr, rhs: sp.Expr, cont: tuple, cap: int = 8, lo=(0, 0),
         ok = E.equal(E.evaluate(lhs, env), E.evaluate(rhs, env))
         return ok, None if ok else {"m": a, "n": cc}
 
-    def sides(a: int, cc: int) -> tuple[sp.Expr, sp.Expr]:
-        env = {m: a, n: cc, **(extra or {})}
-        return lhs.subs(env), rhs.subs(env)
+    def family(top: int) -> tuple[sp.Expr, sp.Expr, tuple, list]:
+        # the kernel evaluates the sides itself at each point (no SymPy substitution)
+        fixed = dict(extra or {})
+        cons = [m - lo[0], top - m, n - lo[1], top - n]
+        cons += [c for s_, val in fixed.items() for c in (s_ - val, val - s_)]
+        return lhs, rhs, (m, n, *fixed), cons
 
-    return PairCheck(check, "exact for fixed degrees only", cap, lo, sides)
+    return PairCheck(check, "exact for fixed degrees only", cap, lo, family=family)
 
 
 def _ring(a: int, cc: int, cont=("u", "v"), nets=None) -> tuple[Poly, list]:

@@ -133,16 +133,12 @@ class PairCheck:
     reason: str
     cap: int = CAP
     lo: tuple[int, int] = (0, 0)
-    #: ``(m, n) -> (lhs, rhs)`` SymPy sides of the instance, when the check compares two sides
-    sides: Callable[[int, int], tuple[Any, Any]] | None = None
+    #: ``top -> (lhs, rhs, ints, cons)``: the statement on the box of :func:`pairs` with sides
+    #: in the index symbols, when the check compares two sides (the kernel checks every point)
+    family: Callable[[int], tuple[Any, Any, tuple, list]] | None = None
 
-    def kernel_instances(self, claim: Any, max_n: int) -> tuple[str, list] | None:
-        """The instances the kernel checks (every ``(m, n)`` of :func:`pairs`), if given as sides."""
-        if self.sides is None:
-            return None
-        top = min(max_n, self.cap)
-        return (f"{self.lo[0]} <= m <= {top}, {self.lo[1]} <= n <= {top}",
-                [({"m": a, "n": c}, *self.sides(a, c)) for a, c in pairs(max_n, self.cap, self.lo)])
+    def kernel_family(self, claim: Any, max_n: int) -> tuple[Any, Any, tuple, list] | None:
+        return None if self.family is None else self.family(min(max_n, self.cap))
 
     def prove(self, claim: Any) -> Outcome:
         return Outcome(NA, self.reason)
