@@ -518,8 +518,8 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
                 continue
             fj = kernel.check(st_p, {"kind": "fixed", "max_n": cfg.max_n}, seconds=fixed_budget(cfg))
             if fj.level != kernel.NONE:
-                parts.append({"statement": st_p.to_json(),
-                              "cert": {"kind": "fixed", "max_n": cfg.max_n if fj.max_n is None else fj.max_n}})
+                top = cfg.max_n if fj.max_n is None else fj.max_n
+                parts.append({"statement": st_p.to_json(), "cert": {"kind": "fixed", "max_n": top}})
         sub = _cert_search(claim, strat.check, which, cfg)
         if sub is not None:
             parts.append({"statement": None if sub[0] is None else sub[0].to_json(), "cert": sub[1]})
