@@ -4,9 +4,12 @@ A side is distributed into pieces ``sum_{u in U} c(u) * b[g(u)]`` (nested sums f
 variables renamed apart; distribution over finite sums is exact, an empty sum contributing 0).
 The map ``u -> g(u)`` must be injective with a unimodular block (the other subscripts are then
 equalities), so the coefficient of ``b[k]`` is ``c(g^-1(k))`` on the image of ``U``; a summation
-index with constant bounds is unrolled.  On each cell of (parameters, ``k``) every
-piece is certified inside or outside its range, and the coefficients of the pieces inside must
-cancel (:func:`.normal.terms_vanish`).  Pieces without points are a term identity of their own.
+index with constant bounds is unrolled.  Summation indices the subscripts leave over (and those
+of sums without points) are *virtual subscripts*, chosen by name: the coefficients must then
+cancel at every point of the larger index set, which is sufficient.  On each cell of (parameters,
+``k``) every piece is certified inside or outside its range, and the coefficients of the pieces
+inside must cancel (:func:`.normal.terms_vanish`).  Pieces without points or sums are a term
+identity of their own.
 """
 
 from __future__ import annotations
@@ -16,7 +19,7 @@ from itertools import combinations, product
 
 from . import polytope as P
 from .normal import LeafFail, NeedSplit, _lin_term, affine, fresh, subst, terms_vanish
-from .terms import Term, Unsupported
+from .terms import Term, Unsupported, free
 
 Piece = tuple[list[tuple[str, Term, Term]], list[Term]]
 
@@ -37,8 +40,6 @@ def derive(t: Term, x: str) -> Term:
     """``d/dx t`` as a term: linearity, the product rule, ``d(b**e) = dpow(b, e, 1) db`` (0 when
     ``e = 0``), ``dB_k^m = m (B_{k-1}^{m-1} - B_k^{m-1})`` (every integer k, m), sums summand by
     summand; anything else that depends on ``x`` is :class:`Unsupported`."""
-    from .terms import free
-
     zero = ("num", Fraction(0))
     if x not in free(t):
         return zero
@@ -131,6 +132,7 @@ class Blocks:
     def __init__(self, lhs: Term, rhs: Term, params: tuple[str, ...]) -> None:
         self.params = params
         self.families: dict[str, list[tuple[Term, list[P.Lin]]]] = {}
+        self.keys: dict[str, tuple[str, ...]] = {}  #: a family's cell variables (its subscripts)
         self.free_terms: list[Term] = []
         for sign, side in ((1, lhs), (-1, rhs)):
             for u, fs in pieces(side):
@@ -153,36 +155,57 @@ class Blocks:
                 raise Unsupported("a summation bound with non-integer coefficients")
             cons += [P.add(P.lin({v: 1}), P.scale(lo_f, -1)), P.add(hi_f, P.lin({v: -1}))]
         if not pts:
-            if u:
-                self._unroll(u, rest)
-            else:
+            if not u:
                 self.free_terms.append(("mul", tuple(rest)))
-            return
-        if len(pts) > 1:
-            raise Unsupported("a product of two points")
-        base, subs = pts[0][1], pts[0][2]
-        try:
-            g = [affine(s, ints) for s in subs]
-        except LeafFail as exc:
-            raise Unsupported(f"a subscript that is not affine: {exc}") from exc
-        if not all(_integral(gj) for gj in g):
-            raise Unsupported("a subscript with non-integer coefficients")
-        d = len(g)
-        fam = f"{base}/{d}"
-        ks = [f"{base}#{j}" for j in range(d)]
-        if len(uvars) > d:  # a summation index with constant bounds is unrolled, value by value
-            for k, (v, lo, hi) in enumerate(u):
-                try:
-                    a, b = affine(lo, ints), affine(hi, ints)
-                except LeafFail as exc:
-                    raise Unsupported(f"a summation bound that is not affine: {exc}") from exc
-                if not a[0] and not b[0] and b[1] - a[1] < 64:
-                    for val in range(int(a[1]), int(b[1]) + 1):
-                        m = {v: ("num", Fraction(val))}
-                        self._add([(w, subst(x, m), subst(y, m)) for w, x, y in u[:k] + u[k + 1:]],
-                                  [subst(f, m) for f in fs])
-                    return
-            raise Unsupported("more summation indices than subscripts")
+                return
+            mark = len(self.free_terms)
+            try:
+                self._unroll(u, rest)
+                return
+            except Unsupported:  # symbolic bounds: the summation indices are the subscripts
+                del self.free_terms[mark:]
+            tags = sorted(v.split("~")[0] for v in uvars)
+            if len(set(tags)) < len(tags):
+                raise Unsupported("a sum without points and with symbolic bounds (no method here)")
+            g = [P.lin({v: 1}) for v in sorted(uvars, key=lambda v: v.split("~")[0])]
+            fam, ks, d = repr(("sum", tuple(tags))), [f"~#v:{t}" for t in tags], len(g)
+        else:
+            if len(pts) > 1:
+                raise Unsupported("a product of two points")
+            base, subs = pts[0][1], pts[0][2]
+            try:
+                g = [affine(s, ints) for s in subs]
+            except LeafFail as exc:
+                raise Unsupported(f"a subscript that is not affine: {exc}") from exc
+            if not all(_integral(gj) for gj in g):
+                raise Unsupported("a subscript with non-integer coefficients")
+            d = len(g)
+            fam = repr(("pt", str(base), d))
+            ks = [f"{base}#{j}" for j in range(d)]
+            if len(uvars) > d:  # a summation index with constant bounds is unrolled, value by value
+                for k, (v, lo, hi) in enumerate(u):
+                    try:
+                        a, b = affine(lo, ints), affine(hi, ints)
+                    except LeafFail as exc:
+                        raise Unsupported(f"a summation bound that is not affine: {exc}") from exc
+                    if not a[0] and not b[0] and b[1] - a[1] < 64:
+                        for val in range(int(a[1]), int(b[1]) + 1):
+                            m = {v: ("num", Fraction(val))}
+                            self._add([(w, subst(x, m), subst(y, m)) for w, x, y in u[:k] + u[k + 1:]],
+                                      [subst(f, m) for f in fs])
+                        return
+                # otherwise the extra summation indices are kept as virtual subscripts (by name, the
+                # same choice on both sides): the coefficients then cancel point by point of the
+                # larger index set, which is sufficient (the sum over them is then 0 too)
+                virt = self._virtual(uvars, g, d)
+                g = g + [P.lin({v: 1}) for v in virt]
+                tags = [v.split("~")[0] for v in virt]
+                fam = repr(("pt", str(base), d, tuple(tags)))
+                ks = ks + [f"{base}#v:{t}" for t in tags]
+                d = len(g)
+        if set(ks) & (ints | free(("mul", tuple(rest)))):
+            raise Unsupported("a subscript name that is also a symbol of the statement")
+        self.keys[fam] = tuple(ks)
         M = [[gj[0].get(v, Fraction(0)) for v in uvars] for gj in g]
         if any(x.denominator != 1 for row in M for x in row):
             raise Unsupported("a subscript with non-integer coefficients")
@@ -214,6 +237,17 @@ class Blocks:
         self.families.setdefault(fam, []).append((coeff, cons))
 
     @staticmethod
+    def _virtual(uvars: list[str], g: list[P.Lin], d: int) -> list[str]:
+        """Summation indices left over by a unimodular block of the subscripts: the largest names."""
+        named = sorted(uvars, key=lambda v: (v.split("~")[0], v), reverse=True)
+        for virt in combinations(named, len(uvars) - d):
+            solved = [v for v in uvars if v not in virt]
+            if _inverse([[gj[0].get(v, Fraction(0)) for v in solved] for gj in g]) is not None:
+                if len({v.split("~")[0] for v in virt}) == len(virt):
+                    return list(virt)
+        raise Unsupported("more summation indices than subscripts (no unimodular block)")
+
+    @staticmethod
     def _subst_lin(c: P.Lin, sol: dict[str, P.Lin]) -> P.Lin:
         for v, f in sol.items():
             c = P.subs(c, v, f)
@@ -233,8 +267,7 @@ class Blocks:
                 self.free_terms.append(("mul", tuple(r2)))
 
     def family_cell(self, fam: str, base: P.Cell) -> P.Cell:
-        base_name, d = fam.rsplit("/", 1)
-        return P.Cell(base.variables + tuple(f"{base_name}#{j}" for j in range(int(d))), base.ineqs)
+        return P.Cell(base.variables + self.keys[fam], base.ineqs)
 
     def leaf(self, fam: str, cell: P.Cell, reals: dict, hyps: tuple = ()) -> str:
         active = []

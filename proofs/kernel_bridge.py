@@ -71,20 +71,24 @@ def make_statement(lhs: Any, rhs: Any, ints: tuple, cons: list, symbols: dict[An
     H = tuple(from_sympy(sp.sympify(h)) for h in nonzero)
     Rel = tuple(from_sympy(sp.sympify(r)) for r in relations)
     names = {str(s) for s in ints}
-    # an integer symbol a bound mentions is an index of the statement (n in 0 <= i <= n)
-    extra = sorted({x for c in cons for x in sp.sympify(c).free_symbols
-                    if x.is_integer and str(x) not in names}, key=str)
-    ints = (*extra, *ints)
-    names |= {str(x) for x in extra}
-    # the claim's declared ranges of the same integers are part of its statement
-    cons = list(cons)
-    for sym, dom in symbols.items():
-        if isinstance(sym, tuple) or str(sym) not in names:
-            continue
-        if isinstance(dom, Natural):
-            cons.append(sym - dom.lo)
-        elif isinstance(dom, IndexRange):
-            cons += [sym - sp.sympify(dom.lo), sp.sympify(dom.hi) - sym]
+    ints, cons, ranged = tuple(ints), list(cons), set()
+    while True:
+        # the claim's declared ranges of the statement's integers are part of its statement
+        for sym, dom in symbols.items():
+            if isinstance(sym, tuple) or str(sym) not in names or str(sym) in ranged:
+                continue
+            ranged.add(str(sym))
+            if isinstance(dom, Natural):
+                cons.append(sym - dom.lo)
+            elif isinstance(dom, IndexRange):
+                cons += [sym - sp.sympify(dom.lo), sp.sympify(dom.hi) - sym]
+        # an integer symbol a bound mentions is an index of the statement (n in 0 <= i <= n)
+        extra = sorted({x for c in cons for x in sp.sympify(c).free_symbols
+                        if x.is_integer and str(x) not in names}, key=str)
+        if not extra:
+            break
+        ints = (*extra, *ints)
+        names |= {str(x) for x in extra}
     from casteljau.kernel.terms import free
 
     reals = []

@@ -227,6 +227,37 @@ def test_fewer_summation_indices_than_subscripts_and_unrolled_constant_ranges():
     assert general(S(sp.Sum(sp.Sum(b[m + k], (k, 1, 0)), (m, 0, n)), 0, [n], [n])).level == GENERAL
 
 
+def test_more_summation_indices_than_subscripts_as_virtual_subscripts():
+    r, q = sp.symbols("r q", integer=True)
+    cons = (r, q)
+
+    def dbl(f, a=(i, 0, r), c=(j, 0, q)):
+        return sp.Sum(sp.Sum(f * b[i + j], c), a)
+
+    # the order of summation swapped (Fubini on the rectangle): proved for all r, q
+    swap = S(dbl(sp.binomial(r, i) * j), sp.Sum(sp.Sum(sp.binomial(r, i) * j * b[i + j], (i, 0, r)),
+                                                (j, 0, q)), (r, q), cons)
+    assert general(swap).level == GENERAL
+    # a false one (r = 1, q = 0: b[1] against 0) is never proved, and refuted
+    false = S(dbl(i), dbl(j), (r, q), cons)
+    assert general(false).level == REFUTED
+    # a true one that needs the symmetry of the square is not proved this way, and not refuted
+    sym = S(sp.Sum(sp.Sum((i - j) * b[i + j], (j, 0, r)), (i, 0, r)), 0, (r,), (r,))
+    assert general(sym).level in (NONE, GENERAL)
+    assert check(sym, {"kind": "fixed", "max_n": 6}).level == FIXED
+
+
+def test_point_free_sums_with_symbolic_bounds_compare_summand_by_summand():
+    one = S(sp.Sum(sp.binomial(n, j) * (j + 1), (j, 0, n)),
+            sp.Sum(sp.binomial(n, j) * j, (j, 0, n)) + sp.Sum(sp.binomial(n, j), (j, 0, n)), (n,), (n,))
+    assert general(one).level == GENERAL
+    assert general(S(sp.Sum(j, (j, 0, n)), sp.Sum(1, (j, 0, n)), (n,), (n,))).level == REFUTED
+    # true, but not summand by summand (a reflection; a closed form): never refuted
+    for lhs, rhs in ((sp.Sum(j, (j, 0, n)), sp.Sum(n - j, (j, 0, n))),
+                     (sp.Sum(sp.binomial(n, j), (j, 0, n)), 2**n)):
+        assert general(S(lhs, rhs, (n,), (n,))).level in (NONE, GENERAL)
+
+
 def test_ideal_certificates_need_the_statements_own_relations():
     x, y = sp.symbols("x y")
     base = S(x**2, 1, reals=[("x", ("real",)), ("y", ("real",))])

@@ -885,20 +885,24 @@ def _m_num(q: int) -> Any:
     return val
 
 
-def _mline(q: int, label: str, where: str) -> Claim:
+def _mline(q: int, label: str, where: str, general: bool = False) -> Claim:
+    """A line of the proof of Izrek 8; ``general``: the two sums agree summand by summand (the
+    kernel compares point-free sums with symbolic bounds term by term, for all n, i)."""
     return claim(label, f"proof of Izrek 8, line {q} = line {q + 1}", S39, "proof of Izrek 8",
                  where, Kind.IDENTITY, eq(M8[q - 1], M8[q]), SYM_M,
                  SumIdentity(M8[q - 1], M8[q], (t,), params=(n, i), general=False,
                            param_domain=LinearDomain((n, i), [n, i, n - i]), grid=grid_ni()),
-                 lambda S, q=q: (_m_num(q - 1)(S), _m_num(q)(S)), Verdict.PROVED_FIXED,
-                 note="A sum over monomials without control points is outside the sum prover "
-                      "(it compares coefficients of indexed points); exact for all n <= max_n "
-                      "and i <= n.")
+                 lambda S, q=q: (_m_num(q - 1)(S), _m_num(q)(S)),
+                 Verdict.PROVED_GENERAL if general else Verdict.PROVED_FIXED,
+                 note="Summand by summand: proved for all n and i by the kernel." if general else
+                      "A sum over monomials that does not agree summand by summand (a binomial "
+                      "expansion, a reflection of the index) is outside the kernel's sum method; "
+                      "exact for all n <= max_n and i <= n.")
 
 
 MATRIX = [
     _mline(1, "thm8/line2", "binomial expansion of (1-t)^{n-i}"),
-    _mline(2, "thm8/line3", "t^i taken into the sum"),
+    _mline(2, "thm8/line3", "t^i taken into the sum", general=True),
     _mline(3, "thm8/line4", "re-indexed by j = n - k"),
     claim("thm8/line5", "C(n,i) C(n-i,n-j) = C(n,j) C(j,i)", S39, "proof of Izrek 8",
           "line 4 = line 5 (the coefficients)", Kind.IDENTITY,
@@ -909,8 +913,8 @@ MATRIX = [
           lambda S: (nm.to_mpf(nm.binom(S.n, S.i) * nm.binom(S.n - S.i, S.n - S.j)),
                      nm.to_mpf(nm.binom(S.n, S.j) * nm.binom(S.j, S.i))),
           Verdict.PROVED_GENERAL),
-    _mline(4, "thm8/line4-5", "line 4 = line 5 as sums"),
-    _mline(5, "thm8/line6", "the range extended to j = 0 (C(j, i) = 0 for j < i)"),
+    _mline(4, "thm8/line4-5", "line 4 = line 5 as sums", general=True),
+    _mline(5, "thm8/line6", "the range extended to j = 0 (C(j, i) = 0 for j < i)", general=True),
     claim("eq3.29", "Izrek 8 (3.29): B_i^n(t) = sum_j (-1)^{j-i} C(n,j) C(j,i) t^j", S39,
           "Izrek 8, (3.28), (3.29)", "m_ij = (-1)^{j-i} C(n,j) C(j,i)", Kind.IDENTITY,
           eq(M8[0], M8[5]), SYM_M,
