@@ -79,7 +79,8 @@ def build_parser() -> argparse.ArgumentParser:
         q.add_argument("--seed", type=_positive_int(0, 2**63), default=20070310)
         q.add_argument("--timeout", type=_positive_float, default=600.0,
                        help="seconds per claim (default 600)")
-        q.add_argument("--jobs", type=_positive_int(1, 256), default=1, help="processes")
+        q.add_argument("--jobs", type=_positive_int(1, 256), default=min(os.cpu_count() or 1, 256),
+                       help="worker processes (default: the number of CPUs)")
         q.add_argument("--cache", metavar="DIR", default=None,
                        help="proof cache directory (default $CASTELJAU_CACHE or "
                             "~/.cache/casteljau); reused records are marked cached")
