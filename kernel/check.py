@@ -127,10 +127,13 @@ class Statement:
         except LeafFail as exc:
             raise Unsupported("a domain constraint that is not affine in the indices") from exc
         if max_n is not None:
-            for v in self.ints:
-                if not any(c[0].get(v, 0) < 0 for c in cons):
-                    cons.append(P.lin({v: -1}, max_n))
+            cons += [P.lin({v: -1}, max_n) for v in self.unbounded(cons)]
         return P.Cell(self.ints, tuple(cons))
+
+    def unbounded(self, cons: list[P.Lin] | None = None) -> list[str]:
+        """The integers no constraint bounds above (``max_n`` bounds them in a fixed check)."""
+        cons = list(self.cell().ineqs) if cons is None else cons
+        return [v for v in self.ints if not any(c[0].get(v, 0) < 0 for c in cons)]
 
 
 def _at(st: Statement, env: dict[str, int], ev: Evaluator) -> tuple[bool, dict[str, Any] | None]:
@@ -177,13 +180,12 @@ def check_fixed(st: Statement, max_n: int, seconds: float | None = None) -> Judg
     whole level past the budget: the judgement's ``max_n`` is the level reached."""
     ev = Evaluator(st.real_domains(), st.hyps)
     try:
-        cell = st.cell(max_n)
-        pts = list(cell.points())
+        pts = list(st.cell(max_n).points())
     except P.Unbounded as exc:
         return fail(f"the domain with n <= {max_n} is unbounded: {exc}")
     if not pts:
         return fail(f"no integer point of the domain with n <= {max_n} (never vacuous)")
-    free = [v for v in st.ints if not any(c[0].get(v, 0) < 0 for c in st.cell().ineqs)]
+    free = st.unbounded()
     level = (lambda env: max(env[v] for v in free)) if free else (lambda env: max_n)
     pts.sort(key=level)
     out = n = 0

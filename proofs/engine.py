@@ -350,10 +350,11 @@ def fixed_budget(cfg: Config) -> float:
     return min(cfg.timeout / 10, 20.0)
 
 
-def fixed_cert(st: Any, cfg: Config) -> dict[str, Any]:
-    """A fixed-degree certificate: ``max_n`` as set, or the degree reached within the budget."""
+def fixed_check(st: Any, cfg: Config) -> tuple[dict[str, Any], Any]:
+    """The kernel's fixed check within the budget, and its certificate: ``max_n`` as set, or the
+    degree the check reached (what a re-check repeats)."""
     fj = kernel.check(st, {"kind": "fixed", "max_n": cfg.max_n}, seconds=fixed_budget(cfg))
-    return {"kind": "fixed", "max_n": cfg.max_n if fj.max_n is None else fj.max_n}
+    return {"kind": "fixed", "max_n": cfg.max_n if fj.max_n is None else fj.max_n}, fj
 
 
 def kernel_outcomes(st: Any, cfg: Config, rec: dict[str, Any]) -> tuple[Outcome, Outcome]:
@@ -362,10 +363,8 @@ def kernel_outcomes(st: Any, cfg: Config, rec: dict[str, Any]) -> tuple[Outcome,
     sj = st.to_json()
     rec["statement"] = sj
     rec["general"] = {"cert": cert, **_judgement_json(gj)}
-    # the fixed check within a time budget: the certificate records the degree it reached
-    fj = kernel.check(st, {"kind": "fixed", "max_n": cfg.max_n}, seconds=fixed_budget(cfg))
-    reached = cfg.max_n if fj.max_n is None else fj.max_n
-    rec["exact"] = {"cert": {"kind": "fixed", "max_n": reached}, **_judgement_json(fj)}
+    fixed, fj = fixed_check(st, cfg)
+    rec["exact"] = {"cert": fixed, **_judgement_json(fj)}
     if gj.level == kernel.GENERAL:
         general = Outcome(PROVED, "kernel: " + ("exact rational-function identity" if not st.ints
                           else "cover of the index domain, normal forms, remainder 0 over Q"),
@@ -422,7 +421,7 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
         if which == "general" or not st.ints:  # no indices: the general proof is exact
             cert, _ = kernel_bridge.general(st, seconds=min(cfg.timeout / 8, 45))
         else:
-            cert = fixed_cert(st, cfg)
+            cert = fixed_check(st, cfg)[0]
         return (st, cert) if cert is not None else None
     from .strategies import Box, Nonnegative, Simplex
 
@@ -462,7 +461,7 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
                                      lambda e: sp.S.One)
         st_w = kernel_bridge.make_statement(weights, sp.S.One, tuple(strat.params), list(strat.params),
                                             claim.symbols)
-        return st_w, fixed_cert(st_w, cfg)
+        return st_w, fixed_check(st_w, cfg)[0]
 
     # statements without indices: the certificate of the general proof covers every value
     if isinstance(strat, Sign):
@@ -488,7 +487,7 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
         lhs, rhs, ints, cons = got
         st_f = kernel_bridge.make_statement(lhs, rhs, ints, cons, claim.symbols,
                                             tuple(getattr(strat, "nonzero", ()) or ()))
-        return st_f, fixed_cert(st_f, cfg)
+        return st_f, fixed_check(st_f, cfg)[0]
     inst = getattr(strat, "kernel_instances", None)
     if callable(inst) and which == "exact":
         got = inst(claim, cfg.max_n)
@@ -516,10 +515,9 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
             st_p = kernel_bridge.statement(claim, p)
             if st_p is None:
                 continue
-            fj = kernel.check(st_p, {"kind": "fixed", "max_n": cfg.max_n}, seconds=fixed_budget(cfg))
+            fixed, fj = fixed_check(st_p, cfg)
             if fj.level != kernel.NONE:
-                top = cfg.max_n if fj.max_n is None else fj.max_n
-                parts.append({"statement": st_p.to_json(), "cert": {"kind": "fixed", "max_n": top}})
+                parts.append({"statement": st_p.to_json(), "cert": fixed})
         sub = _cert_search(claim, strat.check, which, cfg)
         if sub is not None:
             parts.append({"statement": None if sub[0] is None else sub[0].to_json(), "cert": sub[1]})

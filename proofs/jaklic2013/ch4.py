@@ -134,7 +134,7 @@ def _sum_pairs(lhs: sp.Expr, rhs: sp.Expr, cont: tuple, cap: int = 8, lo=(0, 0),
         # the kernel evaluates the sides itself at each point (no SymPy substitution)
         fixed = dict(extra or {})
         cons = [m - lo[0], top - m, n - lo[1], top - n]
-        cons += [c for s_, val in fixed.items() for c in (s_ - val, val - s_)]
+        cons += [g for sym, val in fixed.items() for g in (sym - val, val - sym)]
         return lhs, rhs, (m, n, *fixed), cons
 
     return PairCheck(check, "exact for fixed degrees only", cap, lo, family=family)
