@@ -170,9 +170,11 @@ class Blocks:
             g = [P.lin({v: 1}) for v in sorted(uvars, key=lambda v: v.split("~")[0])]
             fam, ks, d = repr(("sum", tuple(tags))), [f"~#v:{t}" for t in tags], len(g)
         else:
-            if len(pts) > 1:
-                raise Unsupported("a product of two points")
-            base, subs = pts[0][1], pts[0][2]
+            # a product of points is one family of monomials, its subscripts side by side (the
+            # coefficient of each monomial then cancels: sufficient whether or not they are
+            # independent)
+            pts = sorted(pts, key=lambda f: (str(f[1]), repr(f[2])))
+            base, subs = "*".join(str(f[1]) for f in pts), tuple(x for f in pts for x in f[2])
             try:
                 g = [affine(s, ints) for s in subs]
             except LeafFail as exc:

@@ -25,9 +25,11 @@ The kernel checks, with exact arithmetic only, a certificate of one of these kin
     premise DAG) and the steps argued in words, listed as ``assumed``.
 ``{"kind": "all", "parts": [...]}``
     a conjunction: the weakest part decides.
-``{"kind": "instances", "range": text, "parts": [{"at": {...}, "statement": ...}]}``
+``{"kind": "instances", "range": text, "parts": [{"at": {...}, "statement": ..., "cert"?}]}``
     a statement for fixed degrees given as its instances (each without index symbols, built by
-    the claim's fixed-degree encoding); each must be an exact identity: level ``fixed``.
+    the claim's fixed-degree encoding); each must be an exact identity, or be proved for all
+    values by its own ``cert`` (an ``ideal`` one for an implication of linear systems): level
+    ``fixed``.
 """
 
 from __future__ import annotations
@@ -41,7 +43,7 @@ from . import polytope as P
 from .blocks import Blocks
 from .evaluate import RF, Evaluator, Excluded, RealDomain, sample_value
 from .normal import LeafFail, NeedSplit, _has_point, affine
-from .terms import Term, Undefined, Unsupported, from_json, show, to_json, validate
+from .terms import Term, Undefined, Unsupported, add, from_json, mul, neg, show, to_json, validate
 
 GENERAL, FIXED, REFUTED, NONE = "general", "fixed", "refuted", "none"
 _RANK = {GENERAL: 3, FIXED: 2, NONE: 0}
@@ -214,13 +216,29 @@ def check_fixed(st: Statement, max_n: int, seconds: float | None = None) -> Judg
               checked=(f"{n} points, max_n = {reached}",), max_n=reached)
 
 
-def check_ideal(st: Statement, cofactors: list[Any]) -> Judgement:
-    """``lhs - rhs`` lies in the ideal of the relations: an explicit cofactor representation."""
-    if st.ints or not st.rels:
-        return fail("an ideal certificate needs relations and no index symbols")
+def reduced(st: Statement, cofactors: list[Term]) -> Statement:
+    """``lhs - sum c_k r_k == rhs`` on the same domain, without the relations."""
+    return Statement(add(st.lhs, *(neg(mul(c, r)) for c, r in zip(cofactors, st.rels, strict=True))),
+                     st.rhs, st.ints, st.cons, st.reals, st.hyps)
+
+
+def check_ideal(st: Statement, cofactors: list[Any], then: Any = None) -> Judgement:
+    """``lhs - rhs`` lies in the ideal of the relations: an explicit cofactor representation.
+    With index symbols, ``lhs - sum c_k r_k == rhs`` is a statement without relations, and
+    ``then`` its certificate (its level is the level of this one)."""
+    if not st.rels:
+        return fail("an ideal certificate needs relations")
     cs = [validate(from_json(c)) for c in cofactors]
     if len(cs) != len(st.rels):
         return fail("one cofactor per relation")
+    if st.ints:
+        if then is None:
+            return fail("relations with index symbols: the reduced statement needs a certificate")
+        j = check(reduced(st, cs), then)
+        if not j.proved:
+            return fail("the reduced statement lhs - sum c_k r_k = rhs: " + j.detail)
+        return _j(j.level, f"lhs - rhs = sum of {len(cs)} cofactor(s) times the relations; the "
+                  f"difference: {j.detail}", checked=j.checked, max_n=j.max_n)
     ev = Evaluator(st.real_domains(), st.hyps)
     try:
         L, R, *rest = ev.values([st.lhs, st.rhs, *st.rels, *cs], {})
@@ -587,15 +605,17 @@ def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] |
             if not parts:
                 return fail("no instances (never vacuous)")
             for p in parts:
-                j = check_exact(Statement.from_json(p["statement"]))
+                one = Statement.from_json(p["statement"])
+                j = check_exact(one) if p.get("cert") is None else check(one, p["cert"])
                 if j.level == REFUTED:
                     return _j(REFUTED, f"the instance {p.get('at')} fails: {j.detail}",
                               counterexample={**{str(k): str(v) for k, v in dict(p.get("at") or {}).items()},
                                               **(j.counterexample or {})})
                 if j.level != GENERAL:
                     return fail(f"the instance {p.get('at')}: {j.detail}")
-            return _j(FIXED, f"{len(parts)} instance(s) ({cert.get('range', '')}): equal rational "
-                             "functions, defined on the domain", checked=(str(cert.get("range", "")),))
+            return _j(FIXED, f"{len(parts)} instance(s) ({cert.get('range', '')}): each an exact "
+                             "identity on the domain or proved by its certificate",
+                      checked=(str(cert.get("range", "")),))
         if kind == "nonneg":
             return check_nonneg(cert)
         if kind == "sign":
@@ -607,7 +627,7 @@ def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] |
         if st is None:
             return fail("no statement for this certificate")
         if kind == "ideal":
-            return check_ideal(st, list(cert["cofactors"]))
+            return check_ideal(st, list(cert["cofactors"]), cert.get("then"))
         if st.rels:
             return fail("a statement under relations needs an ideal certificate")
         if kind == "exact":
@@ -623,4 +643,4 @@ def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] |
         return fail(f"certificate rejected: {type(exc).__name__}: {exc}")
 
 
-__all__ = ["Judgement", "Statement", "check", "GENERAL", "FIXED", "REFUTED", "NONE", "show"]
+__all__ = ["Judgement", "Statement", "check", "reduced", "GENERAL", "FIXED", "REFUTED", "NONE", "show"]

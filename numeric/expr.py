@@ -72,6 +72,8 @@ def _add(a: Value, b: Value) -> Value:
 
 def _mul(a: Value, b: Value) -> Value:
     if _is_vec(a) and _is_vec(b):
+        if len(a) == len(b) == 1:  # one-dimensional points (weights): a product of numbers
+            return (to_mpf(a[0]) * to_mpf(b[0]),)
         raise TypeError("a product of two points")
     if _is_vec(a) or _is_vec(b):
         vec, s = (a, b) if _is_vec(a) else (b, a)

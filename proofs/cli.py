@@ -167,6 +167,17 @@ def check_output_path(path: str, option: str) -> None:
         raise UsageError(f"{option}: folder {folder} is not writable")
 
 
+def dumps_results(data: Any) -> str:
+    """The results as JSON, one claim record per line (certificates are deep trees: indenting
+    them would multiply the file's size), everything else indented."""
+    if not (isinstance(data, dict) and isinstance(data.get("claims"), list)):
+        return json.dumps(data, indent=1, ensure_ascii=False) + "\n"
+    head = {k: v for k, v in data.items() if k != "claims"}
+    lines = [json.dumps(r, ensure_ascii=False, separators=(",", ":")) for r in data["claims"]]
+    body = json.dumps(head, indent=1, ensure_ascii=False)[:-1].rstrip()
+    return body + (',' if head else '') + '\n "claims": [\n' + ",\n".join(lines) + "\n ]\n}\n"
+
+
 def write_json_atomic(path: str, data: Any) -> None:
     """Write to a temporary file in the target folder, then rename: never half a file."""
     folder = os.path.dirname(os.path.abspath(path))
@@ -178,8 +189,7 @@ def write_json_atomic(path: str, data: Any) -> None:
     os.fchmod(fd, 0o666 & ~umask)
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            json.dump(data, fh, indent=1, ensure_ascii=False)
-            fh.write("\n")
+            fh.write(dumps_results(data))
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):

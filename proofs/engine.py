@@ -179,7 +179,9 @@ def run_claim(claim: Claim, cfg: Config) -> dict[str, Any]:
     kernel_rec: dict[str, Any] = {}
     st, _ = _safe(kernel_bridge.statement, claim, strat)
     if st is not None:
-        res, err1 = _safe(kernel_outcomes, st, cfg, kernel_rec)
+        cof = getattr(strat, "kernel_cofactors", None)
+        cof = _safe(cof, claim)[0] if callable(cof) else None
+        res, err1 = _safe(kernel_outcomes, st, cfg, kernel_rec, cof)
         general, exact = res if res is not None else (None, None)
         err2 = None
         if general is None:
@@ -250,8 +252,13 @@ def run_claim(claim: Claim, cfg: Config) -> dict[str, Any]:
     assumed = [a for part in kernel_rec.values() if isinstance(part, dict)
                for a in part.get("assumed", [])]
     record["assumed"] = assumed if verdict in (Verdict.PROVED_GENERAL, Verdict.PROVED_FIXED) else []
-    record["kernel_checked"] = verdict in (Verdict.PROVED_GENERAL, Verdict.PROVED_FIXED) and not any(
-        isinstance(p, dict) and p.get("legacy") for p in kernel_rec.values())
+    # the verdict rests on the part that decides it: the general proof for PROVED_GENERAL (an
+    # exact check beside it is a cross-check that can only turn it into a CONFLICT), the exact
+    # check for PROVED_FIXED; it is the kernel's when the kernel decided that part
+    deciding = kernel_rec.get({Verdict.PROVED_GENERAL: "general",
+                               Verdict.PROVED_FIXED: "exact"}.get(verdict, ""))
+    record["kernel_checked"] = isinstance(deciding, dict) and not deciding.get("legacy") and \
+        deciding.get("level") in (kernel.GENERAL, kernel.FIXED)
     record.update({
         "verdict": verdict.value,
         "ok": verdict.value == claim.expect.value,
@@ -350,20 +357,27 @@ def fixed_budget(cfg: Config) -> float:
     return min(cfg.timeout / 10, 20.0)
 
 
-def fixed_check(st: Any, cfg: Config) -> tuple[dict[str, Any], Any]:
+def fixed_check(st: Any, cfg: Config, cofactors: list | None = None) -> tuple[dict[str, Any], Any]:
     """The kernel's fixed check within the budget, and its certificate: ``max_n`` as set, or the
-    degree the check reached (what a re-check repeats)."""
+    degree the check reached (what a re-check repeats).  Under relations with index symbols,
+    the check of the difference with the ``cofactors`` (kernel terms in JSON)."""
+    if st.rels and st.ints and cofactors is not None:
+        inner, _ = fixed_check(kernel.reduced(st, [kernel.from_json(c) for c in cofactors]), cfg)
+        cert = {"kind": "ideal", "cofactors": cofactors, "then": inner}
+        return cert, kernel.check(st, cert)
     fj = kernel.check(st, {"kind": "fixed", "max_n": cfg.max_n}, seconds=fixed_budget(cfg))
     return {"kind": "fixed", "max_n": cfg.max_n if fj.max_n is None else fj.max_n}, fj
 
 
-def kernel_outcomes(st: Any, cfg: Config, rec: dict[str, Any]) -> tuple[Outcome, Outcome]:
-    """The kernel's general proof (or refutation) and its fixed check of one statement."""
-    cert, gj = kernel_bridge.general(st, seconds=min(cfg.timeout / 4, 90))
+def kernel_outcomes(st: Any, cfg: Config, rec: dict[str, Any], cofactors: list | None = None
+                    ) -> tuple[Outcome, Outcome]:
+    """The kernel's general proof (or refutation) and its fixed check of one statement (under
+    relations with index symbols: of the difference with the strategy's ``cofactors``)."""
+    cert, gj = kernel_bridge.general(st, seconds=min(cfg.timeout / 4, 90), cofactors=cofactors)
     sj = st.to_json()
     rec["statement"] = sj
     rec["general"] = {"cert": cert, **_judgement_json(gj)}
-    fixed, fj = fixed_check(st, cfg)
+    fixed, fj = fixed_check(st, cfg, cert["cofactors"] if st.rels and cert else None)
     rec["exact"] = {"cert": fixed, **_judgement_json(fj)}
     if gj.level == kernel.GENERAL:
         general = Outcome(PROVED, "kernel: " + ("exact rational-function identity" if not st.ints
@@ -418,10 +432,12 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
 
     st = kernel_bridge.statement(claim, strat) if strat is not claim.strategy else None
     if st is not None:
-        if which == "general" or not st.ints:  # no indices: the general proof is exact
-            cert, _ = kernel_bridge.general(st, seconds=min(cfg.timeout / 8, 45))
-        else:
-            cert = fixed_check(st, cfg)[0]
+        cof = getattr(strat, "kernel_cofactors", None)
+        cof = cof(claim) if callable(cof) else None
+        cert, _ = kernel_bridge.general(st, seconds=min(cfg.timeout / 8, 45), cofactors=cof) \
+            if which == "general" or not st.ints or st.rels else (None, None)
+        if which == "exact" and st.ints:  # no indices: the general proof is exact
+            cert = fixed_check(st, cfg, cert["cofactors"] if st.rels and cert else None)[0]
         return (st, cert) if cert is not None else None
     from .strategies import Box, Nonnegative, Simplex
 
@@ -479,6 +495,19 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
                                   for c, q in strat.terms],
                       "positive": [str(p) for p in strat.positive], "sign": strat.sign,
                       "strict": strat.strict}
+    spans = getattr(strat, "kernel_spans", None)
+    if callable(spans):  # implications of linear systems: cofactors of each implied form
+        got = spans(claim, cfg.max_n)
+        rng_text, cases = got if got is not None else (None, None)
+        if cases is None or (rng_text is not None and which != "exact"):
+            return None
+        parts = kernel_bridge.span_parts(cases, claim.symbols)
+        if parts is None:
+            return None
+        if rng_text is None:  # no degrees: the implications are the whole claim
+            return None, {"kind": "all", "parts": [{"statement": p["statement"], "cert": p["cert"]}
+                                                   for p in parts]}
+        return None, {"kind": "instances", "range": rng_text, "parts": parts}
     fam = getattr(strat, "kernel_family", None)
     if callable(fam) and which == "exact":  # fixed degrees: one statement over a box of indices
         got = fam(claim, cfg.max_n)

@@ -486,8 +486,24 @@ def _cofactors_by_degree(N: sp.Expr, rels: list[sp.Expr], gens: tuple, slack: in
     return None
 
 
-def general(st: Statement, seconds: float = 60.0) -> tuple[dict[str, Any] | None, Any]:
-    """(certificate, judgement) of the kernel's general route for ``st``."""
+def general(st: Statement, seconds: float = 60.0, cofactors: list | None = None
+            ) -> tuple[dict[str, Any] | None, Any]:
+    """(certificate, judgement) of the kernel's general route for ``st``; relations with index
+    symbols need the ``cofactors`` (SymPy, from the strategy's search): the difference is then
+    proved like any statement."""
+    if st.rels and st.ints:
+        from casteljau.kernel.check import fail, reduced
+
+        if cofactors is None:
+            return None, fail("relations with index symbols and no cofactors")
+        cs = [from_sympy(sp.sympify(c)) for c in cofactors]
+        then, _ = general(reduced(st, cs), seconds)
+        if then is None:
+            return None, fail("no certificate for lhs - sum c_k r_k = rhs")
+        from casteljau.kernel.terms import to_json
+
+        cert = {"kind": "ideal", "cofactors": [to_json(c) for c in cs], "then": then}
+        return cert, check(st, cert)
     if st.rels:
         from casteljau.kernel.check import fail
 
@@ -523,3 +539,66 @@ def general(st: Statement, seconds: float = 60.0) -> tuple[dict[str, Any] | None
     from casteljau.kernel.check import fail
 
     return None, fail(why)
+
+
+# -- implications of linear systems: explicit cofactors (the search; the kernel checks them) ------
+def linear_cofactors(left: list, right: list, unknowns: list) -> list[list[sp.Expr]] | None:
+    """For each form ``R_k`` of ``right``, coefficients ``c_l`` free of the unknowns (rational
+    functions of the other symbols) with ``R_k = sum_l c_l L_l`` identically; None if some
+    ``R_k`` is not in the span.  Forms are affine in ``unknowns`` (each ``== 0``)."""
+    from sympy.polys.matrices import DomainMatrix
+
+    forms = [sp.expand(f) for f in (*left, *right)]
+    A, b = sp.linear_eq_to_matrix(forms, list(unknowns))  # raises for a nonlinear form
+    rows = A.row_join(-b)
+    M = DomainMatrix.from_Matrix(rows.T).to_field()  # columns: the left forms, then the right
+    red, pivots = M.rref()
+    nl = len(left)
+    if any(p >= nl for p in pivots):
+        return None
+    red = red.to_Matrix()
+    out = []
+    for k in range(len(right)):
+        c = [sp.S.Zero] * nl
+        for row, col in enumerate(pivots):
+            c[col] = sp.factor(red[row, nl + k])
+        out.append(c)
+    return out
+
+
+def directed(direction: str, at: dict[str, Any], left: list, right: list, unknowns: list,
+             hyps: tuple = ()) -> list[tuple]:
+    """The cases of :func:`span_parts` for ``left => right`` (``only-if``), ``right => left``
+    (``if``) or both (``iff``)."""
+    out = []
+    if direction in ("only-if", "iff"):
+        out.append((at, left, right, unknowns, hyps))
+    if direction in ("if", "iff"):
+        out.append(({**at, "direction": "<="}, right, left, unknowns, hyps))
+    return out
+
+
+def span_parts(cases: list, symbols: dict[Any, Any]) -> list[dict[str, Any]] | None:
+    """Kernel parts (statement, certificate) for implications of linear systems: each case is
+    ``(at, L, R, unknowns, hyps)`` with ``L = 0 => R = 0`` claimed, stated as ``sum_k y_k R_k = 0``
+    for all real ``y_k`` (equivalent: every ``R_k = 0``) under the relations ``L``, with the
+    cofactors ``sum_k y_k c_kl`` (an ``ideal`` certificate), or as an exact identity when ``L`` is
+    empty.  None if a cofactor is not found."""
+    parts = []
+    for at, L, R, unk, hyps in cases:
+        L = [f for f in L if sp.expand(f) != 0]
+        R = [f for f in R if sp.expand(f) != 0]
+        if not R:
+            continue
+        cof = linear_cofactors(L, R, unk) if L else [[] for _ in R]
+        if cof is None:
+            return None
+        taken = {str(x) for e in (*L, *R, *hyps) for x in sp.sympify(e).free_symbols}
+        ys = [sp.Symbol(f"y{k}", real=True) for k in range(len(R) + len(taken))
+              if f"y{k}" not in taken][:len(R)]
+        lhs = sp.Add(*[y * r for y, r in zip(ys, R, strict=True)])
+        st = make_statement(lhs, sp.S.Zero, (), [], symbols, tuple(hyps), tuple(L))
+        cert = {"kind": "ideal", "cofactors": [to_json_term(sp.Add(*[y * c[l] for y, c in zip(
+            ys, cof, strict=True)])) for l in range(len(L))]} if L else {"kind": "exact"}
+        parts.append({"at": at, "statement": st.to_json(), "cert": cert})
+    return parts or None

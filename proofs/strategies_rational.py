@@ -145,6 +145,15 @@ class LinearSolve:
                        "exact linear algebra: the determinant is nonzero and the printed solution "
                        "satisfies every equation", f"det = {det}; residuals {residual}")
 
+    def kernel_spans(self, claim: Any, max_n: int) -> tuple[None, list]:
+        """The equations and ``unknown = printed value`` imply each other (where the nonzero
+        parameters are nonzero): the solution set is exactly the printed point."""
+        from .kernel_bridge import directed
+
+        at = [x - self.solution[x] for x in self.unknowns]
+        return None, directed("iff", {}, list(self.equations), at, list(self.unknowns),
+                              tuple(self.nonzero))
+
     def exact(self, claim: Any, max_n: int, rng: random.Random) -> Outcome:
         free = set().union(*[sp.sympify(e).free_symbols for e in self.equations]) - set(
             self.unknowns)

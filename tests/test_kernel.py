@@ -281,6 +281,57 @@ def test_ideal_certificates_need_the_statements_own_relations():
     assert Statement.from_json(st2.to_json()) == st2
 
 
+def test_products_of_points_are_one_family_of_monomials():
+    a = sp.IndexedBase("a")
+    cons = [n]
+    same = S(sp.Sum(a[j] * b[j], (j, 0, n)), sp.Sum(b[n - j] * a[n - j], (j, 0, n)), (n,), cons)
+    assert general(same).level == GENERAL
+    for wrong in (sp.Sum(a[j] * b[n - j], (j, 0, n)), sp.Sum(a[j] * b[j], (j, 0, n - 1)),
+                  sp.Sum(a[j] * a[j], (j, 0, n))):
+        st = S(sp.Sum(a[j] * b[j], (j, 0, n)), wrong, (n,), cons)
+        assert general(st).level != GENERAL
+        assert check(st, {"kind": "fixed", "max_n": 3}).level == REFUTED
+
+
+def test_relations_with_index_symbols_reduce_to_a_statement_without_them():
+    a = sp.IndexedBase("a")
+    w = sp.Symbol("w")
+    # sum_j a_j (b_j + w) = sum_j a_j b_j + w where sum_j a_j = 1: cofactor w
+    lhs, rhs = sp.Sum(a[j] * (b[j] + w), (j, 0, n)), sp.Sum(a[j] * b[j], (j, 0, n)) + w
+    rel = sp.Sum(a[j], (j, 0, n)) - 1
+    st = kb.make_statement(lhs, rhs, (n,), [n], {}, (), (rel,))
+    cert, j_ = kb.general(st, 20, cofactors=[w])
+    assert j_.level == GENERAL and cert["kind"] == "ideal" and "then" in cert
+    # a wrong cofactor, or none, or a certificate without the reduced statement's, is no proof
+    assert kb.general(st, 20, cofactors=[2 * w])[1].level == NONE
+    assert kb.general(st, 20)[1].level == NONE
+    assert check(st, {"kind": "ideal", "cofactors": cert["cofactors"]}).level == NONE
+    assert check(st, {"kind": "fixed", "max_n": 4}).level == NONE
+    fixed = {**cert, "then": {"kind": "fixed", "max_n": 4}}
+    assert check(st, fixed).level == FIXED
+    # the true statement without its relation is false: the relation is not optional
+    plain = kb.make_statement(lhs, rhs, (n,), [n], {})
+    assert check(plain, {"kind": "fixed", "max_n": 2}).level == REFUTED
+
+
+def test_implications_of_linear_systems_by_cofactors():
+    x, y, h = sp.symbols("x y h", real=True)
+    # x + y = 1, x - y = 0  <=>  x = 1/2, y = 1/2 (cofactors 1/2); h x = 1 => x = 1/h needs h != 0
+    parts = kb.span_parts([({}, [x + y - 1, x - y], [x - sp.Rational(1, 2), y - sp.Rational(1, 2)],
+                            [x, y], ())], {})
+    cert = {"kind": "instances", "range": "test", "parts": parts}
+    assert check(None, cert).level == FIXED
+    assert kb.span_parts([({}, [x + y - 1], [x - sp.Rational(1, 2)], [x, y], ())], {}) is None
+    forged = [{**p, "cert": {"kind": "ideal", "cofactors": [kb.to_json_term(1), kb.to_json_term(1)]}}
+              for p in parts]
+    assert check(None, {**cert, "parts": forged}).level == NONE
+    on_h = kb.span_parts([({}, [h * x - 1], [x - 1 / h], [x], (h,))], {})
+    assert check(None, {"kind": "all", "parts": [{"statement": p["statement"], "cert": p["cert"]}
+                                                 for p in on_h]}).level == GENERAL
+    no_h = kb.span_parts([({}, [h * x - 1], [x - 1 / h], [x], ())], {})
+    assert check(None, {"kind": "instances", "range": "", "parts": no_h}).level != FIXED
+
+
 def test_sign_and_squares_certificates():
     x, w, a, c = sp.symbols("x w a c")
     J = kb.to_json_term

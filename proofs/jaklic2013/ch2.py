@@ -521,7 +521,7 @@ CLAIMS: list[Claim] = [
           "sum to 1", "after (2.1)", "njihovo težišče v točki b = sum m_j b_j / sum m_j",
           eq(sp.Sum(mass[j] / sp.Sum(mass[KK], (KK, 0, n)), (j, 0, n)), 1),
           FiniteSumIdentity(sp.Sum(mass[j] / sp.Sum(mass[KK], (KK, 0, n)), (j, 0, n)),
-                            sp.Integer(1), n),
+                            sp.Integer(1), n, nonzero=(sp.Sum(mass[KK], (KK, 0, n)),)),
           _num_masses, N0, note="Masses positive, so sum m_k != 0."),
     claim("convex-hull", "the convex hull is convex: lam alpha + (1-lam) beta are convex weights "
           "and give lam sum alpha_j b_j + (1-lam) sum beta_j b_j", "2.1",

@@ -29,6 +29,7 @@ from casteljau import numeric as nm
 
 from .. import numcheck
 from ..outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
+from ..strategies_rational import LinearSolve
 
 _J0 = sp.Symbol("j_", integer=True)
 
@@ -50,11 +51,18 @@ class _Atoms:
     n: sp.Symbol
     table: dict[str, sp.Symbol] = field(default_factory=dict)
 
+    summands: dict[sp.Symbol, sp.Expr] = field(default_factory=dict)
+
     def atom(self, h: sp.Expr, j: sp.Symbol) -> sp.Symbol:
         key = sp.srepr(h.subs(j, _J0))
         if key not in self.table:
             self.table[key] = sp.Dummy(f"SUM[{h.subs(j, _J0)}]")
+            self.summands[self.table[key]] = h.subs(j, _J0)
         return self.table[key]
+
+    def back(self, e: sp.Expr) -> sp.Expr:
+        """The atoms as the sums ``sum_{j=1}^n`` they stand for."""
+        return e.xreplace({a: sp.Sum(h, (_J0, 1, self.n)) for a, h in self.summands.items()})
 
     def sum_from_one(self, f: sp.Expr, j: sp.Symbol) -> sp.Expr:
         out = sp.S.Zero
@@ -96,6 +104,40 @@ class FiniteSumIdentity:
     n: sp.Symbol
     elim: dict[sp.Expr, sp.Expr] = field(default_factory=dict)
     min_n: int = 0
+    nonzero: tuple[sp.Expr, ...] = ()  #: hypotheses the claim states (e.g. the sum of the masses)
+
+    def _folded(self) -> tuple[sp.Expr, sp.Expr]:
+        """The sides as one scalar identity: ``sum_k y_k lhs_k = sum_k y_k rhs_k`` for all real
+        ``y_k`` (equivalent to the componentwise identity)."""
+        lhs, rhs = self._sides()
+        if len(lhs) == 1:
+            return lhs[0], rhs[0]
+        ys = sp.symbols(f"y_0:{len(lhs)}", real=True)
+        return (sp.Add(*[y * a for y, a in zip(ys, lhs, strict=True)]),
+                sp.Add(*[y * b for y, b in zip(ys, rhs, strict=True)]))
+
+    def kernel_statement(self, claim: Any) -> Any:
+        """The identity for all ``n >= min_n``; each ``elim`` entry ``x: v`` a relation
+        ``x - v = 0`` (e.g. ``sum_j alpha_j = 1``)."""
+        from ..kernel_bridge import make_statement
+
+        lhs, rhs = self._folded()
+        return make_statement(lhs, rhs, (self.n,), [self.n - self.min_n], claim.symbols,
+                              self.nonzero, tuple(k - v for k, v in self.elim.items()))
+
+    def kernel_cofactors(self, claim: Any) -> list[sp.Expr] | None:
+        """The search: ``lhs - rhs = sum_k c_k (x_k - v_k)`` with ``c_k`` the derivative of the
+        normalized difference in ``x_k`` (it is affine in them); the kernel checks the rest."""
+        if not self.elim:
+            return None
+        lhs, rhs = self._folded()
+        A = _Atoms(self.n)
+        D = sp.expand(A.norm(lhs) - A.norm(rhs))
+        keys = list(self.elim)
+        cs = [sp.diff(D, k) for k in keys]
+        if any(sp.diff(c, k) != 0 for c in cs for k in keys):
+            return None
+        return [A.back(c) for c in cs]
 
     def _sides(self) -> tuple[list[sp.Expr], list[sp.Expr]]:
         lhs, rhs = _parts(self.lhs), _parts(self.rhs)
@@ -180,6 +222,8 @@ class LinearSolveNZ:
                        "exact linear algebra: the determinant is a product of factors of the "
                        "hypotheses != 0, and the printed solution satisfies every equation",
                        f"det = {det}; nonzero: {list(self.nonzero)}; residuals {residual}")
+
+    kernel_spans = LinearSolve.kernel_spans  # the same certificate: the kernel checks the cofactors
 
     def exact(self, claim: Any, max_n: int, rng: random.Random) -> Outcome:
         free = set().union(*[sp.sympify(e).free_symbols for e in self.equations]) - set(

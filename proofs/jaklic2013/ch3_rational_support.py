@@ -199,6 +199,15 @@ class SolutionSetsEqual:
                        f"{len(checked)} (n, r) cases, n <= {max_n}", "\n".join(lines),
                        checked=checked)
 
+    def kernel_spans(self, claim: Any, max_n: int) -> tuple[str, list]:
+        """Each ``(n, r)`` as implications of linear systems for the kernel's cofactors."""
+        from ..kernel_bridge import directed
+
+        cases = self.cases(max_n)
+        out = [c for n, r in cases for c in directed(self.direction, {"n": n, "r": r}, self.left(n, r),
+                                                     self.right(n, r), self.unknowns(n, r))]
+        return f"{len(cases)} (n, r) cases, n <= {max_n}", out
+
     def _witness(self, src: list[sp.Expr], dst: list[sp.Expr], unk: list[sp.Symbol],
                  rng: random.Random, n: int, r: int) -> dict | None:
         free = sorted(set().union(*[sp.sympify(c).free_symbols for c in src + dst]) - set(unk),

@@ -109,6 +109,18 @@ class RowSpaces:
     def prove(self, claim: Any) -> Outcome:
         return Outcome(NA, "fixed degrees only: " + self.text)
 
+    def kernel_spans(self, claim: Any, max_n: int) -> tuple[str, list] | None:
+        """Each ``(n, s)`` as implications of linear systems for the kernel's cofactors (not with
+        sampled parameters: those are no proof for all values)."""
+        if self.instantiate is not None:
+            return None
+        from ..kernel_bridge import directed
+
+        cases = self.cases(max_n)
+        out = [c for n, s in cases for c in directed(self.direction, {"n": n, "s": s}, self.left(n, s),
+                                                     self.right(n, s), self.unknowns(n, s))]
+        return f"{len(cases)} (n, s) cases, n <= {max_n}", out
+
     @staticmethod
     def _matrix(forms: list[sp.Expr], unk: list[sp.Symbol]) -> sp.Matrix:
         forms = [sp.expand(f) for f in forms]

@@ -422,6 +422,16 @@ class SameSubspace:
                        f"{len(checked)} instances", self.text + "\n" + "\n".join(lines),
                        checked=checked)
 
+    def kernel_spans(self, claim: Any, max_n: int) -> tuple[str, list]:
+        """Each case as implications of linear systems (``left = 0 => right = 0``; ``iff``: and
+        back), for the kernel's cofactor certificates."""
+        from ..kernel_bridge import directed
+
+        cases = _cases(self.cases, max_n)
+        out = [c for case in cases for c in directed(self.direction, {"case": case.label}, case.left,
+                                                     case.right, case.unknowns)]
+        return f"the {len(cases)} instances built for max_n = {max_n}", out
+
     @property
     def numeric_check(self) -> Callable[[int, int], NumericOutcome]:
         """The numeric check (its presence tells the engine to run it)."""

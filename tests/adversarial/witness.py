@@ -502,6 +502,16 @@ w("adv-cases:ind-i17", Pt(n=17, i=17, t=F(1)), lambda P: C(P.i, 17) * C(17, P.i)
   lambda P: 0)
 w("adv-cases:ind14-square", Pt(n=14), lambda P: pw(0, (P.n - 14) ** 2), lambda P: 0)
 
+# ---- adv-prod (products.claims.toml) ----
+w("adv-prod:pair-reflected", Pt(n=1, a={0: 1}, b={0: 1}),
+  lambda P: S(lambda j: P.a[j] * P.b[j], 0, P.n), lambda P: S(lambda j: P.a[j] * P.b[P.n - j], 0, P.n))
+w("adv-prod:cut-last", Pt(n=0, a={0: 1}, b={0: 1}),
+  lambda P: S(lambda j: P.a[j] * P.b[j], 0, P.n), lambda P: S(lambda j: P.a[j] * P.b[j], 0, P.n - 1))
+w("adv-prod:square-one", Pt(n=0, a={0: 1}, b={0: 0}),
+  lambda P: S(lambda j: P.a[j] * P.b[j], 0, P.n), lambda P: S(lambda j: P.a[j] * P.a[j], 0, P.n))
+w("adv-prod:shift-off", Pt(n=0, a={0: 1}, b={1: 1}),
+  lambda P: S(lambda j: P.a[j] * P.b[j + 1], 0, P.n), lambda P: S(lambda j: P.a[j] * P.b[j], 1, P.n + 1))
+
 # ---- adv-domain (domain.claims.toml) ----
 w("adv-domain:ind-far-150", Pt(n=0, k=-150), lambda P: pw(0, (P.k + 150) ** 2), lambda P: 0)
 w("adv-domain:fact-far-shift", Pt(n=0, k=-200), lambda P: fact(P.k + 200),
