@@ -369,6 +369,13 @@ def fixed_check(st: Any, cfg: Config, cofactors: list | None = None) -> tuple[di
     return {"kind": "fixed", "max_n": cfg.max_n if fj.max_n is None else fj.max_n}, fj
 
 
+def _cofactors_json(st: Any, cofactors: list | None) -> list | None:
+    """The strategy's cofactors as kernel terms, for a statement under relations with indices."""
+    if not (st.rels and st.ints) or cofactors is None:
+        return None
+    return [kernel_bridge.to_json_term(c) for c in cofactors]
+
+
 def kernel_outcomes(st: Any, cfg: Config, rec: dict[str, Any], cofactors: list | None = None
                     ) -> tuple[Outcome, Outcome]:
     """The kernel's general proof (or refutation) and its fixed check of one statement (under
@@ -377,7 +384,7 @@ def kernel_outcomes(st: Any, cfg: Config, rec: dict[str, Any], cofactors: list |
     sj = st.to_json()
     rec["statement"] = sj
     rec["general"] = {"cert": cert, **_judgement_json(gj)}
-    fixed, fj = fixed_check(st, cfg, cert["cofactors"] if st.rels and cert else None)
+    fixed, fj = fixed_check(st, cfg, _cofactors_json(st, cofactors))
     rec["exact"] = {"cert": fixed, **_judgement_json(fj)}
     if gj.level == kernel.GENERAL:
         general = Outcome(PROVED, "kernel: " + ("exact rational-function identity" if not st.ints
@@ -434,10 +441,10 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
     if st is not None:
         cof = getattr(strat, "kernel_cofactors", None)
         cof = cof(claim) if callable(cof) else None
-        cert, _ = kernel_bridge.general(st, seconds=min(cfg.timeout / 8, 45), cofactors=cof) \
-            if which == "general" or not st.ints or st.rels else (None, None)
-        if which == "exact" and st.ints:  # no indices: the general proof is exact
-            cert = fixed_check(st, cfg, cert["cofactors"] if st.rels and cert else None)[0]
+        if which == "general" or not st.ints:  # no indices: the general proof is exact
+            cert, _ = kernel_bridge.general(st, seconds=min(cfg.timeout / 8, 45), cofactors=cof)
+        else:
+            cert = fixed_check(st, cfg, _cofactors_json(st, cof))[0]
         return (st, cert) if cert is not None else None
     from .strategies import Box, Nonnegative, Simplex
 

@@ -585,9 +585,7 @@ def span_parts(cases: list, symbols: dict[Any, Any]) -> list[dict[str, Any]] | N
     cofactors ``sum_k y_k c_kl`` (an ``ideal`` certificate), or as an exact identity when ``L`` is
     empty.  None if a cofactor is not found."""
     parts = []
-    for at, L, R, unk, hyps in cases:
-        L = [f for f in L if sp.expand(f) != 0]
-        R = [f for f in R if sp.expand(f) != 0]
+    for at, L, R, unk, hyps in cases:  # every form as given: the kernel judges its definedness
         if not R:
             continue
         cof = linear_cofactors(L, R, unk) if L else [[] for _ in R]
