@@ -12,8 +12,8 @@ Layers, each testable alone: :mod:`.terms` (the language), :mod:`.polytope` (int
 cell), :mod:`.blocks` (sums over control points), :mod:`.check` (certificates).
 """
 
-from .check import FIXED, GENERAL, NONE, REFUTED, Judgement, Statement, check, reduced
+from .check import FIXED, GENERAL, NONE, REFUTED, Judgement, Statement, check, peeled, reduced, telescoped
 from .terms import Undefined, Unsupported, from_json, from_sympy
 
-__all__ = ["check", "reduced", "Judgement", "Statement", "from_json", "from_sympy", "Undefined",
+__all__ = ["check", "peeled", "reduced", "telescoped", "Judgement", "Statement", "from_json", "from_sympy", "Undefined",
            "Unsupported", "GENERAL", "FIXED", "REFUTED", "NONE"]

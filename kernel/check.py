@@ -42,8 +42,9 @@ from typing import Any
 from . import polytope as P
 from .blocks import Blocks
 from .evaluate import RF, Evaluator, Excluded, RealDomain, sample_value
-from .normal import LeafFail, NeedSplit, _has_point, affine
-from .terms import Term, Undefined, Unsupported, add, from_json, mul, neg, show, to_json, validate
+from .normal import LeafFail, NeedSplit, _has_point, affine, subst
+from .terms import (Term, Undefined, Unsupported, add, free, from_json, mul, neg, num, show, to_json,
+                    validate)
 
 GENERAL, FIXED, REFUTED, NONE = "general", "fixed", "refuted", "none"
 _RANK = {GENERAL: 3, FIXED: 2, NONE: 0}
@@ -94,12 +95,16 @@ class Statement:
     reals: tuple[tuple[str, RealDomain], ...] = ()
     hyps: tuple[Term, ...] = ()
     rels: tuple[Term, ...] = ()  # relations: the statement is claimed where every one is 0
+    #: definitions ``(name, term)`` of shared subterms, each over the reals and earlier ones (a
+    #: fixed-degree scheme unrolled); only in an exact identity
+    lets: tuple[tuple[str, Term], ...] = ()
 
     def to_json(self) -> dict[str, Any]:
         return {"lhs": to_json(self.lhs), "rhs": to_json(self.rhs), "ints": list(self.ints),
                 "cons": [to_json(c) for c in self.cons],
                 "reals": [[n, to_json(d)] for n, d in self.reals],
-                "hyps": [to_json(h) for h in self.hyps], "rels": [to_json(r) for r in self.rels]}
+                "hyps": [to_json(h) for h in self.hyps], "rels": [to_json(r) for r in self.rels],
+                **({"lets": [[n, to_json(t)] for n, t in self.lets]} if self.lets else {})}
 
     @staticmethod
     def from_json(j: dict[str, Any]) -> Statement:
@@ -109,7 +114,8 @@ class Statement:
                              tuple(validate(from_json(c)) for c in j["cons"]),
                              tuple((str(n), from_json(d)) for n, d in j["reals"]),
                              tuple(validate(from_json(h)) for h in j.get("hyps", [])),
-                             tuple(validate(from_json(r)) for r in j.get("rels", [])))
+                             tuple(validate(from_json(r)) for r in j.get("rels", [])),
+                             tuple((str(n), validate(from_json(t))) for n, t in j.get("lets", [])))
         except (KeyError, TypeError, ValueError, AttributeError) as exc:
             raise Unsupported(f"malformed statement: {exc}") from exc
 
@@ -143,7 +149,7 @@ def _at(st: Statement, env: dict[str, int], ev: Evaluator) -> tuple[bool, dict[s
     hypothesis is 0."""
     where: dict[str, Any] = dict(env)
     try:
-        a, b = ev.values([st.lhs, st.rhs], env)
+        a, b = ev.values([st.lhs, st.rhs], env, st.lets)
     except Undefined as exc:
         return False, {**where, "undefined": str(exc)}
     if a == b:
@@ -220,6 +226,86 @@ def reduced(st: Statement, cofactors: list[Term]) -> Statement:
     """``lhs - sum c_k r_k == rhs`` on the same domain, without the relations."""
     return Statement(add(st.lhs, *(neg(mul(c, r)) for c, r in zip(cofactors, st.rels, strict=True))),
                      st.rhs, st.ints, st.cons, st.reals, st.hyps)
+
+
+def peeled(st: Statement, ends: Any) -> tuple[Statement, list[str]]:
+    """``st`` with sums split off at an end: the k-th sum (pre-order, lhs then rhs, through
+    sums, products and additions) becomes its first (``"first"``) or last (``"last"``) term plus
+    the rest, or stays (``"none"``); ``ends`` is that list, or a function ``(var, body) -> end``
+    (the search's choice).  Each split needs ``lo <= hi`` at every point of the domain and of the
+    enclosing sums' ranges (a sum that may be empty has no first term)."""
+    base = st.cell()
+    used: list[str] = []
+    choose = ends if callable(ends) else (lambda it=iter(ends): lambda v, b: next(it, "none"))()
+
+    def go(t: Term, ctx: tuple[tuple[str, P.Lin, P.Lin], ...]) -> Term:
+        if t[0] in ("add", "mul"):
+            return (t[0], tuple(go(a, ctx) for a in t[1]))
+        if t[0] != "sum":
+            return t
+        v, lo, hi = t[2], t[3], t[4]
+        end = str(choose(v, t[1]))
+        used.append(end)
+        names = frozenset(st.ints) | {w for w, _, _ in ctx}
+        if v in names:
+            raise Unsupported(f"a summation variable '{v}' that shadows an index")
+        try:
+            lo_f, hi_f = affine(lo, names), affine(hi, names)
+        except LeafFail as exc:
+            raise Unsupported("a summation bound that is not affine") from exc
+        body = go(t[1], (*ctx, (v, lo_f, hi_f)))
+        if end == "none":
+            return ("sum", body, v, lo, hi)
+        if end not in ("first", "last"):
+            raise Unsupported(f"a bad end {end!r}")
+        cell = P.Cell(base.variables + tuple(w for w, _, _ in ctx), base.ineqs + tuple(
+            g for w, a, b in ctx for g in (P.add(P.lin({w: 1}), P.scale(a, -1)),
+                                          P.add(b, P.lin({w: -1})))))
+        if not cell.implies(P.add(hi_f, P.scale(lo_f, -1))):
+            raise Unsupported(f"the sum over {v} may be empty: it has no {end} term")
+        if bound(body) & (free(lo) | free(hi)):
+            raise Unsupported("a bound that a summation inside would capture")
+        at, one = (lo, num(1)) if end == "first" else (hi, num(-1))
+        rest = ("sum", body, v, add(lo, one), hi) if end == "first" else \
+            ("sum", body, v, lo, add(hi, one))
+        return ("add", (subst(body, {v: at}), rest))
+
+    out = Statement(go(st.lhs, ()), go(st.rhs, ()), st.ints, st.cons, st.reals, st.hyps, st.rels)
+    return out, used
+
+
+def telescoped(st: Statement, G: Term) -> tuple[Statement, Statement]:
+    """The two statements of ``sum_{v=lo}^{hi} body = rhs`` by telescoping with ``G``: the step
+    ``body = G(v) - G(v+1)`` for ``lo <= v <= hi`` and the ends ``G(lo) - G(hi+1) = rhs``; the
+    domain must give ``hi >= lo - 1`` (an empty sum is 0 = G(lo) - G(lo))."""
+    if st.rels or st.lets or st.lhs[0] != "sum":
+        raise Unsupported("a telescoping certificate needs lhs = one sum (no relations)")
+    _, body, v, lo, hi = st.lhs
+    if v in st.ints or v in dict(st.reals) or bound(G) & (free(lo) | free(hi) | {v}):
+        raise Unsupported(f"the summation variable '{v}' clashes with a name of the statement")
+    ints = frozenset(st.ints)
+    try:
+        gap = P.add(P.add(affine(hi, ints), P.scale(affine(lo, ints), -1)), P.lin(const=1))
+    except LeafFail as exc:
+        raise Unsupported("a summation bound that is not affine") from exc
+    if not st.cell().implies(gap):
+        raise Unsupported("the domain does not give hi >= lo - 1")
+    V = ("sym", v)
+    step = Statement(body, add(G, neg(subst(G, {v: add(V, num(1))}))), (*st.ints, v),
+                     (*st.cons, add(V, neg(lo)), add(hi, neg(V))), st.reals, st.hyps)
+    ends = Statement(add(subst(G, {v: lo}), neg(subst(G, {v: add(hi, num(1))}))), st.rhs,
+                     st.ints, st.cons, st.reals, st.hyps)
+    return step, ends
+
+
+def bound(t: Term) -> set[str]:
+    """The names bound by sums and products inside ``t``."""
+    if t[0] in ("sum", "prod"):
+        return {t[2]} | bound(t[1]) | bound(t[3]) | bound(t[4])
+    if t[0] in ("add", "mul"):
+        return set().union(*(bound(a) for a in t[1])) if t[1] else set()
+    return set().union(*(bound(a) for a in t[1:] if isinstance(a, tuple) and a
+                         and isinstance(a[0], str)))
 
 
 def check_ideal(st: Statement, cofactors: list[Any], then: Any = None) -> Judgement:
@@ -572,6 +658,8 @@ def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] |
     ``seconds`` is the budget of a top-level fixed check (its judgement's ``max_n`` is reached)."""
     try:
         kind = cert.get("kind") if isinstance(cert, dict) else None
+        if st is not None and st.lets and kind != "exact":
+            return fail("definitions (lets) only in an exact identity")
         if kind == "all":
             parts = [check(st if p.get("statement") is None else Statement.from_json(p["statement"]),
                            p["cert"], premises) for p in cert["parts"]]
@@ -600,6 +688,22 @@ def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] |
             return _j(GENERAL, f"from {len(prem)} premise(s) proved for all n"
                       + (f"; {len(assumed)} step(s) assumed" if assumed else ""), assumed=assumed,
                       checked=("all values",))
+        if kind == "peel":
+            if st is None or st.rels:
+                return fail("a peel certificate needs a statement without relations")
+            st2, _ = peeled(st, [str(e) for e in cert.get("ends", [])])
+            j = check(st2, cert.get("then"), premises)
+            return j if j.proved or j.level == REFUTED else fail("after peeling: " + j.detail)
+        if kind == "telescope":
+            if st is None:
+                return fail("a telescoping certificate needs a statement")
+            step, ends = telescoped(st, validate(from_json(cert.get("G"))))
+            js = [check(step, cert.get("step"), premises), check(ends, cert.get("ends"), premises)]
+            if not all(x.proved for x in js):
+                return fail("telescoping: " + "; ".join(x.detail for x in js if not x.proved))
+            low = min(js, key=lambda x: _RANK.get(x.level, 0))
+            return _j(low.level, "telescoping: the step and the ends, each by its certificate",
+                      checked=low.checked)
         if kind == "instances":
             parts = cert.get("parts") or []
             if not parts:

@@ -285,6 +285,7 @@ class Evaluator:
     def __init__(self, reals: dict[str, RealDomain], hyps: tuple[Term, ...] = ()) -> None:
         self.reals, self.hyps = reals, hyps
         self.hyp_polys: tuple[flint.fmpq_mpoly, ...] = ()
+        self.defined: dict[str, RF] = {}
 
     def atoms(self, t: Term, env: dict[str, int], out: set[str]) -> set[str]:
         tag = t[0]
@@ -299,6 +300,9 @@ class Evaluator:
                 self.atoms(a, env, out)
         elif tag in ("pow", "diff", "dpow"):
             self.atoms(t[1], env, out)
+        elif tag == "at":
+            self.atoms(t[1], env, out)
+            self.atoms(t[3], env, out)
         elif tag == "bern":
             self.atoms(t[3], env, out)
         return out
@@ -306,11 +310,15 @@ class Evaluator:
     def _atom(self, t: Term, env: dict[str, int]) -> str:
         return f"{t[1]}[{','.join(str(_int(ival(i, env), 'a subscript')) for i in t[2])}]"
 
-    def values(self, terms: list[Term], env: dict[str, int]) -> list[RF]:
-        """Each term's value at ``env`` (all in one polynomial ring)."""
+    def values(self, terms: list[Term], env: dict[str, int],
+               lets: tuple[tuple[str, Term], ...] = ()) -> list[RF]:
+        """Each term's value at ``env`` (all in one polynomial ring), after the definitions
+        ``lets`` in order (a name is defined once, never a declared symbol, and is used only
+        after its definition)."""
         atoms: set[str] = set()
-        for t in (*terms, *self.hyps):
+        for t in (*terms, *self.hyps, *(d for _, d in lets)):
             self.atoms(t, env, atoms)
+        self.defined: dict[str, RF] = {}
         names = (tuple(sorted(self.reals)) + tuple(sorted(atoms))) or ("_",)
         self.names, self.ctx = names, _ctx(names)
         self.gens = dict(zip(names, self.ctx.gens(), strict=True))
@@ -319,6 +327,10 @@ class Evaluator:
         if any(v.num.is_zero() for v in hv):
             raise Excluded("a nonzero hypothesis is 0 here")
         self.hyp_polys = tuple(v.num for v in hv)
+        for name, d in lets:
+            if name in self.reals or name in self.defined or name in env:
+                raise Unsupported(f"'{name}' defined twice")
+            self.defined[name] = self.val(d, env)
         return [self.val(t, env) for t in terms]
 
     def hyps_hold(self, point: dict[str, Fraction]) -> bool:
@@ -340,6 +352,8 @@ class Evaluator:
         if tag == "sym":
             if t[1] in env:
                 return self.const(Fraction(env[t[1]]))
+            if t[1] in self.defined:
+                return self.defined[t[1]]
             if t[1] not in self.reals:
                 raise Unsupported(f"undeclared symbol '{t[1]}'")
             return RF(self.gens[t[1]], self.const(Fraction(1)).den)
@@ -404,6 +418,18 @@ class Evaluator:
                 v = RF(v.num.derivative(var) * v.den - v.num * v.den.derivative(var), v.den * v.den)
                 v = self._reduce(v)
             return v
+        if tag == "at":  # the rational function f, then var := value (a polynomial)
+            f, w = self.val(t[1], env), self.val(t[3], env)
+            if t[2] not in self.reals or not w.den.is_constant():
+                raise Unsupported(f"a substitution for '{t[2]}' (a real symbol, by a polynomial)")
+            args = [w.num / w.den if x == t[2] else self.gens[x] for x in self.names]
+            num_, den_ = f.num.compose(*args), f.den.compose(*args)
+            if den_.is_zero():
+                raise Undefined(f"a pole at {t[2]} = {w.num / w.den}")
+            if not den_.is_constant():
+                nonzero_on(den_, self.names, self.reals, "a denominator after substitution",
+                           self.hyp_polys)
+            return self._reduce(RF(num_, den_))
         raise Unsupported(f"cannot evaluate {tag}")
 
     def _reduce(self, v: RF) -> RF:

@@ -4,9 +4,10 @@ kernel alone (this module imports nothing but the kernel; the CLI runs it in a f
 For each record whose verdict is PROVED_* or a kernel refutation, each kernel entry
 (``record["kernel"]["general" | "exact"]``) is checked again from its statement and certificate;
 a deduction's premises take their verdicts from the same file, and a premise whose own
-certificate fails makes its dependents fail too.  Entries marked ``legacy`` (a project claim not
-yet under the kernel) are counted, not trusted.  One line per failing claim; exit 1 if any,
-2 for an unreadable file.
+certificate fails makes its dependents fail too.  The entry that decides the verdict (the general
+one for PROVED_GENERAL, the exact one for PROVED_FIXED) must be there, with a certificate and a
+level that gives that verdict.  One line per failing claim; exit 1 if any, 2 for an unreadable
+file.
 """
 
 from __future__ import annotations
@@ -19,13 +20,15 @@ from .check import Statement, check
 from .terms import Unsupported
 
 PROVED = ("PROVED_GENERAL", "PROVED_FIXED")
+#: the kernel levels of the entry that decides each PROVED verdict
+DECIDES = {"general": ("general",), "exact": ("fixed", "general")}
 
 
-def recheck(records: list[dict[str, Any]]) -> tuple[list[str], int, int]:
-    """(failure lines, entries re-checked, legacy entries)."""
+def recheck(records: list[dict[str, Any]]) -> tuple[list[str], int]:
+    """(failure lines, entries re-checked)."""
     by_id = {r.get("id"): r for r in records}
     state: dict[str, bool] = {}
-    counts = [0, 0]
+    counts = [0]
     lines: list[str] = []
 
     def ok(cid: str, depth: int = 0) -> bool:
@@ -40,7 +43,7 @@ def recheck(records: list[dict[str, Any]]) -> tuple[list[str], int, int]:
 
     for r in records:
         ok(r.get("id"))
-    return lines, counts[0], counts[1]
+    return lines, counts[0]
 
 
 def _record_ok(rec: dict[str, Any], premise_ok: Any, lines: list[str], counts: list[int],
@@ -58,10 +61,11 @@ def _record_ok(rec: dict[str, Any], premise_ok: Any, lines: list[str], counts: l
                 lines.append(f"{cid}: {verdict} without a kernel entry for the {which} check")
                 return False
             continue
-        if entry.get("legacy"):
-            counts[1] += 1
-            continue
         cert = entry.get("cert")
+        if which in need and (cert is None or entry.get("legacy")
+                              or entry.get("level") not in DECIDES[which]):
+            lines.append(f"{cid}: {verdict}, but its {which} entry is no kernel proof of it")
+            return False
         if cert is None:
             continue
         counts[0] += 1
@@ -96,11 +100,11 @@ def main(argv: list[str] | None = None) -> int:
     except (OSError, ValueError, KeyError, TypeError) as exc:
         print(f"casteljau: error: cannot read {argv[0]}: {exc}", file=sys.stderr)
         return 2
-    lines, n, legacy = recheck(records)
+    lines, n = recheck(records)
     for line in lines:
         print(line)
     print(f"recheck: {len(records)} records, {n} kernel certificate(s) re-checked, {len(lines)} "
-          f"failed; {legacy} legacy entr{'y' if legacy == 1 else 'ies'} (not kernel-checked)")
+          f"failed")
     return 1 if lines else 0
 
 

@@ -7,6 +7,7 @@ A term is a nested tuple, JSON-serialisable as nested lists::
     ("fact", a)                  ("binom", a, b)           ("sbinom", a, b)
     ("bern", k, m, x)            ("delta", a, b)           ("diff", f, var, order)
     ("sum", body, var, lo, hi)   ("prod", body, var, lo, hi)
+    ("at", f, var, value)        ``f`` with the real symbol ``var`` replaced by ``value``
     ("dpow", base, e, k)         the k-th derivative of ``x**e`` at ``x = base``:
                                  ``e (e-1) ... (e-k+1) base**(e-k)``, and 0 when ``0 <= e < k``
 
@@ -138,7 +139,8 @@ def from_json(j: Any) -> Any:
 
 
 _ARITY = {"num": 1, "sym": 1, "pt": 2, "add": 1, "mul": 1, "pow": 2, "fact": 1, "binom": 2,
-          "sbinom": 2, "bern": 3, "delta": 2, "diff": 3, "sum": 4, "prod": 4, "dpow": 3}
+          "sbinom": 2, "bern": 3, "delta": 2, "diff": 3, "sum": 4, "prod": 4, "dpow": 3,
+          "at": 3}
 
 
 def validate(t: Any) -> Term:
@@ -171,6 +173,11 @@ def validate(t: Any) -> Term:
         if not isinstance(t[2], str) or not isinstance(t[3], int) or t[3] < 0:
             raise Unsupported("malformed derivative")
         validate(t[1])
+    elif tag == "at":
+        if not isinstance(t[2], str):
+            raise Unsupported("malformed substitution")
+        validate(t[1])
+        validate(t[3])
     else:
         for a in t[1:]:
             validate(a)
@@ -192,6 +199,8 @@ def free(t: Term, bound: frozenset[str] = frozenset()) -> set[str]:
         return free(t[1], bound | {t[2]}) | free(t[3], bound) | free(t[4], bound)
     if tag == "diff":
         return free(t[1], bound) | {t[2]}
+    if tag == "at":
+        return free(t[1], bound) | {t[2]} | free(t[3], bound)
     return set().union(*(free(a, bound) for a in t[1:]))
 
 
@@ -213,4 +222,6 @@ def show(t: Term) -> str:
         return f"{tag}({show(t[1])}, {t[2]} = {show(t[3])}..{show(t[4])})"
     if tag == "diff":
         return f"d^{t[3]}/d{t[2]}^{t[3]}({show(t[1])})"
+    if tag == "at":
+        return f"({show(t[1])})|{t[2]}={show(t[3])}"
     return f"{tag}({', '.join(map(show, t[1:]))})"

@@ -220,19 +220,19 @@ def _print_summary(records: list[dict[str, Any]], lines: bool = True) -> None:
     for v in Verdict:
         table.add_column(short.get(v.value, v.value.lower()), justify="right")
     table.add_column("assumed", justify="right")
-    table.add_column("not kernel", justify="right")
+    table.add_column("untrusted", justify="right")
     table.add_column("s", justify="right")
     summ = summarize(records)
     for doc, counts in summ["documents"].items():
         mine = [r for r in records if r["doc"] == doc]
         assumed = sum(1 for r in mine if r.get("assumed"))
-        legacy = sum(1 for r in mine if r["verdict"] in ("PROVED_GENERAL", "PROVED_FIXED")
-                     and r.get("kernel_checked") is False)
+        legacy = sum(1 for r in mine if r.get("untrusted_verdict"))
         table.add_row(doc, *[str(counts.get(v.value, 0) or "") for v in Verdict],
                       str(assumed or ""), str(legacy or ""), f"{summ['seconds'][doc]:.1f}")
     console.print(table)
-    console.print("assumed: PROVED claims resting on a step argued in words; not kernel: PROVED by "
-                  "a legacy prover the kernel does not check yet (project documents only)",
+    console.print("assumed: PROVED claims resting on a step argued in words; untrusted: claims an "
+                  "earlier prover proves and the kernel cannot check yet (evidence only: their "
+                  "verdict is the kernel's)",
                   markup=False, highlight=False)
     if not lines:
         return
@@ -299,7 +299,7 @@ def _config(args: argparse.Namespace) -> Config:
 
 
 def cmd_run(args: argparse.Namespace, argv: list[str]) -> int:
-    from .regression import compare, improvements, load_baseline
+    from .regression import baseline_of, compare, improvements, load_baseline
 
     claims = select(args.doc, args.claim)
     for path, opt in ((args.json, "--json"), (args.update_baseline, "--update-baseline")):
@@ -326,7 +326,7 @@ def cmd_run(args: argparse.Namespace, argv: list[str]) -> int:
         if regs:
             status = 1
     if args.update_baseline is not None:
-        write_json_atomic(args.update_baseline, results)
+        write_json_atomic(args.update_baseline, baseline_of(results))
         print(f"baseline written: {args.update_baseline}")
     return status
 

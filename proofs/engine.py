@@ -36,7 +36,7 @@ import sympy as sp
 
 from casteljau import kernel
 
-from . import kernel_bridge
+from . import kernel_bridge, trace
 from .claim import Claim, Verdict
 from .outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
 
@@ -177,37 +177,36 @@ def run_claim(claim: Claim, cfg: Config) -> dict[str, Any]:
     rng = random.Random(f"{cfg.seed}:{claim.id}")
     strat = claim.strategy
     kernel_rec: dict[str, Any] = {}
+    untrusted: dict[str, Any] = {}  # what a prover the kernel does not check found (evidence)
     st, _ = _safe(kernel_bridge.statement, claim, strat)
     if st is not None:
         cof = getattr(strat, "kernel_cofactors", None)
         cof = _safe(cof, claim)[0] if callable(cof) else None
-        res, err1 = _safe(kernel_outcomes, st, cfg, kernel_rec, cof)
+        res, err1 = _safe(kernel_outcomes, st, cfg, kernel_rec, cof,
+                          getattr(strat, "kernel_certificate", None))
         general, exact = res if res is not None else (None, None)
         err2 = None
         if general is None:
             general, exact = Outcome(FAILED, "kernel"), Outcome(FAILED, "kernel")
         if is_project_claim(claim) and REFUTED not in (exact.status,) and "refutation" not in \
                 general.method:
-            # transitional: a project document's claim the kernel cannot prove yet keeps the
-            # legacy prover's result, marked "not kernel-checked" (never for a user's file)
+            # a project document's claim the kernel cannot prove yet: the earlier (untrusted)
+            # prover still runs, and what it finds is recorded as evidence that never decides
             if general.status != PROVED:
                 old, _ = _safe(strat.prove, claim)
                 if old is not None and old.status == PROVED:
-                    general = old
-                    kernel_rec["general"] = {**kernel_rec.get("general", {}), "legacy": True}
-            if exact.status != PROVED and not (general.status == PROVED and not st.ints
-                                               and not kernel_rec.get("general", {}).get("legacy")):
+                    untrusted["general"] = old.to_json()
+            if exact.status != PROVED and not (general.status == PROVED and not st.ints):
                 old, _ = _safe(strat.exact, claim, cfg.max_n, rng)
                 if old is not None and old.status in (PROVED, REFUTED):
-                    exact = old
-                    kernel_rec["exact"] = {**kernel_rec.get("exact", {}), "legacy": True}
+                    untrusted["exact"] = old.to_json()
     else:
         general, err1 = _safe(strat.prove, claim)
         exact, err2 = _safe(strat.exact, claim, cfg.max_n, rng)
         if general is not None:
-            general = attest(general, claim, strat, "general", cfg, kernel_rec)
+            general = attest(general, claim, strat, "general", cfg, kernel_rec, untrusted)
         if exact is not None:
-            exact = attest(exact, claim, strat, "exact", cfg, kernel_rec)
+            exact = attest(exact, claim, strat, "exact", cfg, kernel_rec, untrusted)
     numeric, err3 = _safe(strat.numeric, claim, cfg.digits, cfg.seed) if claim.numeric or getattr(
         strat, "numeric_check", None) else (None, None)
     # a user's claim: its numeric encoding reads the same formula, so it can be evaluated at the
@@ -246,8 +245,15 @@ def run_claim(claim: Claim, cfg: Config) -> dict[str, Any]:
     cited = list(getattr(strat, "cited", ()) or ())
     if cited and verdict in (Verdict.PROVED_GENERAL, Verdict.PROVED_FIXED) and not why:
         why = "conditional on a cited theorem: " + "; ".join(cited)
+    beyond = untrusted_beyond(verdict, untrusted)
+    if beyond:
+        why = (why + "; " if why else "") + f"an untrusted prover says {beyond} (" + "; ".join(
+            o["method"] for o in untrusted.values() if o["status"] == PROVED) + \
+            "): evidence only, the kernel cannot check that argument yet"
     record = base_record(claim)
     record["cited"] = cited
+    record["untrusted"] = untrusted
+    record["untrusted_verdict"] = beyond
     record["kernel"] = kernel_rec
     assumed = [a for part in kernel_rec.values() if isinstance(part, dict)
                for a in part.get("assumed", [])]
@@ -280,6 +286,19 @@ def run_claim(claim: Claim, cfg: Config) -> dict[str, Any]:
         "seconds": round(time.perf_counter() - t0, 4),
     })
     return record
+
+
+def untrusted_beyond(verdict: Verdict, untrusted: dict[str, Any]) -> str:
+    """The PROVED verdict an untrusted prover's result would have given, when it is above the
+    kernel's verdict (evidence for the record and the summary; it never decides)."""
+    if verdict in (Verdict.PROVED_GENERAL, Verdict.REFUTED, Verdict.CONFLICT, Verdict.ERROR):
+        return ""
+    if untrusted.get("general", {}).get("status") == PROVED:
+        return Verdict.PROVED_GENERAL.value
+    ex = untrusted.get("exact", {})
+    if verdict is not Verdict.PROVED_FIXED and ex.get("status") == PROVED and not ex.get("sampled"):
+        return Verdict.PROVED_FIXED.value
+    return ""
 
 
 def base_record(claim: Claim) -> dict[str, Any]:
@@ -376,11 +395,12 @@ def _cofactors_json(st: Any, cofactors: list | None) -> list | None:
     return [kernel_bridge.to_json_term(c) for c in cofactors]
 
 
-def kernel_outcomes(st: Any, cfg: Config, rec: dict[str, Any], cofactors: list | None = None
-                    ) -> tuple[Outcome, Outcome]:
+def kernel_outcomes(st: Any, cfg: Config, rec: dict[str, Any], cofactors: list | None = None,
+                    hint: Any = None) -> tuple[Outcome, Outcome]:
     """The kernel's general proof (or refutation) and its fixed check of one statement (under
     relations with index symbols: of the difference with the strategy's ``cofactors``)."""
-    cert, gj = kernel_bridge.general(st, seconds=min(cfg.timeout / 4, 90), cofactors=cofactors)
+    cert, gj = kernel_bridge.general(st, seconds=min(cfg.timeout / 4, 90), cofactors=cofactors,
+                                     hint=hint)
     sj = st.to_json()
     rec["statement"] = sj
     rec["general"] = {"cert": cert, **_judgement_json(gj)}
@@ -518,12 +538,19 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
     fam = getattr(strat, "kernel_family", None)
     if callable(fam) and which == "exact":  # fixed degrees: one statement over a box of indices
         got = fam(claim, cfg.max_n)
+        if got is not None:
+            lhs, rhs, ints, cons = got
+            st_f = kernel_bridge.make_statement(lhs, rhs, ints, cons, claim.symbols,
+                                                tuple(getattr(strat, "nonzero", ()) or ()))
+            return st_f, fixed_check(st_f, cfg)[0]
+    traced = getattr(strat, "kernel_traced", None)
+    if callable(traced) and which == "exact":  # a fixed-degree scheme run on kernel terms
+        got = traced(claim, cfg.max_n)
         if got is None:
             return None
-        lhs, rhs, ints, cons = got
-        st_f = kernel_bridge.make_statement(lhs, rhs, ints, cons, claim.symbols,
-                                            tuple(getattr(strat, "nonzero", ()) or ()))
-        return st_f, fixed_check(st_f, cfg)[0]
+        return None, {"kind": "instances", "range": got[0], "parts": [
+            {"at": at, "statement": trace.statement(eqs).to_json(), "cert": {"kind": "exact"}}
+            for at, eqs in got[1]]}
     inst = getattr(strat, "kernel_instances", None)
     if callable(inst) and which == "exact":
         got = inst(claim, cfg.max_n)
@@ -592,17 +619,16 @@ def maps_certificate(A: Any, B: Any, pieces: Any) -> dict[str, Any]:
 
 
 def attest(out: Outcome, claim: Claim, strat: Any, which: str, cfg: Config,
-           rec: dict[str, Any]) -> Outcome:
-    """A strategy's PROVED stands only if the kernel accepts a certificate for it."""
+           rec: dict[str, Any], untrusted: dict[str, Any]) -> Outcome:
+    """A strategy's PROVED stands only if the kernel accepts a certificate for it; without one it
+    is recorded in ``untrusted`` (evidence, never a verdict)."""
     if out.status != PROVED:
         return out
     got = _cert_for(claim, strat, which, cfg)
     if got is None:
         rec[which] = {"cert": None, "level": kernel.NONE,
                       "detail": "no certificate the kernel checks for " + out.method}
-        if is_project_claim(claim):  # transitional, see run_claim: marked, never for user files
-            rec[which]["legacy"] = True
-            return out
+        untrusted[which] = out.to_json()
         return Outcome(FAILED, out.method, out.certificate,
                        "not checked by the kernel (no certificate of a kind it checks): " + out.detail)
     st, cert = got
@@ -616,9 +642,7 @@ def attest(out: Outcome, claim: Claim, strat: Any, which: str, cfg: Config,
     if j.level == kernel.REFUTED:
         return Outcome(REFUTED, "kernel: exact evaluation at a point of the domain", j.detail,
                        counterexample=j.counterexample)
-    if j.level == kernel.NONE and is_project_claim(claim):  # cannot decide yet: transitional
-        rec[which]["legacy"] = True
-        return out
+    untrusted[which] = out.to_json()
     return Outcome(FAILED, out.method, out.certificate, "the kernel rejected the certificate: " + j.detail)
 
 

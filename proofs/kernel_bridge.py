@@ -486,11 +486,21 @@ def _cofactors_by_degree(N: sp.Expr, rels: list[sp.Expr], gens: tuple, slack: in
     return None
 
 
-def general(st: Statement, seconds: float = 60.0, cofactors: list | None = None
-            ) -> tuple[dict[str, Any] | None, Any]:
+def general(st: Statement, seconds: float = 60.0, cofactors: list | None = None,
+            hint: Any = None) -> tuple[dict[str, Any] | None, Any]:
     """(certificate, judgement) of the kernel's general route for ``st``; relations with index
     symbols need the ``cofactors`` (SymPy, from the strategy's search): the difference is then
-    proved like any statement."""
+    proved like any statement.  ``hint(st, seconds)`` is a strategy's own certificate search
+    (e.g. a telescoping one from the author's ``G``), tried first."""
+    if hint is not None:
+        try:
+            cert = hint(st, seconds)
+        except (Unsupported, LeafFail):
+            cert = None
+        if cert is not None:
+            j = check(st, cert)
+            if j.proved:
+                return cert, j
     if st.rels and st.ints:
         from casteljau.kernel.check import fail, reduced
 
@@ -529,6 +539,10 @@ def general(st: Statement, seconds: float = 60.0, cofactors: list | None = None
         if j.proved:
             return cert, j
         why = j.detail
+    else:
+        got = _peeled_cover(st, seconds)
+        if got is not None:
+            return got
     try:
         cells = failed or [st.cell()]
         ref = search_refutation(st, cells)
@@ -539,6 +553,70 @@ def general(st: Statement, seconds: float = 60.0, cofactors: list | None = None
     from casteljau.kernel.check import fail
 
     return None, fail(why)
+
+
+def _end_at(var: str, body: Any) -> str:
+    """Which end of a sum over ``var`` to split off: where a Bernstein polynomial of the index is
+    taken at 0 only its first term can be nonzero, at 1 only its last."""
+    found: list[str] = []
+
+    def walk(t: Any) -> None:
+        if isinstance(t, tuple) and t and isinstance(t[0], str):
+            if t[0] == "bern" and t[3] in (("num", Fraction(0)), ("num", Fraction(1))) and \
+                    ("sym", var) in _leaves(t[1]):
+                found.append("first" if t[3][1] == 0 else "last")
+            for a in t[1:]:
+                if isinstance(a, tuple):
+                    for x in (a if a and not isinstance(a[0], str) else (a,)):
+                        walk(x)
+
+    walk(body)
+    return found[0] if len(set(found)) == 1 else "none"
+
+
+def _leaves(t: Any) -> list:
+    if isinstance(t, tuple) and t and t[0] in ("sym", "num"):
+        return [t]
+    out: list = []
+    for a in (t[1:] if isinstance(t, tuple) else ()):
+        if isinstance(a, tuple):
+            for x in (a if a and not isinstance(a[0], str) else (a,)):
+                out += _leaves(x)
+    return out
+
+
+def telescope_certificate(st: Statement, G: Any, seconds: float) -> dict[str, Any] | None:
+    """A telescoping certificate from the hint ``G`` (SymPy): covers of its two statements."""
+    from casteljau.kernel import telescoped
+
+    g = from_sympy(sp.sympify(G))
+    certs = []
+    for part in telescoped(st, g):
+        cover, _ = search_cover(part, seconds / 2)
+        if cover is None:
+            return None
+        certs.append(cover)
+    from casteljau.kernel.terms import to_json
+
+    return {"kind": "telescope", "G": to_json(g), "step": certs[0], "ends": certs[1]}
+
+
+def _peeled_cover(st: Statement, seconds: float) -> tuple[dict[str, Any], Any] | None:
+    """A cover of ``st`` with the sums of Bernstein polynomials at 0 or 1 split at that end."""
+    from casteljau.kernel import peeled
+
+    try:
+        st2, ends = peeled(st, _end_at)
+        if set(ends) <= {"none"}:
+            return None
+        cover, _ = search_cover(st2, seconds)
+    except (Unsupported, LeafFail):
+        return None
+    if cover is None:
+        return None
+    cert = {"kind": "peel", "ends": ends, "then": cover}
+    j = check(st, cert)
+    return (cert, j) if j.proved else None
 
 
 # -- implications of linear systems: explicit cofactors (the search; the kernel checks them) ------

@@ -54,6 +54,19 @@ def load_baseline(path: str) -> dict[str, Any]:
     return data
 
 
+#: what a baseline keeps of each record (a regression compares verdicts and statements)
+BASELINE_FIELDS = ("id", "doc", "verdict", "expected_verdict", "statement_hash", "kernel_checked",
+                   "untrusted_verdict")
+
+
+def baseline_of(results: dict[str, Any]) -> dict[str, Any]:
+    """The baseline of a results file: its header and, per claim, :data:`BASELINE_FIELDS` with
+    the number of assumed steps (certificates and evidence stay in the results file)."""
+    return {"header": results["header"], "summary": results.get("summary"),
+            "claims": [{**{k: r.get(k) for k in BASELINE_FIELDS},
+                        "assumed": len(r.get("assumed") or [])} for r in results["claims"]]}
+
+
 def _rank(verdict: str) -> int:
     try:
         return Verdict(verdict).rank

@@ -923,6 +923,22 @@ class Telescoping:
                        "summand step:\n" + step.summary() + "\nends:\n" + ends.summary(),
                        checked=[str(self.domain)])
 
+    def kernel_statement(self, claim: Any) -> Any:
+        """``sum_{var=lo}^{hi} summand == rhs`` on the domain, for the kernel."""
+        from . import kernel_bridge
+
+        d = self.domain
+        return kernel_bridge.make_statement(sp.Sum(self.summand, (self.var, self.lo, self.hi)),
+                                            self.rhs, tuple(d.variables),
+                                            [*d.ineqs, *d.eqs, *(-h for h in d.eqs)],
+                                            claim.symbols)
+
+    def kernel_certificate(self, st: Any, seconds: float) -> dict[str, Any] | None:
+        """The kernel's telescoping certificate from ``G`` (the search; the kernel checks it)."""
+        from . import kernel_bridge
+
+        return kernel_bridge.telescope_certificate(st, self.G, seconds)
+
     def exact(self, claim: Any, max_n: int, rng: random.Random) -> Outcome:
         """The sum itself (not the certificate) at every index point, exactly."""
         lhs = sp.Sum(self.summand, (self.var, self.lo, self.hi))

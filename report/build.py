@@ -134,15 +134,17 @@ def _numeric(num: dict | None) -> str:
 
 
 def _trust(rec: dict[str, Any]) -> str:
-    """What a PROVED verdict rests on: the kernel's check, assumed steps, or a legacy prover."""
-    if rec.get("verdict") not in ("PROVED_GENERAL", "PROVED_FIXED"):
-        return ""
+    """What a verdict rests on: the kernel's check, assumed steps; an untrusted prover's result."""
     n = len(rec.get("assumed") or [])
-    parts = ["checked by the kernel" if rec.get("kernel_checked") else
-             "not yet checked by the kernel (legacy prover)"]
-    if n:
-        parts.append(f"{n} assumed step{'s' if n > 1 else ''} (argued in words)")
-    return "[" + "; ".join(parts) + "] "
+    parts = []
+    if rec.get("verdict") in ("PROVED_GENERAL", "PROVED_FIXED"):
+        parts.append("checked by the kernel")
+        if n:
+            parts.append(f"{n} assumed step{'s' if n > 1 else ''} (argued in words)")
+    if rec.get("untrusted_verdict"):
+        parts.append(f"an untrusted prover says {rec['untrusted_verdict']}, the kernel cannot "
+                     "check it yet")
+    return "[" + "; ".join(parts) + "] " if parts else ""
 
 
 def _claim_view(rec: dict[str, Any], by_id: dict[str, dict[str, Any]]) -> dict[str, Any]:

@@ -393,3 +393,69 @@ def test_maps_certificates_and_their_pieces():
     assert check(None, {**tri, "cover": True}).level == NONE  # x = 1 is not covered
     bad = {**tri, "pieces": [{**tri["pieces"][0], "value": [J(x), J(2 * y)], "nonzero": None}]}
     assert check(None, bad).level == NONE  # 2y > 1 at (0, 1)
+
+
+# -- shared subterms, substitution, peeled sums -----------------------------------------------
+R = ("real",)
+X, Y = ("sym", "x"), ("sym", "y")
+
+
+def _num(q):
+    return ("num", Fraction(q))
+
+
+def test_lets_are_definitions_checked_in_order():
+    sq = ("add", (X, _num(1)))
+    body = ("mul", (("sym", "s0"), ("sym", "s0")))
+    want = ("add", (("pow", X, _num(2)), ("mul", (_num(2), X)), _num(1)))
+    ok = Statement(body, want, reals=(("x", R),), lets=(("s0", sq),))
+    assert check(ok, {"kind": "exact"}).level == GENERAL
+    assert check(Statement.from_json(ok.to_json()), {"kind": "exact"}).level == GENERAL
+    wrong = Statement(body, ("add", (want, _num(1))), reals=(("x", R),), lets=(("s0", sq),))
+    assert check(wrong, {"kind": "exact"}).level == REFUTED
+    # a name defined twice, a definition used before it is made, or one that shadows a real
+    for lets in ((("s0", sq), ("s0", X)), (("s1", ("sym", "s0")), ("s0", sq)), (("x", sq),)):
+        st = Statement(body, want, reals=(("x", R),), lets=lets)
+        assert check(st, {"kind": "exact"}).level == NONE
+    # only in an exact identity (a cover, fixed or ideal certificate never reads them)
+    idx = Statement(body, want, ("n",), (("sym", "n"),), (("x", R),), lets=(("s0", sq),))
+    assert check(idx, {"kind": "fixed", "max_n": 2}).level == NONE
+
+
+def test_substitution_after_differentiation():
+    # d/dx (x^3 y) at x = 2y is 3 (2y)^2 y = 12 y^3; a pole after substitution is undefined
+    f = ("mul", (("pow", X, _num(3)), Y))
+    at = ("at", ("diff", f, "x", 1), "x", ("mul", (_num(2), Y)))
+    rd = (("x", R), ("y", R))
+    assert check(Statement(at, ("mul", (_num(12), ("pow", Y, _num(3)))), reals=rd),
+                 {"kind": "exact"}).level == GENERAL
+    assert check(Statement(at, ("mul", (_num(11), ("pow", Y, _num(3)))), reals=rd),
+                 {"kind": "exact"}).level == REFUTED
+    pole = ("at", ("pow", ("add", (X, _num(-1))), _num(-1)), "x", _num(1))
+    j = check(Statement(pole, pole, reals=(("x", R),)), {"kind": "exact"})
+    assert j.level == REFUTED and "undefined" in j.counterexample
+
+
+def test_peel_needs_a_nonempty_sum():
+    # sum_{j=0}^{n} B_j^n(0) b_j = b_0 (true): the first term split off, the rest vanishes
+    st = Statement(("sum", ("mul", (("bern", ("sym", "j"), ("sym", "n"), _num(0)),
+                                    ("pt", "b", (("sym", "j"),)))), "j", _num(0), ("sym", "n")),
+                   ("pt", "b", (_num(0),)), ("n",), (("sym", "n"),))
+    cert = kb._peeled_cover(st, 20)
+    assert cert is not None and cert[1].level == GENERAL and cert[0]["ends"] == ["first"]
+    # with n >= -1 the sum may be empty (n = -1: 0 = b_0 is false): no first term to split off
+    loose = Statement(st.lhs, st.rhs, ("n",), (("add", (("sym", "n"), _num(1))),))
+    assert check(loose, cert[0]).level == NONE
+    assert kb._peeled_cover(loose, 20) is None
+
+
+def test_telescoping_checks_the_step_the_ends_and_the_length():
+    # sum_{j=0}^{n-1} (2j + 1) = n^2 with G(j) = -j^2
+    st = S(sp.Sum(2 * j + 1, (j, 0, n - 1)), n**2, (n,), (n,))
+    good = kb.telescope_certificate(st, -j**2, 20)
+    assert good is not None and check(st, good).level == GENERAL
+    bad = {**good, "G": kb.to_json_term(j**2)}
+    assert check(st, bad).level != GENERAL
+    # from n >= -1 the sum over 0..-2 is not 0 - G(...) telescoped: the certificate is refused
+    loose = S(sp.Sum(2 * j + 1, (j, 0, n - 1)), n**2, (n,), (n + 1,))
+    assert check(loose, good).level == NONE

@@ -1317,8 +1317,8 @@ def _thm15(rmax: int | None = None) -> Callable:
     def check(a: int, cc: int) -> tuple[bool, dict | None]:
         """For each order k <= r: the coefficients A_k (of v^e) of d^k x - d^k y at u_I and the
         row conditions B_kj = a0^k Delta^k b_{m-k,j} - a1^k Delta^k b_{m,j} (3.61) satisfy
-        A_k = T_k B_k with T_k = m!/(m-k)! [coefficient of v^e in B_j^n] (constant, det != 0):
-        A_k = 0 <=> B_k = 0 (both directions)."""
+        A_k = T_k B_k and B_k = T_k^{-1} A_k with T_k = m!/(m-k)! [coefficient of v^e in
+        B_j^n] (constant): A_k = 0 <=> B_k = 0 (both directions, each an identity)."""
         P, net, X, Y = _patches(a, cc)
         uI, g0, g1 = P.var("uI"), P.var("a0"), P.var("a1")
         tv = sp.Symbol("tv")
@@ -1327,17 +1327,26 @@ def _thm15(rmax: int | None = None) -> Callable:
         det = T.det()
         if det == 0:
             return False, {"m": a, "n": cc, "note": "Bernstein-to-monomial matrix singular"}
+        Ti = T.inv()
+
+        def q_(x: Any) -> flint.fmpq:
+            return flint.fmpq(int(sp.Rational(x).p), int(sp.Rational(x).q))
+
         top = a if rmax is None else min(rmax, a)
         for kk in range(top + 1):
             scale = factorial(a) // factorial(a - kk)
             diff = P.subs(P.diff(X, "u", kk) - P.diff(Y, "u", kk), {"u": uI})
             rows = [g0**kk * delta_u(net, kk, a - kk, q) - g1**kk * delta_u(net, kk, a, q)
                     for q in range(cc + 1)]
+            coeffs = [_vcoeff(P, diff, e) for e in range(cc + 1)]
             for e in range(cc + 1):
-                comb_ = sum((scale * flint.fmpq(int(sp.Rational(T[e, q]).p), int(sp.Rational(T[e, q]).q))
-                             * rows[q] for q in range(cc + 1)), P.const(0))
-                if _vcoeff(P, diff, e) != comb_:
+                comb_ = sum((scale * q_(T[e, q]) * rows[q] for q in range(cc + 1)), P.const(0))
+                if coeffs[e] != comb_:
                     return False, {"m": a, "n": cc, "k": kk, "e": e}
+            for q in range(cc + 1):  # and back: B_k = T_k^{-1} A_k / (m!/(m-k)!)
+                back = sum((q_(Ti[q, e] / scale) * coeffs[e] for e in range(cc + 1)), P.const(0))
+                if rows[q] != back:
+                    return False, {"m": a, "n": cc, "k": kk, "j": q}
         return True, None
 
     return check

@@ -22,7 +22,9 @@ from typing import Any
 import flint
 import sympy as sp
 
-from .. import numcheck
+from casteljau.kernel import Unsupported
+
+from .. import numcheck, trace
 from ..outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
 
 CAP = 8  # fixed degrees m, n <= 8 (the brief's bound for exact checks)
@@ -36,12 +38,21 @@ class Poly:
     net ``b`` is ``b_i_j``.
     """
 
+    #: while true, new rings are traced (:mod:`casteljau.proofs.trace`): the check's polynomials
+    #: become kernel terms and its comparisons the equations the kernel proves
+    TRACED: list[bool] = [False]
+
     def __init__(self, cont: Sequence[str], nets: dict[str, tuple[int, int]]) -> None:
         names = list(cont)
         for base, (rows, cols) in nets.items():
             names += [f"{base}_{i}_{j}" for i in range(rows) for j in range(cols)]
-        self.ctx = flint.fmpq_mpoly_ctx.get(tuple(names), "lex")
-        self.g = dict(zip(names, self.ctx.gens(), strict=True))
+        self.traced = Poly.TRACED[0]
+        if self.traced:
+            self.ctx = None
+            self.g = {nm: trace.variable(nm) for nm in names}
+        else:
+            self.ctx = flint.fmpq_mpoly_ctx.get(tuple(names), "lex")
+            self.g = dict(zip(names, self.ctx.gens(), strict=True))
         self.nets = nets
 
     def var(self, name: str) -> flint.fmpq_mpoly:
@@ -53,6 +64,8 @@ class Poly:
 
     def const(self, c: Any) -> flint.fmpq_mpoly:
         c = sp.Rational(c)
+        if self.traced:
+            return trace.Traced.lift(c)
         return self.ctx.constant(flint.fmpq(int(c.p), int(c.q)))
 
     def bern(self, k: int, deg: int, x: flint.fmpq_mpoly) -> flint.fmpq_mpoly:
@@ -91,6 +104,9 @@ class Poly:
 
     def subs(self, p: Any, values: dict[str, Any]) -> Any:
         """Substitute polynomials for some generators (``compose``)."""
+        if self.traced:
+            return trace.Traced.lift(p).substitute(
+                {k: trace.Traced.lift(v) for k, v in values.items()})
         return p.compose(*[values.get(nm, g) for nm, g in self.g.items()])
 
     def coefficient_of(self, p: Any, name: str) -> Any:
@@ -139,6 +155,24 @@ class PairCheck:
 
     def kernel_family(self, claim: Any, max_n: int) -> tuple[Any, Any, tuple, list] | None:
         return None if self.family is None else self.family(min(max_n, self.cap))
+
+    def kernel_traced(self, claim: Any, max_n: int) -> tuple[str, list] | None:
+        """The equations of every ``check(m, n)``, traced (for the kernel to prove)."""
+        out = []
+        for a, c in pairs(max_n, self.cap, self.lo):
+            Poly.TRACED[0] = True
+            try:
+                eqs = trace.traced_equations(lambda a=a, c=c: self.check(a, c))
+            except (Unsupported, TypeError, ArithmeticError):
+                return None
+            finally:
+                Poly.TRACED[0] = False
+            if eqs:  # (m, n) where the check compares nothing holds vacuously
+                out.append(({"m": a, "n": c}, eqs))
+        if not out:
+            return None
+        top = min(max_n, self.cap)
+        return f"{self.lo[0]} <= m <= {top}, {self.lo[1]} <= n <= {top}", out
 
     def prove(self, claim: Any) -> Outcome:
         return Outcome(NA, self.reason)
