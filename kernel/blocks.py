@@ -99,6 +99,23 @@ def pieces(t: Term) -> list[Piece]:
     return [([], [t])]
 
 
+def _rank(M: list[list[Fraction]]) -> int:
+    """The rank of a rational matrix (Gaussian elimination)."""
+    rows = [list(r) for r in M]
+    rank = 0
+    for c in range(len(rows[0]) if rows else 0):
+        p = next((r for r in range(rank, len(rows)) if rows[r][c] != 0), None)
+        if p is None:
+            continue
+        rows[rank], rows[p] = rows[p], rows[rank]
+        for r in range(len(rows)):
+            if r != rank and rows[r][c] != 0:
+                f = rows[r][c] / rows[rank][c]
+                rows[r] = [a - f * b for a, b in zip(rows[r], rows[rank], strict=True)]
+        rank += 1
+    return rank
+
+
 def _integral(f: P.Lin) -> bool:
     return all(c.denominator == 1 for c in f[0].values()) and f[1].denominator == 1
 
@@ -129,16 +146,22 @@ def _inverse(M: list[list[Fraction]]) -> list[list[Fraction]] | None:
 class Blocks:
     """Coefficient blocks of ``lhs - rhs`` per point family, and the point-free terms."""
 
-    def __init__(self, lhs: Term, rhs: Term, params: tuple[str, ...]) -> None:
+    def __init__(self, lhs: Term, rhs: Term, params: tuple[str, ...],
+                 virtual: dict[int, list[str]] | None = None) -> None:
         self.params = params
         self.families: dict[str, list[tuple[Term, list[P.Lin]]]] = {}
         self.keys: dict[str, tuple[str, ...]] = {}  #: a family's cell variables (its subscripts)
         self.free_terms: list[Term] = []
+        #: piece number -> (its summation indices by name, how many are virtual): the choices
+        self.open: dict[int, tuple[list[str], int]] = {}
+        self.virtual = virtual or {}
+        k = 0
         for sign, side in ((1, lhs), (-1, rhs)):
             for u, fs in pieces(side):
-                self._add(u, fs if sign > 0 else [("num", Fraction(-1)), *fs])
+                self._add(u, fs if sign > 0 else [("num", Fraction(-1)), *fs], k)
+                k += 1
 
-    def _add(self, u: list[tuple[str, Term, Term]], fs: list[Term]) -> None:
+    def _add(self, u: list[tuple[str, Term, Term]], fs: list[Term], piece: int = -1) -> None:
         pts = [f for f in fs if f[0] == "pt"]
         rest = [f for f in fs if f[0] != "pt"]
         if any(_has(f, {"pt", "sum"}) for f in rest):
@@ -184,7 +207,9 @@ class Blocks:
             d = len(g)
             fam = repr(("pt", str(base), d))
             ks = [f"{base}#{j}" for j in range(d)]
-            if len(uvars) > d:  # a summation index with constant bounds is unrolled, value by value
+            M0 = [[gj[0].get(v, Fraction(0)) for v in uvars] for gj in g]
+            rank = _rank(M0)
+            if len(uvars) > rank:  # a summation index with constant bounds is unrolled, one by one
                 for k, (v, lo, hi) in enumerate(u):
                     try:
                         a, b = affine(lo, ints), affine(hi, ints)
@@ -194,16 +219,18 @@ class Blocks:
                         for val in range(int(a[1]), int(b[1]) + 1):
                             m = {v: ("num", Fraction(val))}
                             self._add([(w, subst(x, m), subst(y, m)) for w, x, y in u[:k] + u[k + 1:]],
-                                      [subst(f, m) for f in fs])
+                                      [subst(f, m) for f in fs], piece)
                         return
-                # otherwise the extra summation indices are kept as virtual subscripts (by name, the
-                # same choice on both sides): the coefficients then cancel point by point of the
-                # larger index set, which is sufficient (the sum over them is then 0 too)
-                virt = self._virtual(uvars, g, d)
-                g = g + [P.lin({v: 1}) for v in virt]
-                tags = [v.split("~")[0] for v in virt]
-                fam = repr(("pt", str(base), d, tuple(tags)))
-                ks = ks + [f"{base}#v:{t}" for t in tags]
+                # otherwise the extra summation indices are kept as virtual subscripts, in the
+                # order the certificate names them (by default the largest names): with the map
+                # (indices -> subscripts, virtual) unimodular on every piece, the coefficients
+                # cancelling at every point of the larger index set is sufficient, whichever
+                # indices each piece makes virtual (the sum over them is then 0 too)
+                count = len(uvars) - rank
+                self.open[piece] = (sorted({v.split("~")[0] for v in uvars}), count)
+                g = g + self._virtual(u, g, count, self.virtual.get(piece), ints)
+                fam = repr(("pt", str(base), d, count))
+                ks = ks + [f"{base}#v{q}" for q in range(count)]
                 d = len(g)
         if set(ks) & (ints | free(("mul", tuple(rest)))):
             raise Unsupported("a subscript name that is also a symbol of the statement")
@@ -239,14 +266,37 @@ class Blocks:
         self.families.setdefault(fam, []).append((coeff, cons))
 
     @staticmethod
-    def _virtual(uvars: list[str], g: list[P.Lin], d: int) -> list[str]:
-        """Summation indices left over by a unimodular block of the subscripts: the largest names."""
-        named = sorted(uvars, key=lambda v: (v.split("~")[0], v), reverse=True)
-        for virt in combinations(named, len(uvars) - d):
-            solved = [v for v in uvars if v not in virt]
-            if _inverse([[gj[0].get(v, Fraction(0)) for v in solved] for gj in g]) is not None:
-                if len({v.split("~")[0] for v in virt}) == len(virt):
-                    return list(virt)
+    def _virtual(u: list[tuple[str, Term, Term]], g: list[P.Lin], count: int,
+                 names: list[str] | None, ints: frozenset[str]) -> list[P.Lin]:
+        """``count`` virtual subscripts left over by a unimodular block of the subscripts: the
+        summation indices ``names`` gives (by name, in order; ``-v`` is ``v`` reflected in its
+        range, ``lo + hi - v``), else the largest names.  The map is checked unimodular later."""
+        uvars = [v for v, _, _ in u]
+        by = {v.split("~")[0]: (v, lo, hi) for v, lo, hi in u}
+        if names is not None:
+            if len(names) != count or len({x.lstrip("-") for x in names}) != count or not \
+                    {x.lstrip("-") for x in names} <= set(by):
+                raise Unsupported(f"bad virtual subscripts {names}")
+            options = [names]
+        else:
+            named = sorted(by, reverse=True)
+            options = [list(c) for c in combinations(named, count)]
+        for virt in options:
+            used = {by[x.lstrip("-")][0] for x in virt}
+            solved = [v for v in uvars if v not in used]
+            M = [[gj[0].get(v, Fraction(0)) for v in solved] for gj in g]
+            if any(_inverse([M[j] for j in r]) is not None for r in combinations(range(len(g)),
+                                                                                 len(solved))):
+                out = []
+                for x in virt:
+                    v, lo, hi = by[x.lstrip("-")]
+                    try:
+                        form = P.add(P.add(affine(lo, ints), affine(hi, ints)), P.lin({v: -1})) \
+                            if x.startswith("-") else P.lin({v: 1})
+                    except LeafFail as exc:
+                        raise Unsupported("a reflected index with a bound that is not affine") from exc
+                    out.append(form)
+                return out
         raise Unsupported("more summation indices than subscripts (no unimodular block)")
 
     @staticmethod

@@ -10,7 +10,7 @@ The kernel checks, with exact arithmetic only, a certificate of one of these kin
 ``{"kind": "fixed", "max_n": N}``
     every integer point of the domain with each unbounded integer ``<= N`` (the polytope, listed
     by the kernel itself, never a box or a sample): both sides defined and equal there.
-``{"kind": "cover", "trees": {family: tree}}``
+``{"kind": "cover", "trees": {family: tree}, "virtual"?: {piece: [index, ...]}}``
     symbolic indices: for each point family (and ``""`` for the point-free terms) a split tree
     (``["leaf"]`` or ``["split", form, [below, above]]`` cutting on ``form <= -1`` / ``form >= 0``;
     the two halves cover every integer point) whose leaves each pass :mod:`.normal` /
@@ -400,11 +400,13 @@ def _real_hyps(st: Statement, reals: dict[str, RealDomain]) -> tuple:
     return ev.hyp_polys
 
 
-def check_cover(st: Statement, trees: dict[str, Any]) -> Judgement:
+def check_cover(st: Statement, trees: dict[str, Any], virtual: dict[str, Any] | None = None
+                ) -> Judgement:
     reals = st.real_domains()
     base = st.cell()
     params = base.variables
-    blocks = Blocks(st.lhs, st.rhs, params)
+    blocks = Blocks(st.lhs, st.rhs, params, {int(k): [str(x) for x in v]
+                                             for k, v in (virtual or {}).items()})
     need = set(blocks.families) | ({""} if blocks.free_terms else set())
     if set(trees) != need and not need <= set(trees):
         return fail(f"the cover certificate has no tree for {sorted(need - set(trees))}")
@@ -741,7 +743,7 @@ def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] |
         if kind == "refute":
             return check_refute(st, dict(cert["point"]))
         if kind == "cover":
-            return check_cover(st, dict(cert["trees"]))
+            return check_cover(st, dict(cert["trees"]), cert.get("virtual"))
         return fail(f"unknown certificate kind {kind!r}")
     except (LeafFail, Unsupported, Undefined, Excluded, KeyError, TypeError, ValueError) as exc:
         return fail(f"certificate rejected: {type(exc).__name__}: {exc}")

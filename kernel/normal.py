@@ -132,6 +132,15 @@ class Normalizer:
             return self.poly(t[1]) ** int(t[2][1])
         raise LeafFail(f"not a polynomial: {tag}")
 
+    def _term_of(self, g: flint.fmpq_mpoly) -> Term:
+        """A polynomial of degree 1 as a term (its coefficients, exactly)."""
+        out: list[Term] = []
+        for expo, c in zip(g.monoms(), g.coeffs(), strict=True):
+            q = ("num", Fraction(int(c.p), int(c.q)))
+            k = next((k for k, x in enumerate(expo) if x), None)
+            out.append(q if k is None else ("mul", (q, ("sym", self.names[k]))))
+        return ("add", tuple(out))
+
     def _is_poly(self, t: Term) -> bool:
         try:
             self.poly(t)
@@ -228,8 +237,13 @@ class Normalizer:
                 elif f is not None:
                     self.sign(f, f"the divisor {P.show(f)} must be nonzero")
                     nt.den.append((f, -m))
-                else:
-                    raise LeafFail("a non-affine index polynomial in a denominator")
+                else:  # a product of affine factors (exact factorisation over Q), each nonzero
+                    c, facs = self.poly(t).factor()
+                    if any(g.total_degree() != 1 for g, _ in facs):
+                        raise LeafFail("a non-affine index polynomial in a denominator")
+                    for g, e in facs:
+                        self.walk(self._term_of(g), m * e)
+                    self.walk(("num", Fraction(int(c.p), int(c.q))), m)
                 return
             if self._real_base(t) is not None:
                 self._power(t, P.lin(const=m))

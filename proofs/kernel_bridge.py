@@ -211,12 +211,13 @@ def _statement(claim: Any, strat: Any) -> Statement | None:
     sides = getattr(strat, "kernel_sides", None)
     try:
         if isinstance(strat, SumIdentity) and type(strat).__name__ in ("SumIdentity", "UserSumIdentity"):
-            if strat.relations:
+            if strat.relations and (strat.subs or len(strat.relations) != 1):
                 return None
             pd = strat._pd()
             hyps = (*strat.nonzero, *((strat.den,) if strat.den is not None else ()))
             st = make_statement(*(sides or (strat.lhs, strat.rhs)), tuple(pd.variables),
-                                [*pd.ineqs, *pd.eqs, *(-h for h in pd.eqs)], symbols, hyps)
+                                [*pd.ineqs, *pd.eqs, *(-h for h in pd.eqs)], symbols, hyps,
+                                tuple(strat.relations))
             return _substituted(st, strat.subs, symbols) if strat.subs else st
         if isinstance(strat, TermIdentity) and type(strat).__name__ in ("TermIdentity", "UserTermIdentity"):
             if strat.enumerate_indices is not None:
@@ -288,13 +289,45 @@ def _grow(cell: P.Cell, leaf: Any, budget: _Budget, failed: list[P.Cell], depth:
 
 
 def search_cover(st: Statement, seconds: float = 60.0) -> tuple[dict[str, Any] | None, list[P.Cell]]:
-    """A cover certificate for ``st`` and the cells where none was found."""
+    """A cover certificate for ``st`` and the cells where none was found: the default virtual
+    subscripts first, then, piece by piece, the other orders of its summation indices (a sum
+    whose indices are exchanged on the other side)."""
+    t0 = time.monotonic()
+    try:
+        blocks = Blocks(st.lhs, st.rhs, st.cell().variables)
+    except Unsupported:
+        blocks = None
+    cert, failed = _search_cover(st, seconds, None) if blocks is not None else (None, [])
+    if cert is not None or blocks is None:
+        if blocks is None:
+            raise Unsupported("no block structure")
+        return cert, failed
+    from itertools import permutations, product
+
+    for piece, (names, count) in sorted(blocks.open.items()):
+        signed = [["-" * s + x for s, x in zip(signs, c, strict=True)]
+                  for c in permutations(names, count) for signs in product((0, 1), repeat=count)]
+        for choice in sorted(signed, key=lambda c: sum(x.startswith("-") for x in c)):
+            left = seconds - (time.monotonic() - t0)
+            if left <= 0:
+                return None, failed
+            try:
+                got, _ = _search_cover(st, min(left, seconds / 4), {piece: list(choice)})
+            except (Unsupported, LeafFail):
+                continue
+            if got is not None:
+                return got, []
+    return None, failed
+
+
+def _search_cover(st: Statement, seconds: float, virtual: dict[int, list[str]] | None
+                  ) -> tuple[dict[str, Any] | None, list[P.Cell]]:
     from casteljau.kernel.check import _real_hyps
 
     reals = st.real_domains()
     hyps = _real_hyps(st, reals)  # the statement's nonzero hypotheses, as the kernel reads them
     base = st.cell()
-    blocks = Blocks(st.lhs, st.rhs, base.variables)
+    blocks = Blocks(st.lhs, st.rhs, base.variables, virtual)
     budget, failed = _Budget(seconds), []
     trees: dict[str, Any] = {}
     for fam in sorted(blocks.families):
@@ -308,7 +341,8 @@ def search_cover(st: Statement, seconds: float = 60.0) -> tuple[dict[str, Any] |
         if tree is None:
             return None, failed
         trees[""] = tree
-    return {"kind": "cover", "trees": trees}, []
+    return {"kind": "cover", "trees": trees,
+            **({"virtual": {str(k): v for k, v in virtual.items()}} if virtual else {})}, []
 
 
 def search_refutation(st: Statement, cells: list[P.Cell], radius: int = 40, tries: int = 60,
@@ -504,6 +538,17 @@ def general(st: Statement, seconds: float = 60.0, cofactors: list | None = None,
     if st.rels and st.ints:
         from casteljau.kernel.check import fail, reduced
 
+        if cofactors is None and len(st.rels) == 1:
+            # one relation r = s - 1 (u + v + w = 1): a side times s is the other side; the
+            # cofactor is -lhs (lhs s = rhs) or rhs (lhs = rhs s)
+            for c in (("mul", (("num", Fraction(-1)), st.lhs)), st.rhs):
+                then, _ = general(reduced(st, [c]), seconds / 2)
+                if then is not None:
+                    from casteljau.kernel.terms import to_json
+
+                    cert = {"kind": "ideal", "cofactors": [to_json(c)], "then": then}
+                    return cert, check(st, cert)
+            return None, fail("relations with index symbols: no cofactor found")
         if cofactors is None:
             return None, fail("relations with index symbols and no cofactors")
         cs = [from_sympy(sp.sympify(c)) for c in cofactors]
