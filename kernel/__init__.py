@@ -15,5 +15,5 @@ cell), :mod:`.blocks` (sums over control points), :mod:`.check` (certificates).
 from .check import FIXED, GENERAL, NONE, REFUTED, Judgement, Statement, check, peeled, reduced, telescoped
 from .terms import Undefined, Unsupported, from_json, from_sympy
 
-__all__ = ["check", "peeled", "reduced", "telescoped", "Judgement", "Statement", "from_json", "from_sympy", "Undefined",
-           "Unsupported", "GENERAL", "FIXED", "REFUTED", "NONE"]
+__all__ = ["check", "peeled", "reduced", "telescoped", "Judgement", "Statement", "from_json",
+           "from_sympy", "Undefined", "Unsupported", "GENERAL", "FIXED", "REFUTED", "NONE"]

@@ -28,8 +28,8 @@ The kernel checks, with exact arithmetic only, a certificate of one of these kin
 ``{"kind": "instances", "range": text, "parts": [{"at": {...}, "statement": ..., "cert"?}]}``
     a statement for fixed degrees given as its instances (each without index symbols, built by
     the claim's fixed-degree encoding); each must be an exact identity, or be proved for all
-    values by its own ``cert`` (an ``ideal`` one for an implication of linear systems): level
-    ``fixed``.
+    values by its own ``cert`` (an ``ideal`` one for an implication of linear systems), or, marked
+    ``"negated"``, have sides that differ at a point where both are defined: level ``fixed``.
 """
 
 from __future__ import annotations
@@ -43,8 +43,21 @@ from . import polytope as P
 from .blocks import Blocks
 from .evaluate import RF, Evaluator, Excluded, RealDomain, sample_value
 from .normal import LeafFail, NeedSplit, _has_point, affine, subst
-from .terms import (Term, Undefined, Unsupported, add, free, from_json, mul, neg, num, show, to_json,
-                    validate)
+from .terms import (
+    Term,
+    Undefined,
+    Unsupported,
+    add,
+    free,
+    from_json,
+    mul,
+    neg,
+    num,
+    show,
+    sqrt_relation,
+    to_json,
+    validate,
+)
 
 GENERAL, FIXED, REFUTED, NONE = "general", "fixed", "refuted", "none"
 _RANK = {GENERAL: 3, FIXED: 2, NONE: 0}
@@ -121,6 +134,9 @@ class Statement:
 
     def real_domains(self) -> dict[str, RealDomain]:
         for n, d in self.reals:
+            rel = sqrt_relation(n)
+            if rel is not None and (d != ("positive",) or rel not in self.rels):
+                raise Unsupported(f"{n} is not pinned down (positive, with {n}**2 = k)")
             if not (d in (("real",), ("positive",), ("region",)) or (
                     len(d) == 3 and d[0] == "interval" and isinstance(d[1], Fraction)
                     and isinstance(d[2], Fraction) and d[1] <= d[2])):
@@ -236,7 +252,13 @@ def peeled(st: Statement, ends: Any) -> tuple[Statement, list[str]]:
     enclosing sums' ranges (a sum that may be empty has no first term)."""
     base = st.cell()
     used: list[str] = []
-    choose = ends if callable(ends) else (lambda it=iter(ends): lambda v, b: next(it, "none"))()
+    if callable(ends):
+        choose = ends
+    else:
+        given = iter(ends)
+
+        def choose(v: str, body: Term) -> str:
+            return next(given, "none")
 
     def go(t: Term, ctx: tuple[tuple[str, P.Lin, P.Lin], ...]) -> Term:
         if t[0] in ("add", "mul"):
@@ -712,6 +734,13 @@ def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] |
                 return fail("no instances (never vacuous)")
             for p in parts:
                 one = Statement.from_json(p["statement"])
+                if p.get("negated"):  # the claim is that these sides differ: a point shows it
+                    j = check_exact(one)
+                    cex = j.counterexample or {}
+                    if j.level != REFUTED or "lhs" not in cex or "undefined" in cex or any(
+                            d == ("region",) for _, d in one.reals):
+                        return fail(f"the instance {p.get('at')} was to differ: {j.detail}")
+                    continue
                 j = check_exact(one) if p.get("cert") is None else check(one, p["cert"])
                 if j.level == REFUTED:
                     return _j(REFUTED, f"the instance {p.get('at')} fails: {j.detail}",

@@ -67,7 +67,31 @@ _BINOM_CLASSES = {"Binomial", "binom", "C"}
 
 
 def from_sympy(e: Any) -> Term:
-    """The kernel term of a SymPy expression tree (structure only; nothing is evaluated)."""
+    """The kernel term of a SymPy expression tree (structure only; nothing is evaluated).  Two
+    distinct SymPy symbols of one name (``x`` and ``x`` real, a Dummy beside a Symbol) are
+    :class:`Unsupported`: read by name they would be one variable."""
+    distinct_names(e)
+    return _read(e)
+
+
+def distinct_names(*es: Any) -> None:
+    """Every name of the symbols in ``es`` belongs to one SymPy symbol."""
+    import sympy as sp
+
+    seen: dict[str, Any] = {}
+    for e in es:
+        for x in (e.atoms(sp.Symbol) if isinstance(e, sp.Basic) else ()):
+            if seen.setdefault(_name(x), x) != x:
+                raise Unsupported(f"two different symbols named '{_name(x)}'")
+
+
+def _name(x: Any) -> str:
+    import sympy as sp
+
+    return f"_{x.name}" if isinstance(x, sp.Dummy) else x.name
+
+
+def _read(e: Any) -> Term:
     import sympy as sp
 
     if isinstance(e, (int, Fraction)):
@@ -80,41 +104,51 @@ def from_sympy(e: Any) -> Term:
         return num(Fraction(int(e.p), int(e.q)))
     name = type(e).__name__
     if e.is_Symbol:
-        return sym(e.name)
+        return sym(_name(e))
     if isinstance(e, sp.Indexed):
-        return ("pt", str(e.base), tuple(from_sympy(i) for i in e.indices))
+        return ("pt", str(e.base), tuple(_read(i) for i in e.indices))
     if isinstance(e, sp.Add):
-        return ("add", tuple(from_sympy(a) for a in e.args))
+        return ("add", tuple(_read(a) for a in e.args))
     if isinstance(e, sp.Mul):
-        return ("mul", tuple(from_sympy(a) for a in e.args))
+        return ("mul", tuple(_read(a) for a in e.args))
+    if isinstance(e, sp.Pow) and e.args[0].is_Integer and e.args[0] > 1 and e.args[1] == sp.S.Half:
+        return sym(f"sqrt({e.args[0]})")  # a real the statement must pin down (see SQRT)
     if isinstance(e, sp.Pow):
-        return ("pow", from_sympy(e.args[0]), from_sympy(e.args[1]))
+        return ("pow", _read(e.args[0]), _read(e.args[1]))
     if isinstance(e, sp.factorial):
-        return ("fact", from_sympy(e.args[0]))
+        return ("fact", _read(e.args[0]))
     if name in _BINOM_CLASSES:
-        return ("binom", from_sympy(e.args[0]), from_sympy(e.args[1]))
+        return ("binom", _read(e.args[0]), _read(e.args[1]))
     if isinstance(e, sp.binomial):
-        return ("sbinom", from_sympy(e.args[0]), from_sympy(e.args[1]))
+        return ("sbinom", _read(e.args[0]), _read(e.args[1]))
     if name == "bern":
-        return ("bern", *(from_sympy(a) for a in e.args))
+        return ("bern", *(_read(a) for a in e.args))
     if isinstance(e, sp.KroneckerDelta):
-        return ("delta", from_sympy(e.args[0]), from_sympy(e.args[1]))
+        return ("delta", _read(e.args[0]), _read(e.args[1]))
     if isinstance(e, (sp.Sum, sp.Product)):
-        body = from_sympy(e.function)
+        body = _read(e.function)
         tag = "sum" if isinstance(e, sp.Sum) else "prod"
         for lim in e.limits:  # the first limit is the innermost
             if len(lim) != 3:
                 raise Unsupported(f"a {tag} without bounds")
-            body = (tag, body, str(lim[0]), from_sympy(lim[1]), from_sympy(lim[2]))
+            body = (tag, body, str(lim[0]), _read(lim[1]), _read(lim[2]))
         return body
     if isinstance(e, sp.Derivative):
-        out = from_sympy(e.expr)
+        out = _read(e.expr)
         for var, count in e.variable_count:
             if not isinstance(count, (int, sp.Integer)):
                 raise Unsupported("a derivative of symbolic order")
             out = ("diff", out, str(var), int(count))
         return out
     raise Unsupported(f"the kernel does not read {name} ({e})")
+
+
+def sqrt_relation(name: str) -> Term | None:
+    """For the real ``sqrt(k)``: the relation ``sqrt(k)**2 - k`` a statement must carry (with the
+    domain positive) for the name to mean the positive square root of ``k``; else None."""
+    if not (name.startswith("sqrt(") and name.endswith(")") and name[5:-1].isdigit()):
+        return None
+    return ("add", (("pow", sym(name), num(2)), num(-int(name[5:-1]))))
 
 
 # -- JSON ----------------------------------------------------------------------------------

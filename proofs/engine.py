@@ -551,6 +551,11 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
         return None, {"kind": "instances", "range": got[0], "parts": [
             {"at": at, "statement": trace.statement(eqs).to_json(), "cert": {"kind": "exact"}}
             for at, eqs in got[1]]}
+    own = getattr(strat, "kernel_parts", None)
+    if callable(own) and which == "exact":  # the strategy's own instance parts
+        got = own(claim, cfg.max_n)
+        if got is not None:
+            return None, {"kind": "instances", "range": got[0], "parts": got[1]}
     inst = getattr(strat, "kernel_instances", None)
     if callable(inst) and which == "exact":
         got = inst(claim, cfg.max_n)

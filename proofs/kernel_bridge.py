@@ -20,6 +20,7 @@ from casteljau.kernel import polytope as P
 from casteljau.kernel.blocks import Blocks
 from casteljau.kernel.check import lin_to_json
 from casteljau.kernel.normal import LeafFail, NeedSplit, terms_vanish
+from casteljau.kernel.terms import distinct_names
 
 from .claim import IndexRange, Interval, Natural, Positive, Real
 
@@ -67,6 +68,7 @@ def make_statement(lhs: Any, rhs: Any, ints: tuple, cons: list, symbols: dict[An
     """The kernel statement ``lhs == rhs`` for integers ``ints`` with ``cons >= 0`` where every
     ``nonzero`` expression (a hypothesis the claim states) is nonzero and every relation 0."""
     lhs, rhs = sp.sympify(lhs), sp.sympify(rhs)
+    distinct_names(lhs, rhs, *map(sp.sympify, (*nonzero, *relations)))
     L, R = from_sympy(lhs), from_sympy(rhs)
     H = tuple(from_sympy(sp.sympify(h)) for h in nonzero)
     Rel = tuple(from_sympy(sp.sympify(r)) for r in relations)
@@ -98,8 +100,20 @@ def make_statement(lhs: Any, rhs: Any, ints: tuple, cons: list, symbols: dict[An
     for name in sorted(set().union(free(L), free(R), *map(free, H), *map(free, Rel)) - names):
         reals.append((name, _real_domain(by_name[name]) if name in by_name
                       else _assumed_domain(syms.get(name))))
-    return Statement(L, R, tuple(str(s) for s in ints), tuple(from_sympy(sp.sympify(c)) for c in cons),
-                     tuple(reals), H, Rel)
+    return _pinned(Statement(L, R, tuple(str(s) for s in ints),
+                             tuple(from_sympy(sp.sympify(c)) for c in cons), tuple(reals), H, Rel))
+
+
+def _pinned(st: Statement) -> Statement:
+    """``sqrt(k)`` in a statement: a positive real with the relation ``sqrt(k)**2 = k``."""
+    from casteljau.kernel.terms import sqrt_relation
+
+    rels = [sqrt_relation(n) for n, _ in st.reals if sqrt_relation(n) is not None]
+    if not rels:
+        return st
+    reals = tuple((n, ("positive",) if sqrt_relation(n) is not None else d) for n, d in st.reals)
+    return Statement(st.lhs, st.rhs, st.ints, st.cons, reals, st.hyps,
+                     (*st.rels, *(r for r in rels if r not in st.rels)))
 
 
 def _flat_mul(t: Any) -> list:
@@ -256,7 +270,7 @@ def _substituted(st: Statement, subs: dict, symbols: dict, left_only: bool = Fal
         return old[n] if n in old else _assumed_domain(syms.get(n))
 
     reals = tuple((n, dom(n)) for n in sorted(set().union(free(L), free(R), *map(free, H)) - names))
-    return Statement(L, R, st.ints, st.cons, reals, H)
+    return _pinned(Statement(L, R, st.ints, st.cons, reals, H))
 
 
 # -- search (untrusted) ----------------------------------------------------------------------

@@ -67,6 +67,7 @@ from .ch6_support import (
     multi_indices,
     multisets,
     net,
+    same,
     sbary,
     sbern,
     sbform,
@@ -181,9 +182,8 @@ def _f_p2(n: int) -> list:
     diag = diagonal(printed, args, X)
     return [("symmetric", is_symmetric(printed, args), {}),
             ("2-affine", is_multiaffine(printed, args, literal=True), {}),
-            ("diagonal = p2", sp.expand(diag - p2) == 0, {"lhs": str(diag), "rhs": str(p2)}),
-            ("= (6.4) construction of Izrek 20", sp.expand(printed - taylor_blossom(p2, X, args))
-             == 0, {})]
+            ("diagonal = p2", same(diag, p2), {"lhs": str(diag), "rhs": str(p2)}),
+            ("= (6.4) construction of Izrek 20", same(printed, taylor_blossom(p2, X, args)), {})]
 
 
 def _n_p2(rng: random.Random) -> list:
@@ -429,7 +429,7 @@ def _f_m1_blossom(n: int) -> list:
     B = sp.expand(sum((sp.diff(p, x, j_).subs(x, 0) / factorial(j_) / sp.binomial(n, j_)
                        * sigma((j_,), U) for j_ in range(n + 1)), sp.S.Zero))
     return [("symmetric", is_symmetric(B, U), {}), ("n-affine", is_multiaffine(B, U), {}),
-            ("diagonal = p_n", sp.expand(diagonal(B, U, (x,)) - p) == 0, {})]
+            ("diagonal = p_n", same(diagonal(B, U, (x,)), p), {})]
 
 
 def _f_eq62(n: int) -> list:
@@ -469,8 +469,8 @@ def _f_eq64(n: int) -> list:
             for g in multi_indices(d, m):
                 B = monomial_blossom(g, args)
                 mono = sp.prod([x**e for x, e in zip(X, g, strict=True)])
-                ok = ok and is_symmetric(B, args) and is_multiaffine(B, args) and sp.expand(
-                    diagonal(B, args, X) - mono) == 0
+                ok = ok and is_symmetric(B, args) and is_multiaffine(B, args) and same(
+                    diagonal(B, args, X), mono)
                 if not ok:
                     return [(f"m={m}, gamma={g}", False, {})]
         out.append((f"m={m}: binom(n, gamma)^-1 sigma_gamma is symmetric, n-affine, with diagonal "
@@ -1341,18 +1341,21 @@ CLAIMS: list[Claim] = [
           "and weight; the general sum follows by induction) accepts a_0 + a.x and rejects x_1^2, "
           "x_1 x_2 for m = 1..3, and agrees with 'total degree <= 1' there."),
     claim("def/multiaffine", "Multi-affine: affine in each argument", S6, "definition",
-          "§6 intro", Facts(_f_multiaffine, "multi-affinity as an executable predicate", lo=2, hi=2),
+          "§6 intro", Facts(_f_multiaffine, "multi-affinity as an executable predicate", lo=2, hi=2,
+                                kernel=True),
           r"f \text{ affine in each argument}", kind=Kind.DEFINITION,
           note="A definition: the printed B(p2) is accepted; u1^2 u2 and u1 v1 are rejected."),
     claim("def/symmetric", "Symmetric: invariant under permutations of the arguments", S6,
           "definition", "§6 intro", Facts(_f_symmetric, "symmetry as an executable predicate "
-                                          "(adjacent transpositions generate S_n)", lo=2, hi=2),
+                                          "(adjacent transpositions generate S_n)", lo=2, hi=2,
+                                          kernel=True),
           r"f(x_{\pi(1)},\dots,x_{\pi(n)})=f(x_1,\dots,x_n)", kind=Kind.DEFINITION,
           note="A definition: the printed B(p2) is accepted, u1 v2 rejected."),
     claim("ex/p2-blossom", "Example: the blossom of p2(x, y) = a0 + a1 x + ... + a5 y^2", S6,
           "Primer", "§6 intro, B(p2)((u1,v1),(u2,v2))",
           Facts(_f_p2, "the printed formula is symmetric, 2-affine, has diagonal p2 and equals the "
-                "construction (6.3)-(6.4)", lo=2, hi=2, numeric_check=numeric_pairs(_n_p2)),
+                "construction (6.3)-(6.4)", lo=2, hi=2, numeric_check=numeric_pairs(_n_p2),
+                kernel=True),
           r"\mathcal{B}(p_2)((u_1,v_1),(u_2,v_2))=a_0+a_1\frac{u_1+u_2}{2}+a_2\frac{v_1+v_2}{2}"
           r"+a_3u_1u_2+a_4\frac{u_1v_2+u_2v_1}{2}+a_5v_1v_2"),
     claim("quadform", "Quadratic forms: F(v) = f(v, v) for a unique symmetric bilinear f", S6,
@@ -1436,12 +1439,13 @@ CLAIMS: list[Claim] = [
           r"p_n(x)=\sum_{j=0}^n\frac{1}{j!}D^jp_n(0)x^j"),
     claim("thm20/m1-blossom", "Izrek 20, m = 1: B(p_n) = sum_j D^j p_n(0)/j! binom(n,j)^-1 sigma_j",
           S61, "proof of Izrek 20", "m = 1",
-          Facts(_f_m1_blossom, "symmetric, n-affine, diagonal p_n (general p_n)", lo=0, hi=6),
+          Facts(_f_m1_blossom, "symmetric, n-affine, diagonal p_n (general p_n)", lo=0, hi=6,
+                kernel=True),
           r"\mathcal{B}(p_n)(u_1,\dots,u_n)=\sum_{j=0}^n\frac{D^jp_n(0)}{j!}\binom{n}{j}^{-1}"
           r"\sigma_j(u_1,\dots,u_n)"),
     claim("eq6.2", "(6.2) elementary symmetric functions in several variables", S61, "(6.2)",
           "proof of Izrek 20", Facts(_f_eq62, "each sigma_gamma is symmetric and n-affine, m = 1..3",
-                                     lo=0, hi=5),
+                                     lo=0, hi=5, kernel=True),
           r"\sigma_\gamma(x^{(1)},\dots,x^{(n)})=\sum_{e^{i_1}+\dots+e^{i_n}=\gamma}(x^{(1)})^{e^{i_1}}"
           r"\cdots(x^{(n)})^{e^{i_n}}", kind=Kind.DEFINITION,
           note="A definition (the sum over i_1..i_n in {0..m} with e^0 = 0); checked to be "
@@ -1452,7 +1456,7 @@ CLAIMS: list[Claim] = [
     claim("eq6.4", "(6.4) blossom of a monomial: B(x^gamma) = binom(n, gamma)^-1 sigma_gamma", S61,
           "(6.4)", "proof of Izrek 20", Facts(_f_eq64, "symmetric, n-affine, diagonal x^gamma; "
                                               "m = 1..3", lo=0, hi=5,
-                                              numeric_check=numeric_pairs(_n_eq64)),
+                                              numeric_check=numeric_pairs(_n_eq64), kernel=True),
           r"\mathcal{B}(x^\gamma)(x^{(1)},\dots,x^{(n)})=\binom{n}{\gamma}^{-1}\sigma_\gamma"),
     claim("thm20", "Izrek 20: every p_n has a unique symmetric n-affine blossom with the diagonal "
           "property", S61, "Izrek 20", "§6.1",

@@ -29,6 +29,7 @@ import sympy as sp
 
 from casteljau.numeric import simplex as nsx
 
+from ..claim import Real
 from ..numcheck import tolerance
 from ..outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
 
@@ -166,6 +167,28 @@ def general_poly(name: str, X: Sequence[sp.Symbol], n: int) -> tuple[sp.Expr, li
 
 
 # -- executable predicates (§6: affine, multi-affine, symmetric) ---------------------------------
+#: while a :func:`recorded` run is on, every comparison :func:`same` makes is kept, so that the
+#: kernel can decide each one again (the run's path then rests on the kernel's answers)
+_SEEN: list[list[tuple[sp.Expr, sp.Expr, bool]]] = []
+
+
+def same(lhs: sp.Expr, rhs: sp.Expr) -> bool:
+    """``lhs == rhs`` as polynomials (expansion over Q); recorded during :func:`recorded`."""
+    ok = sp.expand(lhs - rhs) == 0
+    if _SEEN:
+        _SEEN[-1].append((lhs, rhs, ok))
+    return ok
+
+
+def recorded(run: Callable[[], Any]) -> tuple[Any, list[tuple[sp.Expr, sp.Expr, bool]]]:
+    """``run()`` and the comparisons it made through :func:`same` (with their answers)."""
+    _SEEN.append([])
+    try:
+        return run(), _SEEN[-1]
+    finally:
+        _SEEN.pop()
+
+
 def is_affine(f: sp.Expr, x: Sequence[sp.Symbol]) -> bool:
     """The printed definition on two-point affine combinations with symbolic points and weight:
     ``f(u a + (1-u) b) = u f(a) + (1-u) f(b)`` (for polynomials the general sum follows by
@@ -177,7 +200,7 @@ def is_affine(f: sp.Expr, x: Sequence[sp.Symbol]) -> bool:
     lhs = f.subs(comb, simultaneous=True)
     rhs = uu * f.subs(dict(zip(x, a, strict=True)), simultaneous=True) + (1 - uu) * f.subs(
         dict(zip(x, bb, strict=True)), simultaneous=True)
-    return sp.expand(lhs - rhs) == 0
+    return same(lhs, rhs)
 
 
 def affine_degree(f: sp.Expr, x: Sequence[sp.Symbol]) -> bool:
@@ -187,7 +210,9 @@ def affine_degree(f: sp.Expr, x: Sequence[sp.Symbol]) -> bool:
 
 
 def is_multiaffine(f: sp.Expr, args: Sequence[Sequence[sp.Symbol]], literal: bool = False) -> bool:
-    test = is_affine if literal else affine_degree
+    """Affine in each argument: the printed two-point identity (``literal``, and always in a
+    recorded run), else total degree <= 1 in each argument (equivalent for polynomials)."""
+    test = is_affine if literal or _SEEN else affine_degree
     return all(test(f, a) for a in args)
 
 
@@ -197,7 +222,7 @@ def is_symmetric(f: sp.Expr, args: Sequence[Sequence[sp.Symbol]]) -> bool:
     for q in range(len(args) - 1):
         sw = {**dict(zip(args[q], args[q + 1], strict=True)),
               **dict(zip(args[q + 1], args[q], strict=True))}
-        if sp.expand(f.subs(sw, simultaneous=True)) != f:
+        if not same(f.subs(sw, simultaneous=True), f):
             return False
     return True
 
@@ -255,6 +280,28 @@ class Facts:
     numeric_check: Callable[[int, int], NumericOutcome] | None = None
     lo: int = 0
     hi: int = 5
+    #: every decision of ``build`` is a comparison through :func:`same`: the kernel decides each
+    #: one again (equal ones as identities, unequal ones by a point where the sides differ)
+    kernel: bool = False
+
+    def kernel_parts(self, claim: Any, max_n: int) -> tuple[str, list[dict[str, Any]]] | None:
+        if not self.kernel:
+            return None
+        from .. import kernel_bridge
+
+        parts = []
+        top = min(max_n, self.hi)
+        for n in range(self.lo, top + 1):
+            facts, seen = recorded(lambda n=n: self.build(n))
+            if not all(ok for _, ok, _ in facts):
+                return None
+            for lhs, rhs, ok in seen:
+                names = sp.sympify(lhs).free_symbols | sp.sympify(rhs).free_symbols
+                st = kernel_bridge.make_statement(lhs, rhs, (), [], dict.fromkeys(names, Real()))
+                parts.append({"at": {"n": n}, "statement": st.to_json(),
+                              **({"cert": {"kind": "exact"}} if ok else {"negated": True})})
+        return (f"n = {self.lo}..{top}", parts) if parts else None  # (n with nothing compared:
+        # the facts hold vacuously there)
 
     def prove(self, claim: Any) -> Outcome:
         return Outcome(NA, "fixed degrees only: " + self.text)
