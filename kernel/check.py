@@ -448,6 +448,53 @@ def check_cover(st: Statement, trees: dict[str, Any], virtual: dict[str, Any] | 
               checked=("all " + ", ".join(params) if params else "all values",))
 
 
+def check_sign_product(cert: dict[str, Any]) -> Judgement:
+    """``expr >= 0`` for all integers ``ints`` with ``cons >= 0`` and ``var`` in [0, 1], where
+    ``expr`` is a product of factors each ``>= 0`` there: a number ``>= 0``, a binomial (0 outside
+    its range), a Bernstein polynomial at ``var``, ``var`` or ``1 - var`` to a power whose
+    exponent the domain gives ``>= 0``, a factorial or an affine index form the domain gives
+    ``>= 0``."""
+    x = str(cert["var"])
+    st = Statement(validate(from_json(cert["expr"])), num(0), tuple(map(str, cert["ints"])),
+                   tuple(validate(from_json(c)) for c in cert["cons"]))
+    cell, ints = st.cell(), frozenset(st.ints)
+    X, one_minus = ("sym", x), add(num(1), neg(("sym", x)))
+
+    def ok(f: Term) -> bool:
+        if f[0] == "mul":
+            return all(ok(g) for g in f[1])
+        if f[0] == "num":
+            return f[1] >= 0
+        if f in (X, one_minus) or f == ("add", (num(1), ("mul", (num(-1), X)))):
+            return True
+        if f[0] in ("binom", "bern", "fact"):
+            idx = f[1:3] if f[0] != "fact" else f[1:2]
+            if any(not _integral_affine(a, ints) for a in idx):
+                return False
+            return (f[0] != "bern" or f[3] == X) and (
+                f[0] != "fact" or cell.implies(affine(f[1], ints)))
+        if f[0] == "pow":
+            return ok(f[1]) and f[1][0] != "num" and _integral_affine(f[2], ints) and \
+                cell.implies(affine(f[2], ints))
+        try:
+            return x not in free(f) and _integral_affine(f, ints) and cell.implies(affine(f, ints))
+        except (LeafFail, Unsupported):
+            return False
+
+    if not ok(st.lhs):
+        return fail("a factor not shown >= 0 on the domain")
+    return _j(GENERAL, f"a product of factors each >= 0 for {x} in [0, 1] on the index domain",
+              checked=("all values",))
+
+
+def _integral_affine(t: Term, ints: frozenset[str]) -> bool:
+    try:
+        f = affine(t, ints)
+    except LeafFail:
+        return False
+    return all(c.denominator == 1 for c in f[0].values()) and f[1].denominator == 1
+
+
 def check_nonneg(cert: dict[str, Any]) -> Judgement:
     """Each polynomial ``>= 0`` on ``[0,1]^k`` (``box``) or on the triangle ``x, y >= 0, x + y <= 1``
     (``simplex``, through ``y = (1 - x) s``, onto), for all positive ``positive`` parameters:
@@ -753,6 +800,8 @@ def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] |
                       checked=(str(cert.get("range", "")),))
         if kind == "nonneg":
             return check_nonneg(cert)
+        if kind == "sign-product":
+            return check_sign_product(cert)
         if kind == "sign":
             return check_sign(cert)
         if kind == "maps":

@@ -468,6 +468,9 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
         return (st, cert) if cert is not None else None
     from .strategies import Box, Nonnegative, Simplex
 
+    own_cert = getattr(strat, "kernel_cert", None)
+    if callable(own_cert):  # the strategy states its certificate (a statement inside it)
+        return own_cert(claim, which)
     if isinstance(strat, Nonnegative):
         from casteljau.kernel.terms import to_json
 

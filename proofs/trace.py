@@ -40,12 +40,12 @@ class Traced:
         if isinstance(x, Traced):
             return x
         if isinstance(x, (int, Fraction)) and not isinstance(x, bool):
-            return Traced(num(x))
+            return Traced(_one(num(x)))
         name = type(x).__name__
         if name == "fmpz":
-            return Traced(num(int(x)))
+            return Traced(_one(num(int(x))))
         if name in ("fmpq", "Rational", "Integer", "One", "Zero", "NegativeOne", "Half"):
-            return Traced(num(Fraction(int(x.p), int(x.q))))
+            return Traced(_one(num(Fraction(int(x.p), int(x.q)))))
         raise Unsupported(f"a traced polynomial met a {type(x).__name__}")
 
     def __add__(self, o: Any) -> Traced:
@@ -55,7 +55,7 @@ class Traced:
         return Traced(_add(Traced.lift(o).t, self.t))
 
     def __neg__(self) -> Traced:
-        return Traced(_mul(num(-1), self.t))
+        return Traced(_mul(_one(num(-1)), self.t))
 
     def __sub__(self, o: Any) -> Traced:
         return self + (-Traced.lift(o))
@@ -72,10 +72,10 @@ class Traced:
     def __pow__(self, k: Any) -> Traced:
         if not isinstance(k, int) or isinstance(k, bool) or k < 0:
             raise Unsupported(f"a traced power with exponent {k!r}")
-        return Traced(("pow", self.t, num(k)))
+        return Traced(_one(num(1)) if k == 0 else self.t if k == 1 else _one(("pow", self.t, num(k))))
 
     def derivative(self, name: str) -> Traced:
-        return Traced(("diff", self.t, str(name), 1))
+        return Traced(_one(("diff", self.t, str(name), 1)))
 
     def substitute(self, values: dict[str, Traced]) -> Traced:
         """The term with the symbols ``values`` names replaced at once (structurally, nothing is
@@ -92,16 +92,16 @@ class Traced:
             if tag == "sym":
                 out = values[t[1]].t if t[1] in sigma else t
             elif tag in ("add", "mul"):
-                out = (tag, tuple(go(a, sigma) for a in t[1]))
+                out = _one((tag, tuple(go(a, sigma) for a in t[1])))
             elif tag == "pow":
-                out = ("pow", go(t[1], sigma), t[2])
+                out = _one(("pow", go(t[1], sigma), t[2]))
             elif tag in ("diff", "at"):
                 x = t[2]
                 rest = tuple(k for k in sigma if k != x)
                 if any(x in mentions[k] for k in rest):
                     raise Unsupported(f"a substitution that mentions '{x}' under d/d{x}")
-                inner = (tag, go(t[1], rest), x, t[3] if tag == "diff" else go(t[3], sigma))
-                out = ("at", inner, x, values[x].t) if tag == "diff" and x in sigma else inner
+                inner = _one((tag, go(t[1], rest), x, t[3] if tag == "diff" else go(t[3], sigma)))
+                out = _one(("at", inner, x, values[x].t)) if tag == "diff" and x in sigma else inner
             else:
                 out = t
             done[key] = out
@@ -132,26 +132,49 @@ class Traced:
     __hash__ = None  # type: ignore[assignment]
 
 
+#: one object per term (children compared by identity): equal subterms are shared, so the
+#: statement's definitions stay few (cleared by each :func:`recording`)
+_TABLE: dict[tuple, Term] = {}
+
+
+def _one(t: Term) -> Term:
+    """The shared object of ``t`` (its children already shared)."""
+    if t[0] in ("add", "mul"):
+        key: tuple = (t[0], tuple(map(id, t[1])))
+    elif t[0] == "pow":
+        key = ("pow", id(t[1]), t[2][1])
+    elif t[0] == "diff":
+        key = ("diff", id(t[1]), t[2], t[3])
+    elif t[0] == "at":
+        key = ("at", id(t[1]), t[2], id(t[3]))
+    else:
+        key = (t[0], t[1])
+    return _TABLE.setdefault(key, t)
+
+
 def _add(a: Term, b: Term) -> Term:
-    """``a + b``, with ``0 + x = x`` (the terms stay small; the kernel checks what is built)."""
+    """``a + b``, with ``0 + x = x`` (the terms stay small; the kernel checks what is built:
+    every traced term is a polynomial, defined everywhere)."""
     if a[0] == "num" and b[0] == "num":
-        return num(a[1] + b[1])
+        return _one(num(a[1] + b[1]))
     if a == ("num", 0):
         return b
-    return a if b == ("num", 0) else ("add", (a, b))
+    return a if b == ("num", 0) else _one(("add", (a, b)))
 
 
 def _mul(a: Term, b: Term) -> Term:
-    """``a * b``, with ``1 * x = x`` and products of numbers done."""
+    """``a * b``, with ``1 * x = x``, ``0 * x = 0`` and products of numbers done."""
     if a[0] == "num" and b[0] == "num":
-        return num(a[1] * b[1])
+        return _one(num(a[1] * b[1]))
+    if a == ("num", 0) or b == ("num", 0):
+        return _one(num(0))
     if a == ("num", 1):
         return b
-    return a if b == ("num", 1) else ("mul", (a, b))
+    return a if b == ("num", 1) else _one(("mul", (a, b)))
 
 
 def variable(name: str) -> Traced:
-    return Traced(sym(name))
+    return Traced(_one(sym(name)))
 
 
 @contextmanager
@@ -162,6 +185,8 @@ def recording() -> Iterator[list[tuple[Term, Term]]]:
         yield _LOG[-1]
     finally:
         _LOG.pop()
+        if not _LOG:
+            _TABLE.clear()
 
 
 def traced_equations(run: Callable[[], Any]) -> list[tuple[Term, Term]]:

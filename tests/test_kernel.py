@@ -459,3 +459,36 @@ def test_telescoping_checks_the_step_the_ends_and_the_length():
     # from n >= -1 the sum over 0..-2 is not 0 - G(...) telescoped: the certificate is refused
     loose = S(sp.Sum(2 * j + 1, (j, 0, n - 1)), n**2, (n,), (n + 1,))
     assert check(loose, good).level == NONE
+
+
+def test_two_symbols_of_one_name_are_not_one_variable():
+    x_real, x_plain = sp.Symbol("x", real=True), sp.Symbol("x")
+    with pytest.raises(kb.Unsupported):
+        from_sympy(x_real - x_plain)
+    d = sp.Dummy("x")
+    assert from_sympy(d + x_real) == ("add", (("sym", "_x"), ("sym", "x"))) or \
+        from_sympy(d + x_real) == ("add", (("sym", "x"), ("sym", "_x")))
+
+
+def test_sqrt_must_be_pinned_down():
+    # (1 + sqrt 2)^2 = 3 + 2 sqrt 2 only with the relation that says what sqrt(2) is
+    st = kb.make_statement((1 + sp.sqrt(2)) ** 2, 3 + 2 * sp.sqrt(2), (), [], {})
+    assert dict(st.reals)["sqrt(2)"] == ("positive",) and st.rels
+    cert, j = kb.general(st)
+    assert j.level == GENERAL
+    loose = Statement(st.lhs, st.rhs, reals=(("sqrt(2)", ("positive",)),))
+    assert check(loose, cert).level == NONE
+    wrong = kb.make_statement((1 + sp.sqrt(2)) ** 2, 3 + sp.sqrt(2), (), [], {})
+    assert kb.general(wrong)[1].level != GENERAL
+
+
+def test_sign_of_a_product_needs_every_factor():
+    def cert(expr, cons):
+        return {"kind": "sign-product", "var": "t", "expr": kb.to_json_term(expr),
+                "ints": ["n", "i"], "cons": [kb.to_json_term(sp.sympify(c)) for c in cons]}
+
+    good = sp.binomial(n, i) * t ** (i - 1) * (1 - t) ** (n - i)
+    assert check(None, cert(good, [n, i - 1, n - i])).level == GENERAL
+    # i = 0 allowed: t^(-1) is undefined at t = 0; a factor 2t - 1 changes sign on [0, 1]
+    assert check(None, cert(good, [n, i, n - i])).level == NONE
+    assert check(None, cert(good * (2 * t - 1), [n, i - 1, n - i])).level == NONE

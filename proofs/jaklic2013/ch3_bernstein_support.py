@@ -144,6 +144,18 @@ class NonnegProduct:
         return Outcome(PROVED, "product of nonnegative factors (Farkas and Bernstein "
                        "certificates)", "; ".join(lines))
 
+    def kernel_cert(self, claim: Any, which: str) -> tuple[None, dict[str, Any]]:
+        """The kernel's certificate: the unfolded product, factor by factor (for both methods)."""
+        from casteljau.kernel import from_sympy
+        from casteljau.kernel.terms import to_json
+
+        d = self.domain
+        return None, {"kind": "sign-product", "var": str(self.var),
+                      "expr": to_json(from_sympy(unfold(self.expr))),
+                      "ints": [str(v) for v in d.variables],
+                      "cons": [to_json(from_sympy(sp.sympify(c)))
+                               for c in (*d.ineqs, *d.eqs, *(-e for e in d.eqs))]}
+
     def exact(self, claim: Any, max_n: int, rng: random.Random) -> Outcome:
         E = Exact(())
         pts = index_points(self.domain, max_n)
