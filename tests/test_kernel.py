@@ -487,7 +487,7 @@ def test_sign_of_a_product_needs_every_factor():
         return {"kind": "sign-product", "var": "t", "expr": kb.to_json_term(expr),
                 "ints": ["n", "i"], "cons": [kb.to_json_term(sp.sympify(c)) for c in cons]}
 
-    good = sp.binomial(n, i) * t ** (i - 1) * (1 - t) ** (n - i)
+    good = sp.Function("binom")(n, i) * t ** (i - 1) * (1 - t) ** (n - i)  # zero convention
     assert check(None, cert(good, [n, i - 1, n - i])).level == GENERAL
     # i = 0 allowed: t^(-1) is undefined at t = 0; a factor 2t - 1 changes sign on [0, 1]
     assert check(None, cert(good, [n, i, n - i])).level == NONE
