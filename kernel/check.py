@@ -137,6 +137,11 @@ class Statement:
             rel = sqrt_relation(n)
             if rel is not None and (d != ("positive",) or rel not in self.rels):
                 raise Unsupported(f"{n} is not pinned down (positive, with {n}**2 = k)")
+            if d[:1] == ("triangle",) and (len(d) != 2 or d[1] == n or dict(self.reals).get(
+                    d[1]) != ("triangle", n)):
+                raise Unsupported(f"a triangle domain for {n} without its partner")
+            if d[:1] == ("triangle",):
+                continue
             if not (d in (("real",), ("positive",), ("region",)) or (
                     len(d) == 3 and d[0] == "interval" and isinstance(d[1], Fraction)
                     and isinstance(d[2], Fraction) and d[1] <= d[2])):
@@ -176,6 +181,8 @@ def _at(st: Statement, env: dict[str, int], ev: Evaluator) -> tuple[bool, dict[s
         for x, d in st.reals:
             if d[0] == "interval":
                 pt[x] = d[1] + (d[2] - d[1]) * Fraction((5 * k + 2) % 17 + 1, 19)
+            if d[0] == "triangle":  # each coordinate in (0, 1/2]: the pair is in the triangle
+                pt[x] = Fraction((5 * k + 3 * len(x)) % 17 + 1, 36)
         va, vb = sample_value(a, names, pt), sample_value(b, names, pt)
         if ev.hyps_hold(pt) and va is not None and vb is not None and va != vb:
             shown = {x: str(v) for x, v in pt.items() if x in {n for n, _ in st.reals} or "[" in x}

@@ -187,6 +187,16 @@ def nonzero_on(poly: flint.fmpq_mpoly, names: tuple[str, ...], reals: dict[str, 
     used = [names[k] for k, d in enumerate(degs) if d > 0]
     if not used:
         return
+    pairs = sorted({tuple(sorted((v, reals[v][1]))) for v in used if v in reals
+                    and reals[v][0] == "triangle"})
+    if pairs:  # (x, y) in the triangle is (x, (1 - x) s) with (x, s) in the box: onto
+        gens = dict(zip(names, poly.context().gens(), strict=True))
+        for x, y in pairs:
+            gens[y] = (1 - gens[x]) * gens[y]
+        args = [gens[v] for v in names]
+        box = {**reals, **{v: ("interval", Fraction(0), Fraction(1)) for pr in pairs for v in pr}}
+        return nonzero_on(poly.compose(*args), names, box, what, tuple(h.compose(*args)
+                                                                       for h in hyps))
     atoms = [v for v in used if v not in reals]
     if atoms:
         for k, v in enumerate(names):

@@ -204,3 +204,18 @@ def _canon(obj: Any) -> str:
     if obj is None or isinstance(obj, (str, int, float, bool)):
         return repr(obj)
     return f"<{type(obj).__name__}>"  # no addresses: the text is the same in every process
+
+
+def awaiting_kernel(claims: list[Claim], pending: dict[str, tuple[Verdict, str]]) -> list[Claim]:
+    """Claims whose argument the kernel cannot check yet (by label): the expected verdict is the
+    one the kernel gives, and the note says what is missing.  An earlier prover's proof of such a
+    claim is kept in its record as untrusted evidence, never as its verdict."""
+    by = {c.label: c for c in claims}
+    unknown = sorted(set(pending) - set(by))
+    if unknown:
+        raise ValueError(f"awaiting_kernel: no claim {unknown[0]!r} here")
+    for label, (verdict, why) in pending.items():
+        c = by[label]
+        c.expect = verdict
+        c.note = (c.note + " " if c.note else "") + "Not yet checked by the kernel: " + why
+    return claims

@@ -22,7 +22,7 @@ from casteljau.kernel.check import lin_to_json
 from casteljau.kernel.normal import LeafFail, NeedSplit, terms_vanish
 from casteljau.kernel.terms import distinct_names
 
-from .claim import IndexRange, Interval, Natural, Positive, Real
+from .claim import IndexRange, Interval, Natural, Positive, Real, Triangle
 
 MAX_LEAVES = 256
 MAX_DEPTH = 16
@@ -41,6 +41,8 @@ def _real_domain(dom: Any) -> tuple:
         return ("positive",)
     if isinstance(dom, Real):
         return ("real",)
+    if isinstance(dom, tuple) and dom[:1] == ("triangle",):
+        return dom
     return ("region",)
 
 
@@ -49,6 +51,10 @@ def _domains_by_name(symbols: dict[Any, Any]) -> dict[str, Any]:
     region (never its SymPy assumptions alone)."""
     out: dict[str, Any] = {}
     for k, v in symbols.items():
+        if isinstance(k, tuple) and len(k) == 2 and isinstance(v, Triangle):
+            out.setdefault(str(k[0]), ("triangle", str(k[1])))
+            out.setdefault(str(k[1]), ("triangle", str(k[0])))
+            continue
         for x in (k if isinstance(k, tuple) else (k,)):
             out.setdefault(str(x), v if not isinstance(k, tuple) else "a joint region")
     return out

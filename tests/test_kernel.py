@@ -492,3 +492,17 @@ def test_sign_of_a_product_needs_every_factor():
     # i = 0 allowed: t^(-1) is undefined at t = 0; a factor 2t - 1 changes sign on [0, 1]
     assert check(None, cert(good, [n, i, n - i])).level == NONE
     assert check(None, cert(good * (2 * t - 1), [n, i - 1, n - i])).level == NONE
+
+
+def test_a_divisor_on_the_triangle():
+    u, v = sp.symbols("u v", real=True)
+    w = sp.symbols("w0:3", positive=True)
+    tri = {(u, v): kb.Triangle()}
+    d = w[0] * u + w[1] * v + w[2] * (1 - u - v)  # > 0 on the triangle for positive weights
+    assert kb.general(kb.make_statement(d / d, 1, (), [], tri))[1].level == GENERAL
+    # 1/(u + v - 1/2) has a pole inside the triangle; over the box of u the pair is not pinned
+    bad = kb.make_statement(1 / (u + v - sp.Rational(1, 2)), 1 / (u + v - sp.Rational(1, 2)),
+                            (), [], tri)
+    assert check(bad, {"kind": "exact"}).level != GENERAL
+    lone = Statement(("sym", "u"), ("sym", "u"), reals=(("u", ("triangle", "v")),))
+    assert check(lone, {"kind": "exact"}).level == NONE

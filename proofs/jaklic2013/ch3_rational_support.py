@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import random
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Any
 
@@ -78,6 +78,8 @@ class PerDegree:
     lo: int = 0
     hi: int | None = 6
     positive: tuple[sp.Symbol, ...] = ()
+    #: further domains of the instances' symbols (e.g. ``{(u, v): Triangle()}``)
+    domains: dict[Any, Any] = field(default_factory=dict)
 
     def prove(self, claim: Any) -> Outcome:
         return Outcome(NA, "fixed degrees only: " + self.text)
@@ -118,7 +120,7 @@ class PerDegree:
 
     @property
     def kernel_domains(self) -> dict[Any, Any]:
-        return {s: Positive() for s in self.positive}
+        return {**{s: Positive() for s in self.positive}, **self.domains}
 
     def kernel_instances(self, claim: Any, max_n: int) -> tuple[str, list[tuple[dict, Any, Any]]]:
         """The instances the kernel checks: every pair ``build(n)``, ``n = lo..top``."""

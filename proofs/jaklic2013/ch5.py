@@ -79,6 +79,7 @@ d, e, f = sp.symbols("d e f", real=True)  # a direction d = (d, e, f)
 l1, l2, s_ = sp.symbols("l1 l2 s", integer=True)
 U3 = (u, v, w)
 U1 = (u, v, 1 - u - v)  # on u + v + w = 1
+TRI_UV = {(u, v): Triangle()}  # the instances' (u, v): a point of the triangle
 DIR = (d, e, -d - e)  # a direction, d + e + f = 0
 E = ((1, 0, 0), (0, 1, 0), (0, 0, 1))
 NAT = {n: Natural(0)}
@@ -3743,7 +3744,8 @@ CLAIMS += [
             ),
         ),
         PerDegree(
-            _b_527, "de Casteljau of the lifted net, projected", check_all(_n_527), hi=4, positive=tuple()
+            _b_527, "de Casteljau of the lifted net, projected", check_all(_n_527), hi=4, positive=tuple(),
+            domains=TRI_UV
         ),
         uses=(f"{KEY}:eq5.11",),
     ),
@@ -3776,7 +3778,7 @@ CLAIMS += [
         "after (5.27)",
         "invariantnosti za afine preslikave",
         eq(sym(r"\Phi(\mathbf{b}^n(\mathbf{u}))"), sym(r"(\Phi\mathbf{b})^n(\mathbf{u})")),
-        PerDegree(_b_527a, "points in R^2, A, z symbolic", check_all(_n_527a), hi=3),
+        PerDegree(_b_527a, "points in R^2, A, z symbolic", check_all(_n_527a), hi=3, domains=TRI_UV),
     ),
     claim(
         "eq5.28",
@@ -3785,7 +3787,8 @@ CLAIMS += [
         "(5.28)",
         "rational de Casteljau",
         eq(sym(r"\mathbf{b}^n_{\mathbf{0}}(\mathbf{u})"), RB),
-        PerDegree(_b_528, "symbolic points and positive weights", check_all(_n_528), hi=3),
+        PerDegree(_b_528, "symbolic points and positive weights", check_all(_n_528), hi=3,
+                  domains=TRI_UV),
         uses=(f"{KEY}:eq5.27",),
     ),
     claim(
@@ -3894,7 +3897,8 @@ CLAIMS += [
             sym(r"D_{\mathbf{d}}\mathbf{b}^n"),
             sym(r"\frac{1}{w}[D_{\mathbf{d}}\mathbf{p}-D_{\mathbf{d}}w\cdot\mathbf{b}^n]"),
         ),
-        Argued(QUOT, PerDegree(_b_529, "concrete rational patches", check_all(_n_529), hi=2)),
+        Argued(QUOT, PerDegree(_b_529, "concrete rational patches", check_all(_n_529), hi=2,
+                               domains=TRI_UV)),
         expect=Verdict.PROVED_GENERAL,
     ),
     claim(
