@@ -561,3 +561,12 @@ def test_kms2007_every_expected_verdict_is_met_quick_run():
              if r["verdict"] != r["expected_verdict"]]
     assert not wrong, wrong
     assert all(r["ok"] for r in recs)
+
+
+def test_an_untrusted_proof_is_evidence_never_a_verdict():
+    # jaklic2013:eq3.39: an earlier prover proves the index inequality; the kernel cannot check
+    # that argument, so the verdict is the kernel's and the untrusted result is only recorded
+    (rec,) = run_claims(select(patterns=["jaklic2013:eq3.39"]), Config(max_n=4, digits=30))
+    assert rec["verdict"] not in ("PROVED_GENERAL", "PROVED_FIXED")
+    assert rec["untrusted_verdict"] == "PROVED_GENERAL" and rec["untrusted"]["general"]["status"] == PROVED
+    assert "untrusted prover" in rec["reason"] and rec["ok"]

@@ -506,3 +506,22 @@ def test_a_divisor_on_the_triangle():
     assert check(bad, {"kind": "exact"}).level != GENERAL
     lone = Statement(("sym", "u"), ("sym", "u"), reals=(("u", ("triangle", "v")),))
     assert check(lone, {"kind": "exact"}).level == NONE
+
+
+def test_recheck_fails_a_proved_record_without_a_kernel_proof():
+    from casteljau.kernel.recheck import recheck
+
+    st = S(sp.Sum(b[j + 1], (j, 0, n - 1)), sp.Sum(b[j], (j, 1, n)), (n,), (n,))
+    cert, judged = kb.general(st)
+    base = {"statement": st.to_json()}
+    fine = {"id": "x:1", "verdict": "PROVED_GENERAL",
+            "kernel": {**base, "general": {"cert": cert, "level": judged.level}}}
+    # an earlier prover's PROVED (no certificate), a fixed level under PROVED_GENERAL, no entry
+    untrusted = {"id": "x:2", "verdict": "PROVED_GENERAL",
+                 "kernel": {**base, "general": {"cert": None, "level": "none"}}}
+    weaker = {"id": "x:3", "verdict": "PROVED_GENERAL",
+              "kernel": {**base, "general": {"cert": {"kind": "fixed", "max_n": 3}, "level": "fixed"}}}
+    missing = {"id": "x:4", "verdict": "PROVED_FIXED", "kernel": base}
+    lines, _ = recheck([fine, untrusted, weaker, missing])
+    assert sorted(line.split(":")[0] + ":" + line.split(":")[1] for line in lines) == [
+        "x:2", "x:3", "x:4"]

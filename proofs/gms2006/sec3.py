@@ -19,6 +19,7 @@ import mpmath
 import sympy as sp
 
 from casteljau import numeric as nm
+from casteljau.proofs.claim import Verdict, awaiting_kernel
 
 from ..claim import Claim, Interval, Kind, Positive, Real
 from ..strategies import PolyIdentity, SetEquality
@@ -132,3 +133,18 @@ def _eq10(S):
     k = mpmath.sqrt(nm.mu(S.w0, S.w1, S.w2)) * rh
     num = (1 - a) ** 2 * S.P0 + 2 * k * (1 - a) * a * S.P1 + rh**2 * a**2 * S.P2
     return num / ((1 - a) ** 2 + 2 * k * (1 - a) * a + rh**2 * a**2)
+
+
+# claims whose argument the kernel cannot check yet: the verdict the kernel gives (an
+# earlier prover's proof stays in the record as untrusted evidence)
+CLAIMS = awaiting_kernel(CLAIMS, {
+    "subst/line2": (Verdict.NUMERIC_ONLY,
+        "the substitution involves the square root of a variable (x^(-1/2)); the kernel reads "
+        "square roots of integers only."),
+    "subst/divide": (Verdict.NUMERIC_ONLY,
+        "the substitution involves the square root of a variable (x^(-1/2)); the kernel reads "
+        "square roots of integers only."),
+    "prop2": (Verdict.NUMERIC_ONLY,
+        "a set equality by two piecewise maps; the maps' Bernstein certificates and the "
+        "identities on each piece are not yet one kernel certificate."),
+})

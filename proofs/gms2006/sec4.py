@@ -16,6 +16,7 @@ import mpmath
 import sympy as sp
 
 from casteljau import numeric as nm
+from casteljau.proofs.claim import awaiting_kernel
 
 from ..claim import Claim, Kind, Positive, Real, Verdict
 from ..outcome import NA, Outcome
@@ -265,3 +266,10 @@ def _inv_at(S, mu_):
          -4 * mu_ * S.x1 * (S.x1 - S.x2) - S.x2**2, 0, 2 * mu_ * S.x1**2 * S.y2, 0)
     return nm.conic_invariants(c)
 
+
+# claims whose argument the kernel cannot check yet: the verdict the kernel gives (an
+# earlier prover's proof stays in the record as untrusted evidence)
+CLAIMS = awaiting_kernel(CLAIMS, {
+    "prop3": (Verdict.NUMERIC_ONLY,
+        "a deduction whose premise gms2006:prop2 is not proved by the kernel."),
+})

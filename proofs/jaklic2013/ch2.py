@@ -39,6 +39,7 @@ import mpmath
 import sympy as sp
 
 from casteljau import numeric as nm
+from casteljau.proofs.claim import awaiting_kernel
 
 from ..claim import Claim, Interval, Kind, Natural, Real, Verdict
 from ..strategies import Box, Nonnegative, PolyIdentity
@@ -785,3 +786,16 @@ CLAIMS: list[Claim] = [
           note="Needs s != t and s, t != 0 (b_s, b_t != p2), so s is sampled in [1/10, 2/5]. "
                + MEN_NOTE),
 ]
+
+
+# claims whose argument the kernel cannot check yet: the verdict the kernel gives (an
+# earlier prover's proof stays in the record as untrusted evidence)
+CLAIMS = awaiting_kernel(CLAIMS, {
+    "masses": (Verdict.PROVED_FIXED,
+        "the general proof needs the hypothesis that the sum of the masses is nonzero, a "
+        "hypothesis on control points that the kernel's cover does not take yet; the kernel "
+        "checks every n <= max_n."),
+    "eq2.5/infinity": (Verdict.NUMERIC_ONLY,
+        "the point at infinity involves the square root of a variable; the kernel reads square "
+        "roots of integers only."),
+})

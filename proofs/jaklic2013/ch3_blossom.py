@@ -35,6 +35,7 @@ import mpmath
 import sympy as sp
 
 from casteljau import numeric as nm
+from casteljau.proofs.claim import awaiting_kernel
 from casteljau.symbolic.functions import bern, binom
 from casteljau.symbolic.linear import LinearDomain
 
@@ -1399,3 +1400,21 @@ def _stirling2(nn: int, jj: int, rr: int, ii: int) -> Any:
 
 
 CLAIMS: list[Claim] = [*THM6, *BLOSSOM, *SUBDIV, *POLAR, *MATRIX, *ELEVATION, *LIMITS]
+
+
+# claims whose argument the kernel cannot check yet: the verdict the kernel gives (an
+# earlier prover's proof stays in the record as untrusted evidence)
+CLAIMS = awaiting_kernel(CLAIMS, {
+    "eq3.34": (Verdict.NUMERIC_ONLY,
+        "a limit (Stirling's formula), checked outside the kernel; limits are not in the "
+        "kernel's language."),
+    "eq3.34/stirling-rewrite": (Verdict.NUMERIC_ONLY,
+        "a step of a limit computation (Stirling's formula), checked outside the kernel; limits "
+        "are not in the kernel's language."),
+    "eq3.34/stirling-sqrt": (Verdict.NUMERIC_ONLY,
+        "a step of a limit computation (Stirling's formula), checked outside the kernel; limits "
+        "are not in the kernel's language."),
+    "thm10": (Verdict.NUMERIC_ONLY,
+        "a limit (the convergence of Bernstein polynomials), checked outside the kernel; limits "
+        "are not in the kernel's language."),
+})

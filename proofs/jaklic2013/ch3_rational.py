@@ -34,6 +34,7 @@ import mpmath
 import sympy as sp
 
 from casteljau import numeric as nm
+from casteljau.proofs.claim import awaiting_kernel
 from casteljau.symbolic.functions import bern, binom
 from casteljau.symbolic.linear import LinearDomain
 from casteljau.symbolic.sums import differentiate
@@ -1666,3 +1667,12 @@ CLAIMS += [
                "step from the two sign certificates to 'at most two intersections' is the cited "
                "elementary lemma (not proved by the engine)."),
 ]
+
+
+# claims whose argument the kernel cannot check yet: the verdict the kernel gives (an
+# earlier prover's proof stays in the record as untrusted evidence)
+CLAIMS = awaiting_kernel(CLAIMS, {
+    "eq3.39": (Verdict.NUMERIC_ONLY,
+        "an inequality between terms with symbolic indices; the kernel's sign certificates "
+        "cover products of nonnegative factors only."),
+})

@@ -47,6 +47,7 @@ import sympy as sp
 
 from casteljau import numeric as nm
 from casteljau.numeric import tensor as nt
+from casteljau.proofs.claim import awaiting_kernel
 from casteljau.symbolic.exact import Exact
 from casteljau.symbolic.functions import bern
 from casteljau.symbolic.linear import LinearDomain
@@ -1744,3 +1745,18 @@ CLAIMS += [
                 "(u^ (1 - u^))^k). The text says 'C^n' and rows of 'degree n': in the (m, n) "
                 "notation the rows in u have degree m, so C^m (every k <= m) is what is checked."),
 ]
+
+
+# claims whose argument the kernel cannot check yet: the verdict the kernel gives (an
+# earlier prover's proof stays in the record as untrusted evidence)
+CLAIMS = awaiting_kernel(CLAIMS, {
+    "eq4.8/not-product": (Verdict.NUMERIC_ONLY,
+        "a counterexample net computed exactly outside the kernel; it hands the kernel no "
+        "statement yet."),
+    "tensor/not-projective": (Verdict.NUMERIC_ONLY,
+        "a counterexample net computed exactly outside the kernel (rational numbers); it hands "
+        "the kernel no statement yet."),
+    "eq4.17/coefficients": (Verdict.NUMERIC_ONLY,
+        "a determinant is nonzero (the Bernstein-to-monomial matrix); the kernel has no "
+        "determinant certificate."),
+})

@@ -49,6 +49,7 @@ import sympy as sp
 
 from casteljau import numeric as nm
 from casteljau.numeric import triangular as tr
+from casteljau.proofs.claim import awaiting_kernel
 from casteljau.symbolic.functions import binom
 from casteljau.symbolic.linear import LinearDomain
 from casteljau.symbolic.sums import differentiate
@@ -3950,3 +3951,23 @@ CLAIMS += [
         "numerically against mpmath derivatives of actual rational patches.",
     ),
 ]
+
+
+# claims whose argument the kernel cannot check yet: the verdict the kernel gives (an
+# earlier prover's proof stays in the record as untrusted evidence)
+CLAIMS = awaiting_kernel(CLAIMS, {
+    "fig5.1": (Verdict.NUMERIC_ONLY,
+        "one concrete configuration (sums and signs of explicit rationals) decided outside the "
+        "kernel."),
+    "tri/scheme-n4": (Verdict.NUMERIC_ONLY,
+        "one concrete configuration decided outside the kernel."),
+    "tri/C1/coplanar-insufficient": (Verdict.NUMERIC_ONLY,
+        "one concrete configuration decided outside the kernel."),
+    "tri/n2/arbitrary-q": (Verdict.NUMERIC_ONLY,
+        "one concrete configuration decided outside the kernel."),
+    "eq5.29": (Verdict.PROVED_FIXED,
+        "the general quotient rule is a statement the kernel cannot read yet; the kernel checks "
+        "the concrete patches of degree <= 2."),
+    "eq5.30-corrected": (Verdict.NUMERIC_ONLY,
+        "the statement uses an unspecified function X(t), which the kernel does not read."),
+})

@@ -38,6 +38,7 @@ import sympy as sp
 
 from casteljau import numeric as nm
 from casteljau.numeric import simplex as nsx
+from casteljau.proofs.claim import awaiting_kernel
 from casteljau.symbolic.functions import binom
 from casteljau.symbolic.linear import LinearDomain
 from casteljau.symbolic.sums import differentiate
@@ -1692,3 +1693,32 @@ CLAIMS: list[Claim] = [
           "arguments).  C^2 is imposed on every pair of the five triangles that meet (each is "
           "implied by s in S_4^2 on the whole triangulation); the conditions lie in its row space."),
 ]
+
+
+# claims whose argument the kernel cannot check yet: the verdict the kernel gives (an
+# earlier prover's proof stays in the record as untrusted evidence)
+CLAIMS = awaiting_kernel(CLAIMS, {
+    "def/affine": (Verdict.UNKNOWN,
+        "one fact compares two predicates ('definition <=> total degree <= 1'), and the degree "
+        "test is not a comparison the kernel re-decides."),
+    "quadform": (Verdict.UNKNOWN,
+        "uniqueness is decided by SymPy's solve, not by comparisons the kernel re-decides."),
+    "multiindex": (Verdict.UNKNOWN,
+        "coefficients are extracted by SymPy's Poly and compared as numbers outside the kernel."),
+    "simplex/volume": (Verdict.NUMERIC_ONLY,
+        "the volume of the standard simplex is an iterated integral computed by SymPy; "
+        "integrals are not in the kernel's language."),
+    "eq6.1": (Verdict.NUMERIC_ONLY,
+        "barycentric coordinates as volume ratios hold where the simplex is nondegenerate, a "
+        "hypothesis the facts do not state to the kernel yet."),
+    "bform/basis": (Verdict.UNKNOWN,
+        "a basis by the rank of a coefficient matrix; the kernel has no rank certificate."),
+    "thm20": (Verdict.NUMERIC_ONLY,
+        "uniqueness by the injectivity of the diagonal map, decided by a count of symmetry "
+        "classes outside the kernel."),
+    "eq6.5": (Verdict.UNKNOWN,
+        "one fact counts the numeric evaluator's entries, which is not a comparison the kernel "
+        "re-decides."),
+    "thm23/rings": (Verdict.UNKNOWN,
+        "the rings of a triangulation are counted by an enumeration outside the kernel."),
+})

@@ -18,6 +18,7 @@ from __future__ import annotations
 import sympy as sp
 
 from casteljau import numeric as nm
+from casteljau.proofs.claim import awaiting_kernel
 from casteljau.symbolic.linear import LinearDomain
 
 from ..claim import Claim, IndexRange, Interval, Kind, Natural, Verdict
@@ -248,3 +249,13 @@ CLAIMS: list[Claim] = [
         B0, P[n, 0], (), lambda S: (nm.B0(S.P_exact, 1, 0), S.P[(S.n, 0)]), NET,
         subs={x: sp.Integer(1), y: sp.Integer(0)}),
 ]
+
+
+# claims whose argument the kernel cannot check yet: the verdict the kernel gives (an
+# earlier prover's proof stays in the record as untrusted evidence)
+CLAIMS = awaiting_kernel(CLAIMS, {
+    "prop1/step5": (Verdict.NUMERIC_ONLY,
+        "a linear implication between inequalities ((x, y) in the triangle, x = 1 => y = 0), "
+        "proved by Farkas certificates outside the kernel; the kernel has no certificate for "
+        "real linear implications yet."),
+})

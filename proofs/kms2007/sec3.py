@@ -18,6 +18,7 @@ from __future__ import annotations
 import sympy as sp
 
 from casteljau import numeric as nm
+from casteljau.proofs.claim import awaiting_kernel
 from casteljau.symbolic.linear import LinearDomain
 
 from ..claim import Claim, Derived, IndexRange, Kind, Natural, Verdict
@@ -231,3 +232,13 @@ CLAIMS: list[Claim] = [
                         lambda b, a: (a, b)), nm.B2(S.P_exact, S.exact["s"], S.exact["t"])),
         SYM_ST),
 ]
+
+
+# claims whose argument the kernel cannot check yet: the verdict the kernel gives (an
+# earlier prover's proof stays in the record as untrusted evidence)
+CLAIMS = awaiting_kernel(CLAIMS, {
+    "prop2/step9": (Verdict.NUMERIC_ONLY,
+        "an identity of double sums for all n under the relations (6), which are solved for (s, "
+        "t) with the denominator 1 - v + uv; the kernel's ideal certificate with index symbols "
+        "takes no such rational cofactors yet."),
+})

@@ -16,6 +16,7 @@ from __future__ import annotations
 import sympy as sp
 
 from casteljau import numeric as nm
+from casteljau.proofs.claim import awaiting_kernel
 from casteljau.symbolic.linear import LinearDomain
 
 from ..claim import Claim, Derived, IndexRange, Kind, Natural, Verdict
@@ -251,3 +252,13 @@ CLAIMS: list[Claim] = [
                         lambda kk, a: (a, S.n - kk - a)),
                    nm.B3(S.P_exact, S.exact["s"], S.exact["t"])), SYM_ST),
 ]
+
+
+# claims whose argument the kernel cannot check yet: the verdict the kernel gives (an
+# earlier prover's proof stays in the record as untrusted evidence)
+CLAIMS = awaiting_kernel(CLAIMS, {
+    "prop3/step7": (Verdict.NUMERIC_ONLY,
+        "an identity of double sums for all n under the relations (8), which are solved for (s, "
+        "t) with the denominator u + v - uv; the kernel's ideal certificate with index symbols "
+        "takes no such rational cofactors yet."),
+})

@@ -14,6 +14,7 @@ import mpmath
 import sympy as sp
 
 from casteljau import numeric as nm
+from casteljau.proofs.claim import awaiting_kernel
 
 from ..claim import Claim, Kind, Points, Verdict
 from ..numcheck import tolerance
@@ -72,3 +73,12 @@ CLAIMS = [
              "rational one (figure_net).",
     ),
 ]
+
+
+# claims whose argument the kernel cannot check yet: the verdict the kernel gives (an
+# earlier prover's proof stays in the record as untrusted evidence)
+CLAIMS = awaiting_kernel(CLAIMS, {
+    "sec5": (Verdict.NUMERIC_ONLY,
+        "an expansion at one fixed degree by an exact check outside the kernel (python-flint) "
+        "that hands the kernel no statement yet."),
+})
