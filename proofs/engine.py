@@ -245,6 +245,8 @@ def run_claim(claim: Claim, cfg: Config) -> dict[str, Any]:
     cited = list(getattr(strat, "cited", ()) or ())
     if cited and verdict in (Verdict.PROVED_GENERAL, Verdict.PROVED_FIXED) and not why:
         why = "conditional on a cited theorem: " + "; ".join(cited)
+    elif cited and "cited" not in why:  # the argument would rest on it too
+        why = (why + "; " if why else "") + "the argument rests on a cited theorem: " + "; ".join(cited)
     beyond = untrusted_beyond(verdict, untrusted)
     if beyond:
         why = (why + "; " if why else "") + f"an untrusted prover says {beyond} (" + "; ".join(
