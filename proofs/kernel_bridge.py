@@ -313,14 +313,9 @@ def search_cover(st: Statement, seconds: float = 60.0) -> tuple[dict[str, Any] |
     subscripts first, then, piece by piece, the other orders of its summation indices (a sum
     whose indices are exchanged on the other side)."""
     t0 = time.monotonic()
-    try:
-        blocks = Blocks(st.lhs, st.rhs, st.cell().variables)
-    except Unsupported:
-        blocks = None
-    cert, failed = _search_cover(st, seconds, None) if blocks is not None else (None, [])
-    if cert is not None or blocks is None:
-        if blocks is None:
-            raise Unsupported("no block structure")
+    blocks = Blocks(st.lhs, st.rhs, st.cell().variables)  # Unsupported: no block structure
+    cert, failed = _search_cover(st, seconds, None)
+    if cert is not None:
         return cert, failed
     from itertools import permutations, product
 
@@ -623,31 +618,21 @@ def general(st: Statement, seconds: float = 60.0, cofactors: list | None = None,
 def _end_at(var: str, body: Any) -> str:
     """Which end of a sum over ``var`` to split off: where a Bernstein polynomial of the index is
     taken at 0 only its first term can be nonzero, at 1 only its last."""
+    from casteljau.kernel.terms import free
+
     found: list[str] = []
 
     def walk(t: Any) -> None:
-        if isinstance(t, tuple) and t and isinstance(t[0], str):
-            if t[0] == "bern" and t[3] in (("num", Fraction(0)), ("num", Fraction(1))) and \
-                    ("sym", var) in _leaves(t[1]):
-                found.append("first" if t[3][1] == 0 else "last")
-            for a in t[1:]:
-                if isinstance(a, tuple):
-                    for x in (a if a and not isinstance(a[0], str) else (a,)):
-                        walk(x)
+        if t[0] == "bern" and t[3] in (("num", Fraction(0)), ("num", Fraction(1))) and \
+                var in free(t[1]):
+            found.append("first" if t[3][1] == 0 else "last")
+        kids = t[1] if t[0] in ("add", "mul") else t[2] if t[0] == "pt" else \
+            [a for a in t[1:] if isinstance(a, tuple) and a and isinstance(a[0], str)]
+        for a in kids:
+            walk(a)
 
     walk(body)
     return found[0] if len(set(found)) == 1 else "none"
-
-
-def _leaves(t: Any) -> list:
-    if isinstance(t, tuple) and t and t[0] in ("sym", "num"):
-        return [t]
-    out: list = []
-    for a in (t[1:] if isinstance(t, tuple) else ()):
-        if isinstance(a, tuple):
-            for x in (a if a and not isinstance(a[0], str) else (a,)):
-                out += _leaves(x)
-    return out
 
 
 def telescope_certificate(st: Statement, G: Any, seconds: float) -> dict[str, Any] | None:
