@@ -472,7 +472,7 @@ def check_sign_product(cert: dict[str, Any]) -> Judgement:
             return all(ok(g) for g in f[1])
         if f[0] == "num":
             return f[1] >= 0
-        if f in (X, one_minus) or f == ("add", (num(1), ("mul", (num(-1), X)))):
+        if f in (X, one_minus):
             return True
         if f[0] in ("binom", "bern", "fact"):
             idx = f[1:3] if f[0] != "fact" else f[1:2]

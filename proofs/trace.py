@@ -223,6 +223,7 @@ def statement(eqs: list[tuple[Term, Term]]) -> Statement:
     ys = [next(fresh) for _ in eqs]
     lets: list[tuple[str, Term]] = []
     named: dict[int, Term] = {}
+    taken = names | set(ys)  # no definition reuses a symbol's or another definition's name
 
     def share(t: Term) -> Term:
         if id(t) in named:
@@ -234,7 +235,8 @@ def statement(eqs: list[tuple[Term, Term]]) -> Statement:
             out = (t[0], new) if t[0] in ("add", "mul") else ("at", new[0], t[2], new[1]) \
                 if t[0] == "at" else (t[0], new[0], *t[2:])
         if kids and uses[id(t)] > 1:
-            name = next(f"s{k}" for k in range(len(lets), 10**9) if f"s{k}" not in names)
+            name = next(f"s{k}" for k in range(len(lets), 10**9) if f"s{k}" not in taken)
+            taken.add(name)
             lets.append((name, out))
             out = sym(name)
         named[id(t)] = out
