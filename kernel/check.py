@@ -23,6 +23,10 @@ The kernel checks, with exact arithmetic only, a certificate of one of these kin
 ``{"kind": "deduction", "premises": [...], "assumed": [...]}``
     premises that are claims of the run (their verdicts are given to the kernel by the run's
     premise DAG) and the steps argued in words, listed as ``assumed``.
+``{"kind": "affine", "max_n": N, "net": [{"at": {...}, "points": [[base, [i, ...]], ...]}]}``
+    a definition ``lhs`` (``rhs`` is 1): at every integer point with unbounded integers ``<= N``
+    it is linear in the control points with no point-free part, its weights sum to 1, and the
+    points it uses are exactly the listed net of that point (an index shift is refuted).
 ``{"kind": "all", "parts": [...]}``
     a conjunction: the weakest part decides.
 ``{"kind": "instances", "range": text, "parts": [{"at": {...}, "statement": ..., "cert"?}]}``
@@ -243,6 +247,47 @@ def check_fixed(st: Statement, max_n: int, seconds: float | None = None) -> Judg
                      f"integers <= {reached}" + (f" ({out} excluded by a hypothesis)" if out else "")
               + (f" (time budget; max_n = {max_n} asked)" if reached < max_n else ""),
               checked=(f"{n} points, max_n = {reached}",), max_n=reached)
+
+
+def check_affine(st: Statement, cert: dict[str, Any]) -> Judgement:
+    """A definition is an affine combination of exactly the points of its net (see the header)."""
+    if st.rhs != num(1) or st.rels:
+        return fail("an affine certificate needs the statement lhs == 1 without relations")
+    nets = {tuple(sorted((str(k), int(v)) for k, v in dict(p["at"]).items())):
+            {f"{b}[{','.join(str(int(i)) for i in ix)}]" for b, ix in p["points"]}
+            for p in cert["net"]}
+    ev = Evaluator(st.real_domains(), st.hyps)
+    pts = list(st.cell(int(cert["max_n"])).points())
+    if not pts:
+        return fail("no integer point of the domain (never vacuous)")
+    for env in pts:
+        want = nets.get(tuple(sorted(env.items())))
+        if want is None:
+            return fail(f"no net given at {env}")
+        try:
+            (v,) = ev.values([st.lhs], env)
+        except Undefined as exc:
+            return _j(REFUTED, "undefined", counterexample={**env, "undefined": str(exc)})
+        at = [k for k, x in enumerate(ev.names) if "[" in x]  # the control points
+        if any(v.den.degrees()[k] for k in at):
+            return _j(REFUTED, "a control point in a denominator", counterexample=dict(env))
+        used, weights = set(), ev.ctx.constant(0)
+        for exps, c in v.num.terms():
+            deg = [k for k in at if exps[k]]
+            if len(deg) != 1 or exps[deg[0]] != 1:
+                return _j(REFUTED, "not an affine combination of the points (a term of degree "
+                          f"{sum(exps[k] for k in at)} in them)", counterexample=dict(env))
+            used.add(ev.names[deg[0]])
+            weights += ev.ctx.from_dict({tuple(0 if k == deg[0] else e for k, e in enumerate(exps)): c})
+        if weights != v.den:
+            return _j(REFUTED, "the weights do not sum to 1", counterexample=dict(env))
+        if used != want:
+            return _j(REFUTED, "the points used are not the net", counterexample={
+                **env, "not used": sorted(want - used), "outside the net": sorted(used - want)})
+    return _j(FIXED, f"an affine combination of exactly the points of the net at all {len(pts)} "
+                     f"integer points ({', '.join(st.ints)}) with unbounded integers <= "
+                     f"{int(cert['max_n'])}", checked=(f"{len(pts)} points, max_n = {cert['max_n']}",),
+              max_n=int(cert["max_n"]))
 
 
 def reduced(st: Statement, cofactors: list[Term]) -> Statement:
@@ -823,6 +868,8 @@ def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] |
             return fail("a statement under relations needs an ideal certificate")
         if kind == "exact":
             return check_exact(st)
+        if kind == "affine":
+            return check_affine(st, cert)
         if kind == "fixed":
             return check_fixed(st, int(cert["max_n"]), seconds)
         if kind == "refute":

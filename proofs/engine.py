@@ -32,7 +32,6 @@ from dataclasses import dataclass
 from typing import Any
 
 import mpmath
-import sympy as sp
 
 from casteljau import kernel
 
@@ -481,7 +480,7 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
                       "box": [str(v) for v in region.variables] if isinstance(region, Box) else [],
                       "simplex": [str(region.x), str(region.y)] if isinstance(region, Simplex) else [],
                       "positive": []}
-    from .strategies import Definition, Inclusion, MapsInto, SetEquality
+    from .strategies import Inclusion, MapsInto, SetEquality
 
     if isinstance(strat, MapsInto):  # no indices: one certificate for both methods
         return None, maps_certificate(strat.A, strat.B, strat.pieces)
@@ -501,15 +500,6 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
                               "cert": sub[1]})
         return None, {"kind": "all", "parts": parts}
     from .strategies_rational import Sign, Squares
-
-    if isinstance(strat, Definition) and which == "exact":
-        # the mathematical content: an affine combination (weights summing to 1) for every
-        # degree; the net and the evaluator's value are checks of the encoding (strategy's own)
-        weights = strat.expr.replace(lambda e: isinstance(e, sp.Indexed) and e.base == strat.base,
-                                     lambda e: sp.S.One)
-        st_w = kernel_bridge.make_statement(weights, sp.S.One, tuple(strat.params), list(strat.params),
-                                            claim.symbols)
-        return st_w, fixed_check(st_w, cfg)[0]
 
     # statements without indices: the certificate of the general proof covers every value
     if isinstance(strat, Sign):

@@ -672,19 +672,19 @@ class SetEquality:
 # ---------------------------------------------------------------------------------------------
 @dataclass
 class Definition:
-    """A definition has no truth value: what is checked is its encoding.  The symbolic
-    definition must be an affine combination of the points (weights summing to 1, exactly, for
-    each fixed degree); with ``net`` it must use exactly the points of the net, and with
-    ``reference`` its exact value on sampled nets must agree with the evaluator's independent
-    implementation (a mutated subscript or coefficient is then refuted)."""
+    """A definition has no truth value: what is checked is its encoding.  For each fixed degree
+    the kernel checks that it is an affine combination (weights summing to 1, exactly) of
+    exactly the points of its declared ``net`` (an index shift or a dropped point is refuted);
+    with ``reference`` its exact value on sampled nets must also agree with the evaluator's
+    independent implementation (a check of the encoding by the strategy, not by the kernel)."""
 
     expr: sp.Expr
     cont: tuple[sp.Symbol, ...]
     base: sp.IndexedBase
+    #: the subscripts the definition uses, given the values of ``params`` (in that order), e.g.
+    #: ``lambda n: {(i,) for i in range(n + 1)}``: stated apart from ``expr``, never read from it
+    net: Callable[..., set[tuple[int, ...]]]
     params: tuple[sp.Symbol, ...] = (N,)
-    #: the subscripts of the degree-n net (``n -> set of tuples``): the definition must use each
-    #: point of the net and no other (an index shift is then caught exactly)
-    net: Callable[[int], set[tuple[int, ...]]] | None = None
     #: the evaluator's value at a numeric sample ``S`` (a tuple of coordinates), e.g.
     #: ``lambda S: nm.B2(S.P_exact, S.exact["s"], S.exact["t"])``: the definition, evaluated
     #: exactly on the same net and values, must agree with it
@@ -692,6 +692,26 @@ class Definition:
 
     def prove(self, claim: Any) -> Outcome:
         return Outcome(NA, "definition: nothing to prove for symbolic n")
+
+    def kernel_cert(self, claim: Any, which: str) -> tuple[Any, dict[str, Any]] | None:
+        """The kernel's ``affine`` certificate: the definition (lhs, rhs 1) at every degree
+        ``<= max_n`` of the run, with the declared net at each point."""
+        if which != "exact":
+            return None
+        from casteljau.proofs import engine
+
+        return self._affine(claim, engine.CURRENT[0].max_n)
+
+    def _affine(self, claim: Any, max_n: int) -> tuple[Any, dict[str, Any]]:
+        from casteljau.proofs import kernel_bridge
+
+        st = kernel_bridge.make_statement(self.expr, sp.S.One, tuple(self.params),
+                                          list(self.params), claim.symbols)
+        net = []
+        for env in st.cell(max_n).points():
+            pts = self.net(*(env[str(p)] for p in self.params))
+            net.append({"at": dict(env), "points": [[str(self.base), list(ix)] for ix in sorted(pts)]})
+        return st, {"kind": "affine", "max_n": max_n, "net": net}
 
     def _agrees(self, claim: Any, rng: random.Random) -> dict | None:
         """The symbolic definition, evaluated exactly at sampled values and nets, against the
@@ -730,30 +750,21 @@ class Definition:
         return None
 
     def exact(self, claim: Any, max_n: int, rng: random.Random) -> Outcome:
-        weights = self.expr.replace(lambda e: isinstance(e, sp.Indexed) and e.base == self.base,
-                                    lambda e: sp.S.One)
-        E = Exact(self.cont)
-        one = E.evaluate(sp.S.One, {})
-        for n in range(max_n + 1):
-            if not E.equal(E.evaluate(weights, {p: n for p in self.params}), one):
-                return Outcome(REFUTED, "exact expansion", f"weights do not sum to 1 at n = {n}",
-                               counterexample={"n": n})
-            if self.net is not None:
-                from casteljau.symbolic.exact import evaluate_sympy
+        from casteljau import kernel
 
-                used = {tuple(int(a) for a in x.indices) for x in evaluate_sympy(
-                    self.expr, {p: n for p in self.params}).atoms(sp.Indexed) if x.base == self.base}
-                if used != self.net(n):
-                    return Outcome(REFUTED, "exact expansion", f"the points used at n = {n} are not "
-                                   "the net", counterexample={"n": n, "subscripts": sorted(
-                                       map(str, used ^ self.net(n)))})
+        st, cert = self._affine(claim, max_n)
+        j = kernel.check(st, cert)
+        if j.level == kernel.REFUTED:
+            return Outcome(REFUTED, "kernel: affine combination of the net", j.detail,
+                           counterexample=j.counterexample)
+        if not j.proved:
+            return Outcome(FAILED, "kernel: affine combination of the net", j.detail)
         bad = self._agrees(claim, rng)
         if bad is not None:
             return Outcome(REFUTED, "exact value against the evaluator", "the definition's "
                            "encoding differs from the evaluator", counterexample=bad)
         return Outcome(PROVED, "exact expansion over Q (python-flint)",
-                       f"weights sum to 1 exactly for n = 0..{max_n}"
-                       + ("; every point of the net used" if self.net else "")
+                       f"weights sum to 1 exactly and every point of the net used, for n = 0..{max_n}"
                        + ("; exact values agree with the evaluator on sampled nets"
                           if self.reference else ""),
                        checked=list(range(max_n + 1)))

@@ -525,3 +525,30 @@ def test_recheck_fails_a_proved_record_without_a_kernel_proof():
     lines, _ = recheck([fine, untrusted, weaker, missing])
     assert sorted(line.split(":")[0] + ":" + line.split(":")[1] for line in lines) == [
         "x:2", "x:3", "x:4"]
+
+
+def test_a_definition_is_an_affine_combination_of_exactly_its_net():
+    """``affine``: weights summing to 1, linear in the points, and the points used are the net
+    stated apart from the expression (an index shift, a dropped or doubled point is refuted)."""
+    def cert(net, max_n=4):
+        return {"kind": "affine", "max_n": max_n,
+                "net": [{"at": {"n": k}, "points": [["b", [x]] for x in net(k)]} for k in range(max_n + 1)]}
+
+    def bez(pt):
+        return sp.Sum(pt * sp.binomial(n, i) * t**i * (1 - t)**(n - i), (i, 0, n))
+
+    curve = bez(b[i])
+    st = S(curve, 1, (n,), (n,), (("t", I01),))
+    net = lambda k: range(k + 1)  # noqa: E731
+    assert check(st, cert(net)).level == FIXED
+    shifted = S(bez(b[i + 1]), 1, (n,), (n,), (("t", I01),))
+    j = check(shifted, cert(net))
+    assert j.level == REFUTED and j.counterexample["outside the net"]
+    assert check(st, cert(lambda k: range(k + 2))).level == REFUTED  # a point of the net unused
+    assert check(S(2 * curve, 1, (n,), (n,), (("t", I01),)), cert(net)).level == REFUTED
+    assert check(S(curve + t, 1, (n,), (n,), (("t", I01),)), cert(net)).level == REFUTED
+    assert check(S(curve * b[0], 1, (n,), (n,), (("t", I01),)), cert(net)).level == REFUTED
+    assert check(S(curve, 2, (n,), (n,), (("t", I01),)), cert(net)).level == NONE
+    half = cert(net)
+    half["net"] = half["net"][:2]  # a degree without its net is not checked, never passed
+    assert check(st, half).level == NONE

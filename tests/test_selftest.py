@@ -138,8 +138,9 @@ def test_vacuous_linear_fact_is_equivalent(cid: str) -> None:
 
 
 def test_definition_index_mutant_is_not_equivalent() -> None:
-    """``Definition.exact`` checks only that the weights sum to 1; a mutant that moves a point's
-    subscript keeps that property, and the independent check must call it NON-EQUIVALENT."""
+    """A mutant that moves a point's subscript keeps the weights summing to 1: the independent
+    check calls it NON-EQUIVALENT, and the kernel's ``affine`` certificate (the points used are
+    the declared net) refutes it, so it never survives."""
     c = by_id("kms2007:def-B2")
     i, j = sp.symbols("i j", integer=True)
     P = sp.IndexedBase("P")
@@ -148,6 +149,8 @@ def test_definition_index_mutant_is_not_equivalent() -> None:
     m = _mutant(c, (("f", "expr"),), after, "index")
     status, _, cex = st.decide(m, 3, 1)
     assert status == "NON-EQUIVALENT" and cex
+    rec = run_claim(m.claim, Config(max_n=4))
+    assert rec["verdict"] == Verdict.REFUTED.value, rec["reason"]
 
 
 def test_maps_into_survivors_decided() -> None:
