@@ -75,7 +75,7 @@ def main() -> None:
     if not args.skip_run:
         for extra in ([], ["--jobs", "2"], ["--max-n", "20"]):
             t0 = time.perf_counter()
-            subprocess.run([sys.executable, "-m", "casteljau.proofs.cli", "run", "--doc",
+            subprocess.run([sys.executable, "-m", "casteljau.runner.cli", "run", "--doc",
                             "kms2007", "--quiet", "--no-cache", *extra], check=True,
                            capture_output=True)
             print(f"casteljau run --doc kms2007 {' '.join(extra):<12} "

@@ -26,8 +26,8 @@ from pathlib import Path
 
 import sympy as sp
 
-from casteljau.proofs.certify import _sides
-from casteljau.proofs.registry import select
+from casteljau.runner.certify import _sides
+from casteljau.runner.registry import select
 from casteljau.symbolic.exact import evaluate_sympy
 
 
@@ -39,7 +39,7 @@ def _run(args: list[str]) -> tuple[float, dict]:
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "r.json"
         t0 = time.perf_counter()
-        subprocess.run([sys.executable, "-m", "casteljau.proofs.cli", "run", "--quiet",
+        subprocess.run([sys.executable, "-m", "casteljau.runner.cli", "run", "--quiet",
                         "--json", str(out), *args], check=False, capture_output=True)
         return time.perf_counter() - t0, json.loads(out.read_text(encoding="utf-8"))
 

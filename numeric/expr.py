@@ -1,6 +1,6 @@
 """An mpmath evaluator for the formula trees of a user's claim file (the numeric cross-check).
 
-The tree is the neutral AST of ``casteljau.proofs.exprparse`` (nodes ``Num``, ``Sym``, ``Add``,
+The tree is the neutral AST of ``casteljau.runner.lang.exprparse`` (nodes ``Num``, ``Sym``, ``Add``,
 ``Mul``, ``Div``, ``Neg``, ``Pow``, ``Call``, ``Index``, ``Sum``).  This module does not import
 it (numeric never imports the engine or the symbolic side): nodes are read by their class name
 and fields, and evaluated with mpmath and this package's own :func:`binom` and

@@ -1,5 +1,2 @@
-"""The claim engine: claims, verdicts, strategies, the registry of documents and the command."""
-
-__version__ = "0.1.0"
-#: Bumped whenever a change to the engine can change a verdict (it keys the proof cache).
-ENGINE_VERSION = "1"
+"""The source documents: one package per document, one module per part of the text, each
+module's ``CLAIMS`` in the order of the text (the engine is :mod:`casteljau.runner`)."""

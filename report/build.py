@@ -22,7 +22,7 @@ from typing import Any
 import jinja2
 from pylatexenc.latexencode import UnicodeToLatexEncoder
 
-from casteljau.proofs.claim import Verdict
+from casteljau.model.claim import Verdict
 
 logging.getLogger("pylatexenc").setLevel(logging.ERROR)  # unknown characters are handled below
 _ENCODER = UnicodeToLatexEncoder(non_ascii_only=False, unknown_char_policy="keep",
@@ -262,13 +262,13 @@ def build(results: dict[str, Any], out: Path, pdf: bool = True, titles: dict | N
 
 
 def load_results(path: str) -> dict[str, Any]:
-    from casteljau.proofs.regression import load_baseline
+    from casteljau.runner.regression import load_baseline
 
     data = load_baseline(path)  # same checks: readable, JSON, schema version
     for rec in data["claims"]:
         for key in ("doc", "section", "title", "location", "statement_latex"):
             if key not in rec:
-                from casteljau.proofs.regression import BaselineError
+                from casteljau.runner.regression import BaselineError
 
                 raise BaselineError(f"{path}: claim {rec.get('id')} lacks {key!r}")
     return data

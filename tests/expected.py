@@ -15,8 +15,8 @@ import json
 import os
 from typing import Any
 
-from casteljau.proofs.engine import KNOWN, Config, canonical_hash, run_claims
-from casteljau.proofs.registry import by_id
+from casteljau.runner.engine import KNOWN, Config, canonical_hash, run_claims
+from casteljau.runner.registry import by_id
 
 
 def recorded(claims: list[Any]) -> dict[str, dict[str, Any]]:

@@ -32,8 +32,8 @@ from pathlib import Path
 
 import pytest
 
-from casteljau.proofs.engine import Config, run_claims
-from casteljau.proofs.userclaims import ClaimFileError, load, loads
+from casteljau.runner.engine import Config, run_claims
+from casteljau.runner.lang.userclaims import ClaimFileError, load, loads
 
 HERE = Path(__file__).resolve().parent / "adversarial"
 _spec = importlib.util.spec_from_file_location("adversarial_witness", HERE / "witness.py")

@@ -10,10 +10,10 @@ import json
 import pytest
 import sympy as sp
 
-from casteljau.proofs import cache as cache_mod
-from casteljau.proofs.cli import main
-from casteljau.proofs.engine import Config, run_claims
-from casteljau.proofs.registry import select
+from casteljau.runner import cache as cache_mod
+from casteljau.runner.cli import main
+from casteljau.runner.engine import Config, run_claims
+from casteljau.runner.registry import select
 
 CLAIMS = select(["kms2007"], ["kms2007:prop1/step*"])[:3] + select(["gms2006"])[:2]
 

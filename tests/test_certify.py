@@ -11,13 +11,13 @@ from typing import Any
 import sympy as sp
 
 from casteljau import numeric as nm
-from casteljau.proofs.certify import certify
-from casteljau.proofs.claim import Claim, IndexRange, Interval, Kind, Natural, Source, Verdict
-from casteljau.proofs.cli import main
-from casteljau.proofs.engine import Config, run_claim
-from casteljau.proofs.outcome import NA, PROVED, Outcome
-from casteljau.proofs.registry import by_id
-from casteljau.proofs.strategies import TermIdentity
+from casteljau.model.claim import Claim, IndexRange, Interval, Kind, Natural, Source, Verdict
+from casteljau.model.outcome import NA, PROVED, Outcome
+from casteljau.runner.certify import certify
+from casteljau.runner.cli import main
+from casteljau.runner.engine import Config, run_claim
+from casteljau.runner.registry import by_id
+from casteljau.strategies.core import TermIdentity
 from casteljau.symbolic.functions import bern
 from casteljau.symbolic.linear import LinearDomain
 

@@ -12,8 +12,8 @@ from pathlib import Path
 
 import pytest
 
-from casteljau.proofs.cli import main
-from casteljau.proofs.registry import select
+from casteljau.runner.cli import main
+from casteljau.runner.registry import select
 
 RUN = ["run", "--doc", "kms2007", "--claim", "kms2007:prop1/step*", "--max-n", "3"]
 HEADER_KEYS = {"schema_version", "versions", "seed", "digits", "max_n"}
@@ -75,7 +75,7 @@ def test_run_writes_the_json(tmp_path, capsys):
 
 def test_run_as_a_subprocess(tmp_path):
     script = Path(sys.executable).with_name("casteljau")
-    cmd = [str(script)] if script.exists() else [sys.executable, "-m", "casteljau.proofs.cli"]
+    cmd = [str(script)] if script.exists() else [sys.executable, "-m", "casteljau.runner.cli"]
     out = tmp_path / "sub.json"
     proc = subprocess.run([*cmd, *RUN, "--json", str(out)], capture_output=True, text=True,
                           timeout=120, cwd=tmp_path)
@@ -87,7 +87,7 @@ def test_run_as_a_subprocess(tmp_path):
 
 
 def test_python_dash_m_bad_input_as_a_subprocess(tmp_path):
-    proc = subprocess.run([sys.executable, "-m", "casteljau.proofs.cli", "run", "--jobs", "0",
+    proc = subprocess.run([sys.executable, "-m", "casteljau.runner.cli", "run", "--jobs", "0",
                            "--json", str(tmp_path / "x.json")], capture_output=True, text=True,
                           timeout=120)
     assert proc.returncode == 2
@@ -177,7 +177,7 @@ def test_json_into_a_missing_folder(tmp_path, capsys):
 
 def test_json_into_a_missing_folder_as_a_subprocess(tmp_path):
     target = tmp_path / "missing" / "out.json"
-    proc = subprocess.run([sys.executable, "-m", "casteljau.proofs.cli", "run", "--claim",
+    proc = subprocess.run([sys.executable, "-m", "casteljau.runner.cli", "run", "--claim",
                            "kms2007:multinomial", "--json", str(target)], capture_output=True,
                           text=True, timeout=120, env={**os.environ, "COLUMNS": "80"})
     assert proc.returncode == 2
@@ -189,7 +189,7 @@ def test_json_into_a_missing_folder_as_a_subprocess(tmp_path):
 def test_json_onto_an_existing_folder(tmp_path):
     target = tmp_path / "a-folder"
     target.mkdir()
-    proc = subprocess.run([sys.executable, "-m", "casteljau.proofs.cli", "run", "--claim",
+    proc = subprocess.run([sys.executable, "-m", "casteljau.runner.cli", "run", "--claim",
                            "kms2007:multinomial", "--max-n", "2", "--json", str(target)],
                           capture_output=True, text=True, timeout=120)
     assert _files(tmp_path) == ["a-folder"] and _files(target) == []  # nothing written

@@ -1,4 +1,4 @@
-"""The engine (casteljau.proofs.engine): verdicts of small claims built here, the combination
+"""The engine (casteljau.runner.engine): verdicts of small claims built here, the combination
 table, errors and time limits, and the whole kms2007 document as a smoke test.
 
 Every counterexample the engine reports is re-evaluated in this file with ``fractions`` /
@@ -20,7 +20,7 @@ import pytest
 import sympy as sp
 
 from casteljau import numeric as nm
-from casteljau.proofs.claim import (
+from casteljau.model.claim import (
     Claim,
     IndexRange,
     Interval,
@@ -30,10 +30,10 @@ from casteljau.proofs.claim import (
     Source,
     Verdict,
 )
-from casteljau.proofs.engine import Config, combine, run_claim, run_claims
-from casteljau.proofs.outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
-from casteljau.proofs.registry import select
-from casteljau.proofs.strategies import (
+from casteljau.model.outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
+from casteljau.runner.engine import Config, combine, run_claim, run_claims
+from casteljau.runner.registry import select
+from casteljau.strategies.core import (
     Box,
     Nonnegative,
     PolyIdentity,
@@ -43,7 +43,7 @@ from casteljau.proofs.strategies import (
 from casteljau.symbolic.functions import C, bern
 from casteljau.symbolic.linear import LinearDomain
 
-n = sp.Symbol("n", integer=True)  # the same symbol as casteljau.proofs.strategies.N
+n = sp.Symbol("n", integer=True)  # the same symbol as casteljau.strategies.core.N
 i, j = sp.symbols("i j", integer=True)
 u, v, s, t = sp.symbols("u v s t", real=True)
 P = sp.IndexedBase("P")

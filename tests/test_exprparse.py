@@ -10,7 +10,7 @@ import pytest
 import sympy as sp
 
 from casteljau.numeric import expr as nexpr
-from casteljau.proofs import exprparse as ep
+from casteljau.runner.lang import exprparse as ep
 from casteljau.symbolic.functions import bern, binom
 
 n, i, j = sp.symbols("n i j", integer=True)

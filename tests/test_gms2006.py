@@ -6,8 +6,8 @@ from fractions import Fraction
 
 from expected import verdict_tests
 
-from casteljau.proofs.engine import Config, run_claim
-from casteljau.proofs.registry import by_id, document_claims
+from casteljau.runner.engine import Config, run_claim
+from casteljau.runner.registry import by_id, document_claims
 
 CFG = Config(max_n=2, digits=30)
 

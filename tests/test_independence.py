@@ -24,16 +24,23 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 FOLDERS = {"numeric": "casteljau.numeric", "symbolic": "casteljau.symbolic",
-           "proofs": "casteljau.proofs", "report": "casteljau.report", "kernel": "casteljau.kernel"}
+           "proofs": "casteljau.proofs", "report": "casteljau.report", "kernel": "casteljau.kernel",
+           "model": "casteljau.model", "strategies": "casteljau.strategies",
+           "runner": "casteljau.runner"}
+_ABOVE = ("casteljau.model", "casteljau.strategies", "casteljau.runner", "casteljau.proofs",
+          "casteljau.report")
 FORBIDDEN = {
-    "numeric": ("casteljau.symbolic", "casteljau.proofs", "casteljau.report"),
-    "symbolic": ("casteljau.numeric", "casteljau.proofs", "casteljau.report"),
+    "numeric": ("casteljau.symbolic", *_ABOVE),
+    "symbolic": ("casteljau.numeric", *_ABOVE),
     # the trusted kernel depends on nothing else of casteljau
-    "kernel": ("casteljau.symbolic", "casteljau.numeric", "casteljau.proofs", "casteljau.report"),
+    "kernel": ("casteljau.symbolic", "casteljau.numeric", *_ABOVE),
+    # the claim model is the vocabulary of every layer above it
+    "model": ("casteljau.strategies", "casteljau.runner", "casteljau.proofs", "casteljau.report"),
+    # strategies search; the runner sets what they may read of the run (strategies.context)
+    "strategies": ("casteljau.runner", "casteljau.proofs", "casteljau.report"),
 }
 # the folders as top-level names too (a sloppy `import symbolic` would also be a violation)
-ALIASES = {"numeric": "casteljau.numeric", "symbolic": "casteljau.symbolic",
-           "proofs": "casteljau.proofs", "report": "casteljau.report", "kernel": "casteljau.kernel"}
+ALIASES = dict(FOLDERS)
 
 
 def _module_name(path: Path, folder: str) -> str:
@@ -107,6 +114,14 @@ def test_symbolic_never_imports_numeric_or_the_engine():
     assert not _violations("symbolic")
 
 
+def test_the_claim_model_imports_no_layer_above_it():
+    assert not _violations("model")
+
+
+def test_the_strategies_never_import_the_runner_or_the_documents():
+    assert not _violations("strategies")
+
+
 def test_the_ast_scanner_sees_relative_and_absolute_imports(tmp_path, monkeypatch):
     """The scanner itself: each of these spellings of a forbidden import is caught."""
     fake_root = tmp_path
@@ -177,7 +192,10 @@ def test_lint_imports_on_a_mirror_of_the_package(tmp_path):
     proc = _run_mirror(tmp_path, exe)
     text = proc.stdout + proc.stderr
     assert proc.returncode == 0, text
-    assert "3 kept, 0 broken" in text, text
+    import tomllib
+
+    count = len(tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["importlinter"]["contracts"])
+    assert count >= 6 and f"{count} kept, 0 broken" in text, text
 
 
 def test_lint_imports_mirror_detects_a_violation(tmp_path):

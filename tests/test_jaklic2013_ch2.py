@@ -9,11 +9,11 @@ from fractions import Fraction
 import sympy as sp
 from expected import verdict_tests
 
-from casteljau.proofs.engine import Config
+from casteljau.model.outcome import FAILED, PROVED, REFUTED
 from casteljau.proofs.jaklic2013 import ch2
 from casteljau.proofs.jaklic2013.ch2_support import FiniteSumIdentity, LinearSolveNZ
-from casteljau.proofs.outcome import FAILED, PROVED, REFUTED
-from casteljau.proofs.strategies import PolyIdentity
+from casteljau.runner.engine import Config
+from casteljau.strategies.core import PolyIdentity
 
 CFG = Config(max_n=3, digits=30)
 alpha, b, j, n = ch2.alpha, ch2.b, ch2.j, ch2.n

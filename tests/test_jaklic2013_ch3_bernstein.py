@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from expected import verdict_tests
 
-from casteljau.proofs.engine import Config, run_claim
 from casteljau.proofs.jaklic2013.ch3_bernstein import CLAIMS
+from casteljau.runner.engine import Config, run_claim
 
 CFG = Config(max_n=4, digits=30)
 
@@ -65,7 +65,7 @@ def test_sum_identity_on_a_parameter_grid_refutes_a_wrong_step():
 
     import sympy as sp
 
-    from casteljau.proofs.strategies import SumIdentity
+    from casteljau.strategies.core import SumIdentity
     from casteljau.symbolic.functions import bern
     from casteljau.symbolic.linear import LinearDomain
 

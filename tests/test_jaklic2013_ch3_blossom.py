@@ -8,9 +8,9 @@ from fractions import Fraction
 
 from expected import verdict_tests
 
-from casteljau.proofs.engine import Config, run_claim
 from casteljau.proofs.jaklic2013.ch3_blossom import CLAIMS
-from casteljau.proofs.registry import by_id
+from casteljau.runner.engine import Config, run_claim
+from casteljau.runner.registry import by_id
 
 CFG = Config(max_n=4, digits=30)
 

@@ -10,7 +10,6 @@ from fractions import Fraction
 import sympy as sp
 from expected import verdict_tests
 
-from casteljau.proofs.engine import Config, run_claim
 from casteljau.proofs.jaklic2013 import ch3_rational as mod
 from casteljau.proofs.jaklic2013.ch3_rational_support import (
     PerDegree,
@@ -21,7 +20,8 @@ from casteljau.proofs.jaklic2013.ch3_rational_support import (
     numeric_pairs,
     polygon_crossings,
 )
-from casteljau.proofs.registry import by_id
+from casteljau.runner.engine import Config, run_claim
+from casteljau.runner.registry import by_id
 
 CFG = Config(max_n=4, digits=30)
 BY_ID = {c.id: c for c in mod.CLAIMS}

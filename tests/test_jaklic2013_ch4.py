@@ -12,10 +12,10 @@ import pytest
 import sympy as sp
 from expected import verdict_tests
 
-from casteljau.proofs.engine import Config, run_claim
 from casteljau.proofs.jaklic2013 import ch4 as mod
 from casteljau.proofs.jaklic2013.ch4_support import PairCheck
-from casteljau.proofs.strategies import SumIdentity
+from casteljau.runner.engine import Config, run_claim
+from casteljau.strategies.core import SumIdentity
 from casteljau.symbolic.functions import bern
 from casteljau.symbolic.linear import LinearDomain
 from casteljau.symbolic.sums import SumShapeError, differentiate

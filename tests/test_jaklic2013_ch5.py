@@ -13,12 +13,12 @@ from dataclasses import replace
 import sympy as sp
 from expected import verdict_tests
 
-from casteljau.proofs.engine import Config
+from casteljau.model.outcome import FAILED, PROVED, REFUTED
 from casteljau.proofs.jaklic2013 import ch5 as mod
 from casteljau.proofs.jaklic2013 import ch5_support as sup
 from casteljau.proofs.jaklic2013.ch3_rational_support import PerDegree
-from casteljau.proofs.outcome import FAILED, PROVED, REFUTED
-from casteljau.proofs.strategies_rational import Argued, Deduction
+from casteljau.runner.engine import Config
+from casteljau.strategies.rational import Argued, Deduction
 
 CFG = Config(max_n=3, digits=30, jobs=1)
 BY_ID = {c.id: c for c in mod.CLAIMS}

@@ -12,7 +12,6 @@ from fractions import Fraction
 import pytest
 from expected import assert_expected, recorded
 
-from casteljau.proofs.engine import Config, run_claim
 from casteljau.proofs.jaklic2013 import ch6 as mod
 from casteljau.proofs.jaklic2013.ch6_support import (
     Facts,
@@ -23,7 +22,8 @@ from casteljau.proofs.jaklic2013.ch6_support import (
     is_symmetric,
     sigma,
 )
-from casteljau.proofs.registry import by_id
+from casteljau.runner.engine import Config, run_claim
+from casteljau.runner.registry import by_id
 
 CFG = Config(max_n=3, digits=30, jobs=1)
 BY_ID = {c.id: c for c in mod.CLAIMS}

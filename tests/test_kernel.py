@@ -11,7 +11,7 @@ import sympy as sp
 
 from casteljau.kernel import FIXED, GENERAL, NONE, REFUTED, Judgement, Statement, check, from_sympy
 from casteljau.kernel import polytope as P
-from casteljau.proofs import kernel_bridge as kb
+from casteljau.strategies import kernel_bridge as kb
 
 n, i, j = sp.symbols("n i j", integer=True)
 t = sp.Symbol("t")
@@ -149,8 +149,8 @@ def test_recheck_reads_only_the_kernel(tmp_path):
     f = tmp_path / "r.json"
     f.write_text(json.dumps({"claims": [rec]}))
     code = "import sys; from casteljau.kernel.recheck import main; r = main([sys.argv[1]]); " \
-           "assert not any(m.startswith('casteljau.proofs') or m.startswith('casteljau.symbolic') " \
-           "for m in sys.modules), sorted(sys.modules); sys.exit(r)"
+           "assert not any(m.startswith(('casteljau.proofs', 'casteljau.symbolic', 'casteljau.strategies', " \
+           "'casteljau.runner', 'casteljau.model')) for m in sys.modules), sorted(sys.modules); sys.exit(r)"
     assert subprocess.run([sys.executable, "-c", code, str(f)]).returncode == 0
     f.write_text(json.dumps({"claims": [rec, bad]}))
     out = subprocess.run([sys.executable, "-m", "casteljau.kernel.recheck", str(f)], capture_output=True,

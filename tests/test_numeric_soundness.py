@@ -15,17 +15,17 @@ import pytest
 import sympy as sp
 
 from casteljau import numeric as nm
+from casteljau.model.claim import Claim, IndexRange, Interval, Kind, Natural, Source, Verdict
+from casteljau.model.outcome import NA, PROVED, Outcome
 from casteljau.numeric import expr as nexpr
-from casteljau.proofs import exprparse as ep
-from casteljau.proofs import numcheck
-from casteljau.proofs import userclaims as uc
-from casteljau.proofs.api import check_document
-from casteljau.proofs.certify import _Evaluator, certify
-from casteljau.proofs.claim import Claim, IndexRange, Interval, Kind, Natural, Source, Verdict
-from casteljau.proofs.cli import main
-from casteljau.proofs.engine import Config, run_claim
-from casteljau.proofs.outcome import NA, PROVED, Outcome
-from casteljau.proofs.strategies import TermIdentity
+from casteljau.runner.api import check_document
+from casteljau.runner.certify import _Evaluator, certify
+from casteljau.runner.cli import main
+from casteljau.runner.engine import Config, run_claim
+from casteljau.runner.lang import exprparse as ep
+from casteljau.runner.lang import userclaims as uc
+from casteljau.strategies import numcheck
+from casteljau.strategies.core import TermIdentity
 from casteljau.symbolic.linear import LinearDomain
 
 CFG = Config(max_n=6, digits=50)

@@ -9,21 +9,21 @@ import pytest
 
 # import the engine (numpy, flint) before pytester's in-process runs, which snapshot and restore
 # sys.modules: numpy cannot be loaded twice in one process
-import casteljau.proofs.api  # noqa: F401
-import casteljau.proofs.cli  # noqa: F401
+import casteljau.runner.api  # noqa: F401
+import casteljau.runner.cli  # noqa: F401
 
 pytest_plugins = ["pytester"]
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "bernstein.claims.toml"
-INSTALLED = any(ep.value == "casteljau.proofs.pytest_plugin"
+INSTALLED = any(ep.value == "casteljau.runner.pytest_plugin"
                 for ep in entry_points(group="pytest11"))
-ARGS = ([] if INSTALLED else ["-p", "casteljau.proofs.pytest_plugin"]) + [
+ARGS = ([] if INSTALLED else ["-p", "casteljau.runner.pytest_plugin"]) + [
     "-p", "no:cacheprovider", "--claims-max-n", "6", "--claims-digits", "30"]
 
 
 def test_entry_point_declared() -> None:
     text = (Path(__file__).resolve().parents[1] / "pyproject.toml").read_text()
-    assert '[project.entry-points.pytest11]\ncasteljau = "casteljau.proofs.pytest_plugin"' in text
+    assert '[project.entry-points.pytest11]\ncasteljau = "casteljau.runner.pytest_plugin"' in text
 
 
 def test_collects_one_item_per_claim_and_derivation(pytester: pytest.Pytester) -> None:

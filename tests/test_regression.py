@@ -7,8 +7,8 @@ import json
 
 import pytest
 
-from casteljau.proofs.cli import main
-from casteljau.proofs.regression import BaselineError, compare, load_baseline
+from casteljau.runner.cli import main
+from casteljau.runner.regression import BaselineError, compare, load_baseline
 
 CLAIM = "kms2007:prop1/step2"
 

@@ -7,8 +7,8 @@ import shutil
 
 import pytest
 
-from casteljau.proofs.cli import main
 from casteljau.report.build import tex
+from casteljau.runner.cli import main
 
 HAVE_TEX = bool(shutil.which("latexmk") and shutil.which("pdflatex"))
 

@@ -1,4 +1,4 @@
-"""``casteljau selftest`` (proofs/selftest.py): mutants of proved claims are killed, survivors decided."""
+"""``casteljau selftest`` (runner/selftest.py): mutants of proved claims are killed, survivors decided."""
 
 from __future__ import annotations
 
@@ -9,11 +9,11 @@ import pytest
 import sympy as sp
 
 from casteljau import numeric as nm
-from casteljau.proofs import selftest as st
-from casteljau.proofs.claim import Claim, IndexRange, Interval, Kind, Natural, Source, Verdict
-from casteljau.proofs.engine import Config, run_claim
-from casteljau.proofs.registry import by_id
-from casteljau.proofs.strategies import PolyIdentity, TermIdentity
+from casteljau.model.claim import Claim, IndexRange, Interval, Kind, Natural, Source, Verdict
+from casteljau.runner import selftest as st
+from casteljau.runner.engine import Config, run_claim
+from casteljau.runner.registry import by_id
+from casteljau.strategies.core import PolyIdentity, TermIdentity
 from casteljau.symbolic.functions import C
 from casteljau.symbolic.linear import LinearDomain
 

@@ -1,13 +1,13 @@
 """Traced fixed-degree checks: the encoding's code run on kernel terms, its comparisons the
-equations the kernel proves (``casteljau.proofs.trace``)."""
+equations the kernel proves (``casteljau.strategies.trace``)."""
 
 from __future__ import annotations
 
 import pytest
 
 from casteljau.kernel import GENERAL, REFUTED, Unsupported, check
-from casteljau.proofs import trace
 from casteljau.proofs.jaklic2013.ch4_support import Poly
+from casteljau.strategies import trace
 
 
 def _traced(run):

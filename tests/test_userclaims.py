@@ -7,10 +7,10 @@ from pathlib import Path
 
 import pytest
 
-from casteljau.proofs import userclaims as uc
-from casteljau.proofs.api import Notes, check_document
-from casteljau.proofs.cli import main
-from casteljau.proofs.engine import Config
+from casteljau.runner.api import Notes, check_document
+from casteljau.runner.cli import main
+from casteljau.runner.engine import Config
+from casteljau.runner.lang import userclaims as uc
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLE = ROOT / "examples" / "bernstein.claims.toml"
@@ -338,7 +338,7 @@ def test_python_api() -> None:
 def test_api_docstring_example() -> None:
     import doctest
 
-    import casteljau.proofs.api as api
+    import casteljau.runner.api as api
 
     result = doctest.testmod(api)
     assert result.attempted > 0 and result.failed == 0

@@ -18,8 +18,8 @@ from typing import Any
 
 import sympy as sp
 
-from ..claim import Claim, Interval, Kind, Positive, Real, Source, Verdict
-from ..strategies import PolyIdentity
+from casteljau.model.claim import Claim, Interval, Kind, Positive, Real, Source, Verdict
+from casteljau.strategies.core import PolyIdentity
 
 KEY = "gms2006"
 u, t, lam = sp.symbols("u t lambda", real=True)

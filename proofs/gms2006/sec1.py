@@ -17,10 +17,10 @@ import mpmath
 import sympy as sp
 
 from casteljau import numeric as nm
+from casteljau.model.claim import Claim, Interval, Kind, Positive
+from casteljau.strategies.core import PolyIdentity
+from casteljau.strategies.rational import AllOf, Deduction, Sign
 
-from ..claim import Claim, Interval, Kind, Positive
-from ..strategies import PolyIdentity
-from ..strategies_rational import AllOf, Deduction, Sign
 from .common import (
     LAM,
     MU,

@@ -17,10 +17,10 @@ import mpmath
 import sympy as sp
 
 from casteljau import numeric as nm
+from casteljau.model.claim import Claim, Interval, Kind, Positive, Real
+from casteljau.strategies.core import PolyIdentity
+from casteljau.strategies.rational import AllOf, Deduction, LinearSolve, Sign
 
-from ..claim import Claim, Interval, Kind, Positive, Real
-from ..strategies import PolyIdentity
-from ..strategies_rational import AllOf, Deduction, LinearSolve, Sign
 from .common import MU, P0, P1, P2, W, identity, l0, l1, l2, src, u, w0, w1, w2
 
 __all__ = ["CLAIMS"]

@@ -19,11 +19,10 @@ import mpmath
 import sympy as sp
 
 from casteljau import numeric as nm
-from casteljau.proofs.claim import Verdict, awaiting_kernel
+from casteljau.model.claim import Claim, Interval, Kind, Positive, Real, Verdict, awaiting_kernel
+from casteljau.strategies.core import PolyIdentity, SetEquality
+from casteljau.strategies.rational import AllOf, CurveInclusion, Sign
 
-from ..claim import Claim, Interval, Kind, Positive, Real
-from ..strategies import PolyIdentity, SetEquality
-from ..strategies_rational import AllOf, CurveInclusion, Sign
 from .common import MU, P0, P1, P2, SYM, R, identity, src, t, u, w0, w1, w2
 
 __all__ = ["CLAIMS"]

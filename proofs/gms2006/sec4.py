@@ -16,12 +16,11 @@ import mpmath
 import sympy as sp
 
 from casteljau import numeric as nm
-from casteljau.proofs.claim import awaiting_kernel
+from casteljau.model.claim import Claim, Kind, Positive, Real, Verdict, awaiting_kernel
+from casteljau.model.outcome import NA, Outcome
+from casteljau.strategies.core import PolyIdentity
+from casteljau.strategies.rational import AllOf, Deduction, LinearSolve, Squares
 
-from ..claim import Claim, Kind, Positive, Real, Verdict
-from ..outcome import NA, Outcome
-from ..strategies import PolyIdentity
-from ..strategies_rational import AllOf, Deduction, LinearSolve, Squares
 from .common import l0, l1, l2, src
 
 __all__ = ["CLAIMS"]
@@ -87,7 +86,7 @@ class _Cited:
         return Outcome(NA, "cited theorem; no exact check")
 
     def numeric(self, claim, digits, seed):
-        from ..numcheck import check
+        from casteljau.strategies.numcheck import check
 
         return check(claim, digits, seed)
 

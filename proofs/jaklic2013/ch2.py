@@ -39,11 +39,10 @@ import mpmath
 import sympy as sp
 
 from casteljau import numeric as nm
-from casteljau.proofs.claim import awaiting_kernel
+from casteljau.model.claim import Claim, Interval, Kind, Natural, Real, Verdict, awaiting_kernel
+from casteljau.strategies.core import Box, Nonnegative, PolyIdentity
+from casteljau.strategies.rational import AllOf, Deduction
 
-from ..claim import Claim, Interval, Kind, Natural, Real, Verdict
-from ..strategies import Box, Nonnegative, PolyIdentity
-from ..strategies_rational import AllOf, Deduction
 from . import ch2_support as h
 from .ch2_support import FiniteSumIdentity, LinearSolveNZ, NumericOnly
 from .common import KEY, b, j, n, s, src, t

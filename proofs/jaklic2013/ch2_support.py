@@ -26,10 +26,9 @@ import mpmath
 import sympy as sp
 
 from casteljau import numeric as nm
-
-from .. import numcheck
-from ..outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
-from ..strategies_rational import LinearSolve
+from casteljau.model.outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
+from casteljau.strategies import numcheck
+from casteljau.strategies.rational import LinearSolve
 
 _J0 = sp.Symbol("j_", integer=True)
 
@@ -119,7 +118,7 @@ class FiniteSumIdentity:
     def kernel_statement(self, claim: Any) -> Any:
         """The identity for all ``n >= min_n``; each ``elim`` entry ``x: v`` a relation
         ``x - v = 0`` (e.g. ``sum_j alpha_j = 1``)."""
-        from ..kernel_bridge import make_statement
+        from casteljau.strategies.kernel_bridge import make_statement
 
         lhs, rhs = self._folded()
         return make_statement(lhs, rhs, (self.n,), [self.n - self.min_n], claim.symbols,

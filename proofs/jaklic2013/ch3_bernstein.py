@@ -17,13 +17,13 @@ import mpmath
 import sympy as sp
 
 from casteljau import numeric as nm
+from casteljau.model.claim import Claim, IndexRange, Interval, Kind, Natural, Points, Real, Verdict
+from casteljau.strategies.core import SumIdentity, TermIdentity
+from casteljau.strategies.rational import AllOf, Argued, Deduction
 from casteljau.symbolic.exact import Exact
 from casteljau.symbolic.functions import bern, binom, unfold
 from casteljau.symbolic.linear import LinearDomain
 
-from ..claim import Claim, IndexRange, Interval, Kind, Natural, Points, Real, Verdict
-from ..strategies import SumIdentity, TermIdentity
-from ..strategies_rational import AllOf, Argued, Deduction
 from .ch3_bernstein_support import (
     FixedCheck,
     Induction,

@@ -17,14 +17,13 @@ from typing import Any
 
 import sympy as sp
 
+from casteljau.model.outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
+from casteljau.strategies import numcheck
+from casteljau.strategies.core import SumIdentity, index_points
+from casteljau.strategies.rational import Deduction
 from casteljau.symbolic.exact import Exact
 from casteljau.symbolic.functions import bern, unfold
 from casteljau.symbolic.linear import LinearDomain
-
-from .. import numcheck
-from ..outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
-from ..strategies import SumIdentity, index_points
-from ..strategies_rational import Deduction
 
 
 @dataclass
@@ -116,9 +115,8 @@ class NonnegProduct:
     var: sp.Symbol
 
     def prove(self, claim: Any) -> Outcome:
+        from casteljau.strategies.core import Box  # noqa: F401 - the region named in the certificate
         from casteljau.symbolic.positivity import nonneg_box
-
-        from ..strategies import Box  # noqa: F401 - the region named in the certificate
 
         lines = []
         for f in sp.Mul.make_args(unfold(self.expr)):

@@ -35,14 +35,23 @@ import mpmath
 import sympy as sp
 
 from casteljau import numeric as nm
-from casteljau.proofs.claim import awaiting_kernel
+from casteljau.model.claim import (
+    Claim,
+    IndexRange,
+    Interval,
+    Kind,
+    Natural,
+    Points,
+    Real,
+    Verdict,
+    awaiting_kernel,
+)
+from casteljau.model.outcome import NumericOutcome
+from casteljau.strategies.core import SumIdentity, TermIdentity
+from casteljau.strategies.rational import AllOf, Argued, Deduction
 from casteljau.symbolic.functions import bern, binom
 from casteljau.symbolic.linear import LinearDomain
 
-from ..claim import Claim, IndexRange, Interval, Kind, Natural, Points, Real, Verdict
-from ..outcome import NumericOutcome
-from ..strategies import SumIdentity, TermIdentity
-from ..strategies_rational import AllOf, Argued, Deduction
 from .ch3_blossom_support import (
     BlossomFixed,
     DerivativeFixed,

@@ -1,7 +1,7 @@
 """Helpers for jaklic2013 §3.5-3.10 (derivatives, blossoms, subdivision, degree elevation).
 
 Strategies for the fixed-degree checks of this part (the general proofs use
-:class:`~casteljau.proofs.strategies.SumIdentity`, whose sum algebra merges blocks):
+:class:`~casteljau.strategies.core.SumIdentity`, whose sum algebra merges blocks):
 
 * :class:`DerivativeFixed` -- ``d^r/dt^r lhs = rhs`` for each fixed ``n`` (and ``r``), by exact
   differentiation of the expanded python-flint polynomials.
@@ -20,8 +20,8 @@ from typing import Any
 
 import sympy as sp
 
-from casteljau.proofs import numcheck
-from casteljau.proofs.outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
+from casteljau.model.outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
+from casteljau.strategies import numcheck
 from casteljau.symbolic.exact import Exact
 from casteljau.symbolic.linear import LinearDomain
 from casteljau.symbolic.terms import TermProof, prove_term_identity

@@ -34,16 +34,26 @@ import mpmath
 import sympy as sp
 
 from casteljau import numeric as nm
-from casteljau.proofs.claim import awaiting_kernel
+from casteljau.model.claim import (
+    Claim,
+    IndexRange,
+    Interval,
+    Kind,
+    Natural,
+    Points,
+    Positive,
+    Real,
+    Verdict,
+    awaiting_kernel,
+)
+from casteljau.model.outcome import NumericOutcome
+from casteljau.strategies.core import IndexInequality, PolyIdentity, SumIdentity, Telescoping
+from casteljau.strategies.numcheck import tolerance
+from casteljau.strategies.rational import AllOf, Argued, Deduction
 from casteljau.symbolic.functions import bern, binom
 from casteljau.symbolic.linear import LinearDomain
 from casteljau.symbolic.sums import differentiate
 
-from ..claim import Claim, IndexRange, Interval, Kind, Natural, Points, Positive, Real, Verdict
-from ..numcheck import tolerance
-from ..outcome import NumericOutcome
-from ..strategies import IndexInequality, PolyIdentity, SumIdentity, Telescoping
-from ..strategies_rational import AllOf, Argued, Deduction
 from .ch3_rational_support import (
     NumericOnly,
     PerDegree,
@@ -1583,7 +1593,7 @@ def SOLVED_N(S: Any) -> Any:  # noqa: N802 - mirrors SOLVED_BP
 
 
 # == 3.11, Posledica, the converse: a convex curve with a non-convex polygon ==================
-from ..strategies_rational import AllOf, Deduction, Sign  # noqa: E402
+from casteljau.strategies.rational import AllOf, Deduction, Sign  # noqa: E402
 
 EX_POLY = [(0, 0), (0, -4), (1, -1), (2, -2), (4, 1)]  # a degree-4 example (found by search)
 EX_X = bez([sp.Integer(p[0]) for p in EX_POLY], t)

@@ -28,11 +28,10 @@ import mpmath
 import sympy as sp
 
 from casteljau import numeric as nm
-
-from .. import numcheck
-from ..claim import Positive
-from ..numcheck import tolerance
-from ..outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
+from casteljau.model.claim import Positive
+from casteljau.model.outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
+from casteljau.strategies import numcheck
+from casteljau.strategies.numcheck import tolerance
 
 Pairs = list[tuple[sp.Expr, sp.Expr]]
 
@@ -203,7 +202,7 @@ class SolutionSetsEqual:
 
     def kernel_spans(self, claim: Any, max_n: int) -> tuple[str, list]:
         """Each ``(n, r)`` as implications of linear systems for the kernel's cofactors."""
-        from ..kernel_bridge import directed
+        from casteljau.strategies.kernel_bridge import directed
 
         cases = self.cases(max_n)
         out = [c for n, r in cases for c in directed(self.direction, {"n": n, "r": r}, self.left(n, r),

@@ -46,16 +46,26 @@ import mpmath
 import sympy as sp
 
 from casteljau import numeric as nm
+from casteljau.model.claim import (
+    Claim,
+    IndexRange,
+    Interval,
+    Kind,
+    Natural,
+    Points,
+    Positive,
+    Real,
+    Verdict,
+    awaiting_kernel,
+)
 from casteljau.numeric import tensor as nt
-from casteljau.proofs.claim import awaiting_kernel
+from casteljau.strategies.core import Definition, PolyIdentity, SumIdentity
+from casteljau.strategies.rational import AllOf, Argued, Deduction
 from casteljau.symbolic.exact import Exact
 from casteljau.symbolic.functions import bern
 from casteljau.symbolic.linear import LinearDomain
 from casteljau.symbolic.sums import differentiate
 
-from ..claim import Claim, IndexRange, Interval, Kind, Natural, Points, Positive, Real, Verdict
-from ..strategies import Definition, PolyIdentity, SumIdentity
-from ..strategies_rational import AllOf, Argued, Deduction
 from .ch3_bernstein_support import FixedCheck
 from .ch4_support import ExactFacts, PairCheck, Poly, delta_u, delta_uv
 from .common import KEY, b, i, j, k, m, n, r, src, u, v

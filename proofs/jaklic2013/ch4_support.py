@@ -6,7 +6,7 @@
   and two statements are equal iff the polynomials are equal.
 * :class:`PairCheck` -- no general proof (``reason``); an exact check for every pair of degrees
   ``(m, n)`` with ``m, n <= min(max_n, cap)``; paired with a general proof (``SumIdentity``,
-  ``Deduction``) by the core :class:`~casteljau.proofs.strategies_rational.Argued`.
+  ``Deduction``) by the core :class:`~casteljau.strategies.rational.Argued`.
 * :class:`ExactFacts` -- a statement about fixed values (a counterexample, a witness) checked
   once by exact arithmetic.
 """
@@ -23,9 +23,8 @@ import flint
 import sympy as sp
 
 from casteljau.kernel import Unsupported
-
-from .. import numcheck, trace
-from ..outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
+from casteljau.model.outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
+from casteljau.strategies import numcheck, trace
 
 CAP = 8  # fixed degrees m, n <= 8 (the brief's bound for exact checks)
 
@@ -38,7 +37,7 @@ class Poly:
     net ``b`` is ``b_i_j``.
     """
 
-    #: while true, new rings are traced (:mod:`casteljau.proofs.trace`): the check's polynomials
+    #: while true, new rings are traced (:mod:`casteljau.strategies.trace`): the check's polynomials
     #: become kernel terms and its comparisons the equations the kernel proves
     TRACED: list[bool] = [False]
 

@@ -48,17 +48,16 @@ import mpmath
 import sympy as sp
 
 from casteljau import numeric as nm
+from casteljau.model.claim import Claim, IndexRange, Kind, Natural, Real, Triangle, Verdict, awaiting_kernel
+from casteljau.model.outcome import NumericOutcome
 from casteljau.numeric import triangular as tr
-from casteljau.proofs.claim import awaiting_kernel
+from casteljau.strategies.core import N, Nonnegative, PolyIdentity, Simplex, SumIdentity, TermIdentity
+from casteljau.strategies.numcheck import tolerance
+from casteljau.strategies.rational import AllOf, Argued, Deduction
 from casteljau.symbolic.functions import binom
 from casteljau.symbolic.linear import LinearDomain
 from casteljau.symbolic.sums import differentiate
 
-from ..claim import Claim, IndexRange, Kind, Natural, Real, Triangle, Verdict
-from ..numcheck import tolerance
-from ..outcome import NumericOutcome
-from ..strategies import N, Nonnegative, PolyIdentity, Simplex, SumIdentity, TermIdentity
-from ..strategies_rational import AllOf, Argued, Deduction
 from .ch3_rational_support import NumericOnly, PerDegree, numeric_pairs
 from .ch5_support import (
     RowSpaces,

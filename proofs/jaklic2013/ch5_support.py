@@ -25,7 +25,7 @@ from typing import Any
 
 import sympy as sp
 
-from ..outcome import NA, PROVED, REFUTED, NumericOutcome, Outcome
+from casteljau.model.outcome import NA, PROVED, REFUTED, NumericOutcome, Outcome
 
 Key = tuple[int, int, int]
 
@@ -114,7 +114,7 @@ class RowSpaces:
         sampled parameters: those are no proof for all values)."""
         if self.instantiate is not None:
             return None
-        from ..kernel_bridge import directed
+        from casteljau.strategies.kernel_bridge import directed
 
         cases = self.cases(max_n)
         out = [c for n, s in cases for c in directed(self.direction, {"n": n, "s": s}, self.left(n, s),

@@ -37,15 +37,14 @@ import mpmath
 import sympy as sp
 
 from casteljau import numeric as nm
+from casteljau.model.claim import Claim, Kind, Natural, Verdict, awaiting_kernel
 from casteljau.numeric import simplex as nsx
-from casteljau.proofs.claim import awaiting_kernel
+from casteljau.strategies.core import N, SumIdentity
+from casteljau.strategies.rational import AllOf, Argued
 from casteljau.symbolic.functions import binom
 from casteljau.symbolic.linear import LinearDomain
 from casteljau.symbolic.sums import differentiate
 
-from ..claim import Claim, Kind, Natural, Verdict
-from ..strategies import N, SumIdentity
-from ..strategies_rational import AllOf, Argued
 from .ch3_rational_support import PerDegree, numeric_pairs
 from .ch6_support import (
     Case,

@@ -27,11 +27,10 @@ import flint
 import mpmath
 import sympy as sp
 
+from casteljau.model.claim import Real
+from casteljau.model.outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
 from casteljau.numeric import simplex as nsx
-
-from ..claim import Real
-from ..numcheck import tolerance
-from ..outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
+from casteljau.strategies.numcheck import tolerance
 
 Index = tuple[int, ...]
 multi_indices = nsx.multi_indices  # a pure combinatorial enumeration (no arithmetic)
@@ -287,7 +286,7 @@ class Facts:
     def kernel_parts(self, claim: Any, max_n: int) -> tuple[str, list[dict[str, Any]]] | None:
         if not self.kernel:
             return None
-        from .. import kernel_bridge
+        from casteljau.strategies import kernel_bridge
 
         parts = []
         top = min(max_n, self.hi)
@@ -472,7 +471,7 @@ class SameSubspace:
     def kernel_spans(self, claim: Any, max_n: int) -> tuple[str, list]:
         """Each case as implications of linear systems (``left = 0 => right = 0``; ``iff``: and
         back), for the kernel's cofactor certificates."""
-        from ..kernel_bridge import directed
+        from casteljau.strategies.kernel_bridge import directed
 
         cases = _cases(self.cases, max_n)
         out = [c for case in cases for c in directed(self.direction, {"case": case.label}, case.left,

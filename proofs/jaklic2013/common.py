@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..claim import Source
+from casteljau.model.claim import Source
 
 KEY = "jaklic2013"
 n, i, j, k, r, m = sp.symbols("n i j k r m", integer=True)

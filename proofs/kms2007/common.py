@@ -25,10 +25,9 @@ import mpmath
 import sympy as sp
 
 from casteljau import numeric as nm
+from casteljau.model.claim import Claim, Interval, Kind, Natural, Points, Source, Triangle, Verdict
+from casteljau.strategies.core import Box, Inclusion, N, Piece, SetEquality, SumIdentity
 from casteljau.symbolic.functions import C, bern
-
-from ..claim import Claim, Interval, Kind, Natural, Points, Source, Triangle, Verdict
-from ..strategies import Box, Inclusion, N, Piece, SetEquality, SumIdentity
 
 KEY = "kms2007"
 n = N
@@ -157,8 +156,8 @@ def inclusion_numeric(F: Callable, G: Callable, m: Callable, sample: Callable, i
 def set_numeric(forward: Callable, backward: Callable, image_a: Callable, image_b: Callable,
                 ) -> Callable[[int, int], Any]:
     """Both inclusions pointwise, plus the sampled Hausdorff distance of the two images (n = 3)."""
-    from ..numcheck import tolerance
-    from ..outcome import NumericOutcome
+    from casteljau.model.outcome import NumericOutcome
+    from casteljau.strategies.numcheck import tolerance
 
     def check(digits: int, seed: int) -> NumericOutcome:
         rng = random.Random(seed)

@@ -6,9 +6,9 @@ Claims: ``kms2007:eq1`` (the definition of B0 as an affine combination of the po
 from __future__ import annotations
 
 from casteljau import numeric as nm
+from casteljau.model.claim import Claim, Kind, Verdict
+from casteljau.strategies.core import Definition
 
-from ..claim import Claim, Kind, Verdict
-from ..strategies import Definition
 from .common import B0, NET, TRI, P, src, tri_net, vsum, x, y
 
 __all__ = ["CLAIMS"]

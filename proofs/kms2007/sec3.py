@@ -18,11 +18,8 @@ from __future__ import annotations
 import sympy as sp
 
 from casteljau import numeric as nm
-from casteljau.proofs.claim import awaiting_kernel
-from casteljau.symbolic.linear import LinearDomain
-
-from ..claim import Claim, Derived, IndexRange, Kind, Natural, Verdict
-from ..strategies import (
+from casteljau.model.claim import Claim, Derived, IndexRange, Kind, Natural, Verdict, awaiting_kernel
+from casteljau.strategies.core import (
     Box,
     Definition,
     MapsInto,
@@ -31,6 +28,8 @@ from ..strategies import (
     PolyIdentity,
     TermIdentity,
 )
+from casteljau.symbolic.linear import LinearDomain
+
 from .common import (
     B2,
     EQ4,

@@ -14,12 +14,11 @@ import mpmath
 import sympy as sp
 
 from casteljau import numeric as nm
-from casteljau.proofs.claim import awaiting_kernel
+from casteljau.model.claim import Claim, Kind, Points, Verdict, awaiting_kernel
+from casteljau.model.outcome import NumericOutcome
+from casteljau.strategies.core import AtDegree
+from casteljau.strategies.numcheck import tolerance
 
-from ..claim import Claim, Kind, Points, Verdict
-from ..numcheck import tolerance
-from ..outcome import NumericOutcome
-from ..strategies import AtDegree
 from .common import P, src
 from .sec2 import PROP1
 from .sec3 import PROP2

@@ -23,14 +23,13 @@ import mpmath
 import sympy as sp
 
 from casteljau import numeric as nm
+from casteljau.model.outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
+from casteljau.strategies import numcheck
 from casteljau.symbolic.exact import Affine, Exact, NotExact
 from casteljau.symbolic.linear import LinearDomain
 from casteljau.symbolic.positivity import nonneg_box, nonneg_triangle
 from casteljau.symbolic.sums import differentiate, prove_sum_identity
 from casteljau.symbolic.terms import prove_term_identity, prove_term_sum
-
-from . import numcheck
-from .outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
 
 N = sp.Symbol("n", integer=True)
 
@@ -386,7 +385,7 @@ class PolyIdentity:
                        "numerator = 0" if ok else f"numerator = {sp.factor(num)}")
 
     def exact(self, claim: Any, max_n: int, rng: random.Random) -> Outcome:
-        from .strategies_rational import exact_point
+        from casteljau.strategies.rational import exact_point
 
         if self.relations and self.exact_points is None:
             return Outcome(NA, "no exact sampler of points satisfying the relations")
@@ -698,12 +697,12 @@ class Definition:
         ``<= max_n`` of the run, with the declared net at each point."""
         if which != "exact":
             return None
-        from casteljau.proofs import engine
+        from .context import RUN
 
-        return self._affine(claim, engine.CURRENT[0].max_n)
+        return self._affine(claim, RUN.max_n)
 
     def _affine(self, claim: Any, max_n: int) -> tuple[Any, dict[str, Any]]:
-        from casteljau.proofs import kernel_bridge
+        from casteljau.strategies import kernel_bridge
 
         st = kernel_bridge.make_statement(self.expr, sp.S.One, tuple(self.params),
                                           list(self.params), claim.symbols)
@@ -936,7 +935,7 @@ class Telescoping:
 
     def kernel_statement(self, claim: Any) -> Any:
         """``sum_{var=lo}^{hi} summand == rhs`` on the domain, for the kernel."""
-        from . import kernel_bridge
+        from casteljau.strategies import kernel_bridge
 
         d = self.domain
         return kernel_bridge.make_statement(sp.Sum(self.summand, (self.var, self.lo, self.hi)),
@@ -946,7 +945,7 @@ class Telescoping:
 
     def kernel_certificate(self, st: Any, seconds: float) -> dict[str, Any] | None:
         """The kernel's telescoping certificate from ``G`` (the search; the kernel checks it)."""
-        from . import kernel_bridge
+        from casteljau.strategies import kernel_bridge
 
         return kernel_bridge.telescope_certificate(st, self.G, seconds)
 

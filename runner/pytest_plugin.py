@@ -42,7 +42,7 @@ class ClaimFailure(Exception):
 
 class ClaimsFile(pytest.File):
     def collect(self):
-        from .userclaims import ClaimFileError, load
+        from casteljau.runner.lang.userclaims import ClaimFileError, load
 
         try:
             doc = load(self.path)
@@ -78,8 +78,8 @@ class ClaimItem(pytest.Item):
         self.claims = claims
 
     def runtest(self) -> None:
-        from .engine import Config, run_claims
-        from .userclaims import finish_record
+        from casteljau.runner.engine import Config, run_claims
+        from casteljau.runner.lang.userclaims import finish_record
 
         opt = self.config.option
         cfg = Config(digits=getattr(opt, "claims_digits", 50), max_n=getattr(opt, "claims_max_n", 12),

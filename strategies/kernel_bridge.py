@@ -21,8 +21,7 @@ from casteljau.kernel.blocks import Blocks
 from casteljau.kernel.check import lin_to_json
 from casteljau.kernel.normal import LeafFail, NeedSplit, terms_vanish
 from casteljau.kernel.terms import distinct_names
-
-from .claim import IndexRange, Interval, Natural, Positive, Real, Triangle
+from casteljau.model.claim import IndexRange, Interval, Natural, Positive, Real, Triangle
 
 MAX_LEAVES = 256
 MAX_DEPTH = 16
@@ -225,7 +224,7 @@ def statement(claim: Any, strat: Any) -> Statement | None:
 
 
 def _statement(claim: Any, strat: Any) -> Statement | None:
-    from .strategies import PolyIdentity, SumIdentity, TermIdentity
+    from casteljau.strategies.core import PolyIdentity, SumIdentity, TermIdentity
 
     symbols = getattr(claim, "symbols", {}) or {}
     sides = getattr(strat, "kernel_sides", None)

@@ -17,7 +17,7 @@ mutated at one place, deterministically (seeded by the claim id):
 ========== ===============================================================================
 
 Each mutant is a copy of the claim with the mutated strategy (``dataclasses.replace``) and the
-id ``<id>~m<k>``; it runs through the engine (:func:`casteljau.proofs.engine.run_claims`, worker
+id ``<id>~m<k>``; it runs through the engine (:func:`casteljau.runner.engine.run_claims`, worker
 processes, per-claim timeout) and is classified
 
 * ``KILLED``: ``REFUTED`` or ``CONFLICT`` -- some method saw it false;
@@ -62,8 +62,8 @@ from typing import Any
 
 import sympy as sp
 
-from .claim import Claim, Verdict
-from .engine import Config, run_claims
+from casteljau.model.claim import Claim, Verdict
+from casteljau.runner.engine import Config, run_claims
 
 PROVED = (Verdict.PROVED_GENERAL.value, Verdict.PROVED_FIXED.value)
 KILLING = (Verdict.REFUTED.value, Verdict.CONFLICT.value)
@@ -347,7 +347,7 @@ def mutants(claim: Claim, per_claim: int = 6, seed: int = 20070310,
 
 
 def _canon(strategy: Any) -> str:
-    from .claim import _canon as canon
+    from casteljau.model.claim import _canon as canon
 
     return canon(strategy)
 
@@ -403,7 +403,7 @@ def _equal_at(a: sp.Expr, b: sp.Expr, rng: random.Random, tries: int = 6,
 
 
 def _param_envs(owner: Any, check_n: int) -> list[dict[sp.Symbol, int]]:
-    from .strategies import N, index_points, naturals
+    from casteljau.strategies.core import N, index_points, naturals
 
     grid = getattr(owner, "grid", None)
     params = getattr(owner, "params", (N,))
@@ -422,8 +422,8 @@ def truth_check(owner: Any, claim: Claim, rng: random.Random, check_n: int = 6
     Returns ``(status, how, counterexample)`` with status ``true`` (at every fixed value
     tried), ``false`` or ``undecided``; uses plain SymPy, none of the engine's provers.
     """
-    from .strategies import index_points
-    from .strategies_rational import exact_point
+    from casteljau.strategies.core import index_points
+    from casteljau.strategies.rational import exact_point
 
     name = type(owner).__name__
     try:
@@ -479,7 +479,7 @@ def truth_check(owner: Any, claim: Claim, rng: random.Random, check_n: int = 6
                         **{str(k): str(v) for k, v in pt.items()}, "lhs": str(lv), "rhs": str(rv)}
             return "true", "equal at 30 seeded rational points", None
         if name == "Telescoping":
-            from .strategies import index_points as ip
+            from casteljau.strategies.core import index_points as ip
 
             pts = ip(owner.domain, check_n)
             lhs = sp.Sum(owner.summand, (owner.var, owner.lo, owner.hi))
@@ -498,7 +498,7 @@ def truth_check(owner: Any, claim: Claim, rng: random.Random, check_n: int = 6
                                                                              "value": str(val)}
             return "true", f"every form >= 0 at {len(pts)} index points", None
         if name == "Nonnegative":
-            from .strategies import Simplex
+            from casteljau.strategies.core import Simplex
 
             pts: list[dict] = []
             vs = owner.region.variables
@@ -585,7 +585,7 @@ def _maps_into_check(owner: Any, rng: random.Random) -> tuple[str, str, dict | N
     into ``B``: exact evaluation of ``B``'s constraints at the image (sampled, not a proof)."""
     import itertools
 
-    from .strategies import Simplex
+    from casteljau.strategies.core import Simplex
 
     A, B = owner.A, owner.B
     vs = A.variables
@@ -802,7 +802,7 @@ def print_report(result: dict[str, Any], file: Any = None) -> None:
 
 
 def _select(docs: list[str] | None, patterns: list[str] | None) -> list[Claim]:
-    from .registry import select
+    from casteljau.runner.registry import select
 
     return select(docs, patterns)
 
@@ -837,7 +837,7 @@ def main(argv: list[str] | None = None) -> int:
         print("casteljau: error: --jobs, --per-claim must be >= 1, --timeout > 0, --max-n >= 0, "
               "--sample >= 0", file=sys.stderr)
         return 2
-    from .registry import UnknownClaim
+    from casteljau.runner.registry import UnknownClaim
 
     try:
         claims = _select(args.doc, args.claim)

@@ -4,9 +4,10 @@ The key of a record is the SHA-256 of
 
 * the claim id and its canonical form (statement, strategy data, domains: :meth:`Claim.canonical`);
 * the run settings that shape the evidence (``digits``, ``max_n``, ``seed``, ``certify``);
-* the **engine fingerprint**: the source of every module of ``casteljau.symbolic``,
-  ``casteljau.numeric`` and the top level of ``casteljau.proofs`` (any change to a prover, the
-  evaluator or the engine invalidates every record);
+* the **engine fingerprint**: the source of every module of ``casteljau.kernel``,
+  ``casteljau.symbolic``, ``casteljau.numeric``, ``casteljau.model``, ``casteljau.strategies``
+  and ``casteljau.runner`` (any change to the kernel, a prover, the evaluator or the engine
+  invalidates every record);
 * the **document fingerprint**: the source of the claim's document package
   (``casteljau.proofs.<key>``), which holds the claim's numeric encoding and its support
   strategies (a change there invalidates that document's records, and only those).
@@ -27,7 +28,7 @@ from pathlib import Path
 from typing import Any
 
 CACHE_VERSION = 2
-_ROOT = Path(__file__).resolve().parent.parent  # the folder holding proofs/, symbolic/, ...
+_ROOT = Path(__file__).resolve().parent.parent  # the folder holding runner/, proofs/, symbolic/, ...
 _UNCACHED = {"TIMEOUT", "ERROR"}
 
 
@@ -57,9 +58,8 @@ def _package_dir(name: str) -> Path:
 @cache
 def engine_fingerprint() -> str:
     files: list[Path] = []
-    for pkg in ("symbolic", "numeric", "kernel"):
-        files += _package_dir(pkg).glob("*.py")
-    files += _package_dir("proofs").glob("*.py")
+    for pkg in ("symbolic", "numeric", "kernel", "model", "strategies", "runner"):
+        files += _package_dir(pkg).rglob("*.py")
     return _hash_files(files)
 
 
@@ -75,7 +75,7 @@ def key(claim: Any, cfg: Any) -> str | None:
     doc_fp = document_fingerprint(claim.doc)
     if doc_fp is None:
         return None
-    from .engine import KNOWN, premises_of
+    from casteljau.runner.engine import KNOWN, premises_of
 
     # a deduction's record depends on its premises' verdicts (decided earlier in the run)
     premises = [[p, KNOWN.get(p)] for p in premises_of(claim.strategy)]

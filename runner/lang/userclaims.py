@@ -12,10 +12,10 @@ Symbols: ``{ type = "real", min = "0", max = "1" }`` (an interval; no bounds: an
 may narrow a domain for itself with ``where = { n = { min = "1" } }``.
 
 Each claim, and each consecutive pair of steps of a derivation (id ``key:deriv/step2->3``),
-becomes a :class:`~casteljau.proofs.claim.Claim` run by the project's engine: sums over declared
-points by :class:`~casteljau.proofs.strategies.SumIdentity`, index identities (integer symbols,
-no points) by :class:`~casteljau.proofs.strategies.TermIdentity`, identities in continuous
-symbols only by :class:`~casteljau.proofs.strategies.PolyIdentity`; the numeric cross-check is the
+becomes a :class:`~casteljau.model.claim.Claim` run by the project's engine: sums over declared
+points by :class:`~casteljau.strategies.core.SumIdentity`, index identities (integer symbols,
+no points) by :class:`~casteljau.strategies.core.TermIdentity`, identities in continuous
+symbols only by :class:`~casteljau.strategies.core.PolyIdentity`; the numeric cross-check is the
 independent mpmath evaluator :mod:`casteljau.numeric.expr` on the same parsed formula.  A method
 that cannot handle a formula reports "failed" (never "proved"), so the verdict falls to the
 level the other methods support.
@@ -40,15 +40,25 @@ import mpmath
 import sympy as sp
 
 from casteljau import numeric as nm
+from casteljau.model.claim import (
+    Claim,
+    IndexRange,
+    Interval,
+    Kind,
+    Natural,
+    Points,
+    Positive,
+    Real,
+    Source,
+    Verdict,
+)
+from casteljau.model.outcome import FAILED, PROVED, REFUTED, NumericOutcome, Outcome
 from casteljau.numeric import expr as nexpr
+from casteljau.runner.lang import exprparse as ep
+from casteljau.strategies import numcheck
+from casteljau.strategies.core import PolyIdentity, SumIdentity, TermIdentity, index_points
 from casteljau.symbolic.exact import NotExact
 from casteljau.symbolic.linear import LinearDomain
-
-from . import exprparse as ep
-from . import numcheck
-from .claim import Claim, IndexRange, Interval, Kind, Natural, Points, Positive, Real, Source, Verdict
-from .outcome import FAILED, PROVED, REFUTED, NumericOutcome, Outcome
-from .strategies import PolyIdentity, SumIdentity, TermIdentity, index_points
 
 __all__ = ["ClaimFileError", "Document", "load", "loads", "finish_record", "localize",
            "EXPECT"]

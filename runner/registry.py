@@ -6,7 +6,7 @@ import fnmatch
 import importlib
 from functools import cache
 
-from .claim import Claim
+from casteljau.model.claim import Claim
 
 #: citation key -> (title, modules holding ``CLAIMS`` in the order of the text)
 DOCUMENTS: dict[str, tuple[str, tuple[str, ...]]] = {

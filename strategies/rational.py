@@ -20,11 +20,10 @@ from typing import Any
 
 import sympy as sp
 
+from casteljau.model.claim import Interval, Positive, Real
+from casteljau.model.outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
+from casteljau.strategies import numcheck
 from casteljau.symbolic.positivity import _coeff_ok, nonneg_box
-
-from . import numcheck
-from .claim import Interval, Positive, Real
-from .outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
 
 
 def _domain_value(dom: Any, rng: random.Random) -> sp.Rational:
@@ -148,7 +147,7 @@ class LinearSolve:
     def kernel_spans(self, claim: Any, max_n: int) -> tuple[None, list]:
         """The equations and ``unknown = printed value`` imply each other (where the nonzero
         parameters are nonzero): the solution set is exactly the printed point."""
-        from .kernel_bridge import directed
+        from casteljau.strategies.kernel_bridge import directed
 
         at = [x - self.solution[x] for x in self.unknowns]
         return None, directed("iff", {}, list(self.equations), at, list(self.unknowns),
@@ -232,8 +231,9 @@ class Deduction:
     exact_check: Callable[[random.Random], tuple[bool, dict | None, str]] | None = None
 
     def prove(self, claim: Any) -> Outcome:
-        from .engine import premise_verdict
+        from .context import RUN
 
+        premise_verdict = RUN.premise_verdict
         if not self.premises:
             return Outcome(FAILED, "deduction", "a deduction needs at least one premise")
         verdicts = {pid: premise_verdict(pid) for pid in self.premises}

@@ -4,7 +4,7 @@ Declare the symbols, state claims and derivations (formulas as text, SymPy-like 
 without ``eval`` exactly as in a claim file), check them with the project's engine, and get one
 :class:`Result` per claim and per derivation step:
 
->>> from casteljau.proofs.api import Notes
+>>> from casteljau.runner.api import Notes
 >>> notes = Notes("mynotes", "Lecture 3: Bernstein polynomials")
 >>> notes.real("t", 0, 1); notes.integer("n", min=0); notes.integer("i", 0, "n")
 >>> notes.claim("pascal", "binomial(n, i)",
@@ -17,7 +17,7 @@ mynotes:pascal PROVED_GENERAL True
 mynotes:unity/step1->2 PROVED_GENERAL True
 mynotes:unity/step2->3 PROVED_FIXED True
 
-A mistake is a :class:`~casteljau.proofs.userclaims.ClaimFileError` when the claims are built
+A mistake is a :class:`~casteljau.runner.lang.userclaims.ClaimFileError` when the claims are built
 (by :meth:`Notes.document` or :meth:`Notes.check`); a false step is a result with
 ``verdict == Verdict.REFUTED`` whose ``message`` names the step, the counterexample and the
 difference of the two sides.
@@ -28,9 +28,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-from .claim import Verdict
-from .engine import Config, run_claims
-from .userclaims import Document, _Builder, finish_record
+from casteljau.model.claim import Verdict
+from casteljau.runner.engine import Config, run_claims
+from casteljau.runner.lang.userclaims import Document, _Builder, finish_record
 
 __all__ = ["Notes", "Result", "check_document", "Verdict"]
 
@@ -127,7 +127,7 @@ class Notes:
 
 
 def check_document(doc: Document, cfg: Config | None = None) -> list[Result]:
-    """Run a loaded document (from :func:`casteljau.proofs.userclaims.load` or :class:`Notes`)."""
+    """Run a loaded document (from :func:`casteljau.runner.lang.userclaims.load` or :class:`Notes`)."""
     cfg = cfg or Config()
     out = []
     for claim, rec in zip(doc.claims, run_claims(doc.claims, cfg), strict=True):

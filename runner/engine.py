@@ -34,10 +34,10 @@ from typing import Any
 import mpmath
 
 from casteljau import kernel
-
-from . import kernel_bridge, trace
-from .claim import Claim, Verdict
-from .outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
+from casteljau.model.claim import Claim, Verdict
+from casteljau.model.outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
+from casteljau.strategies import kernel_bridge, trace
+from casteljau.strategies.context import RUN
 
 
 @dataclass
@@ -47,8 +47,8 @@ class Config:
     seed: int = 20070310
     timeout: float = 600.0
     jobs: int = 1
-    cache: str | None = None  # directory of the proof cache (casteljau.proofs.cache); None: off
-    certify: bool = False  # also enclose lhs - rhs in arb balls (casteljau.proofs.certify)
+    cache: str | None = None  # directory of the proof cache (casteljau.runner.cache); None: off
+    certify: bool = False  # also enclose lhs - rhs in arb balls (casteljau.runner.certify)
 
 
 def combine(general: Outcome, exact: Outcome, numeric: NumericOutcome | None) -> tuple[Verdict, str]:
@@ -110,7 +110,7 @@ def numeric_at(claim: Claim, cex: dict[str, Any], cfg: Config) -> bool | None:
     None if the point cannot be rebuilt numerically (control points are not)."""
     from fractions import Fraction
 
-    from . import numcheck
+    from casteljau.strategies import numcheck
 
     if claim.numeric is None or "lhs" not in cex or "rhs" not in cex:
         return None
@@ -173,6 +173,7 @@ def run_claim(claim: Claim, cfg: Config) -> dict[str, Any]:
     (:func:`attest`), else it counts as failed."""
     t0 = time.perf_counter()
     CURRENT[0] = cfg
+    RUN.max_n, RUN.premise_verdict = cfg.max_n, premise_verdict
     rng = random.Random(f"{cfg.seed}:{claim.id}")
     strat = claim.strategy
     kernel_rec: dict[str, Any] = {}
@@ -223,7 +224,7 @@ def run_claim(claim: Claim, cfg: Config) -> dict[str, Any]:
     certified = None
     counterexample = exact.counterexample if exact.status == REFUTED else None
     if cfg.certify and not errors:
-        from .certify import certify
+        from casteljau.runner.certify import certify
 
         certified, err4 = _safe(certify, claim, cfg.digits, cfg.seed)
         if err4:
@@ -350,7 +351,7 @@ _ACTIVE: list[str] = []
 def premise_verdict(claim_id: str, cfg: Config | None = None) -> str:
     """The verdict of a premise: that claim's verdict under the same settings (from this run, or
     by running it here with the run's settings: the same answer whatever ``--jobs``/``--claim``)."""
-    from .registry import by_id
+    from casteljau.runner.registry import by_id
 
     if claim_id not in KNOWN:
         if claim_id in _ACTIVE:
@@ -439,7 +440,7 @@ def kernel_outcomes(st: Any, cfg: Config, rec: dict[str, Any], cofactors: list |
 
 def is_project_claim(claim: Claim) -> bool:
     """A claim of one of the project's documents (not of a user's claim file)."""
-    from .cache import document_fingerprint
+    from casteljau.runner.cache import document_fingerprint
 
     try:
         return document_fingerprint(claim.doc) is not None
@@ -456,7 +457,7 @@ def _cert_for(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any, d
 
 
 def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any, dict[str, Any]] | None:
-    from .strategies_rational import AllOf, Argued, Deduction
+    from casteljau.strategies.rational import AllOf, Argued, Deduction
 
     st = kernel_bridge.statement(claim, strat) if strat is not claim.strategy else None
     if st is not None:
@@ -467,7 +468,7 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
         else:
             cert = fixed_check(st, cfg, _cofactors_json(st, cof))[0]
         return (st, cert) if cert is not None else None
-    from .strategies import Box, Nonnegative, Simplex
+    from casteljau.strategies.core import Box, Nonnegative, Simplex
 
     own_cert = getattr(strat, "kernel_cert", None)
     if callable(own_cert):  # the strategy states its certificate (a statement inside it)
@@ -480,7 +481,7 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
                       "box": [str(v) for v in region.variables] if isinstance(region, Box) else [],
                       "simplex": [str(region.x), str(region.y)] if isinstance(region, Simplex) else [],
                       "positive": []}
-    from .strategies import Inclusion, MapsInto, SetEquality
+    from casteljau.strategies.core import Inclusion, MapsInto, SetEquality
 
     if isinstance(strat, MapsInto):  # no indices: one certificate for both methods
         return None, maps_certificate(strat.A, strat.B, strat.pieces)
@@ -499,7 +500,7 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
                 parts.append({"statement": None if sub[0] is None else sub[0].to_json(),
                               "cert": sub[1]})
         return None, {"kind": "all", "parts": parts}
-    from .strategies_rational import Sign, Squares
+    from casteljau.strategies.rational import Sign, Squares
 
     # statements without indices: the certificate of the general proof covers every value
     if isinstance(strat, Sign):
@@ -601,7 +602,7 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
 
 def maps_certificate(A: Any, B: Any, pieces: Any) -> dict[str, Any]:
     """The kernel's ``maps`` certificate of a piecewise map ``A -> B`` (see ``check_maps``)."""
-    from .strategies import Box
+    from casteljau.strategies.core import Box
 
     J = kernel_bridge.to_json_term
 
@@ -652,7 +653,7 @@ def run_claims(claims: list[Claim], cfg: Config, progress=None) -> list[dict[str
     results: dict[str, dict[str, Any]] = {}
     store = None
     if cfg.cache is not None:
-        from .cache import ProofCache
+        from casteljau.runner.cache import ProofCache
 
         store = ProofCache(cfg.cache)
     CURRENT[0] = cfg

@@ -14,7 +14,7 @@ import json
 from dataclasses import dataclass
 from typing import Any
 
-from .claim import Verdict
+from casteljau.model.claim import Verdict
 
 SCHEMA_VERSION = 1
 

@@ -40,9 +40,8 @@ import mpmath
 import sympy as sp
 
 from casteljau import numeric as nm
-
-from .claim import Derived, IndexRange, Interval, Natural, Points, Positive, Real, Triangle
-from .outcome import NumericOutcome
+from casteljau.model.claim import Derived, IndexRange, Interval, Natural, Points, Positive, Real, Triangle
+from casteljau.model.outcome import NumericOutcome
 
 
 def tolerance(digits: int) -> mpmath.mpf:

@@ -26,9 +26,8 @@ from typing import Any
 import flint
 import sympy as sp
 
+from casteljau.strategies.numcheck import samples
 from casteljau.symbolic.functions import Binomial, bern
-
-from .numcheck import samples
 
 
 class NotCertifiable(Exception):

@@ -2,7 +2,7 @@
 
 Bad input (an unknown document or claim id, a bad option value) gets one error line
 ``casteljau: error: ...`` and exit status 2, and nothing is written.  ``check FILE...`` runs a
-user's claim files (:mod:`casteljau.proofs.userclaims`); a file that cannot be read is one line
+user's claim files (:mod:`casteljau.runner.lang.userclaims`); a file that cannot be read is one line
 ``FILE:LINE:COLUMN: what is wrong`` per file, exit status 2, and nothing is checked or written.
 """
 
@@ -18,11 +18,12 @@ import tempfile
 from collections import Counter
 from typing import Any
 
+from casteljau.model.claim import Verdict
+from casteljau.runner.engine import Config, run_claims
+from casteljau.runner.registry import DOCUMENTS, UnknownClaim, by_id, select
+from casteljau.runner.regression import SCHEMA_VERSION, BaselineError
+
 from . import ENGINE_VERSION, __version__
-from .claim import Verdict
-from .engine import Config, run_claims
-from .registry import DOCUMENTS, UnknownClaim, by_id, select
-from .regression import SCHEMA_VERSION, BaselineError
 
 SHOWN = (Verdict.REFUTED, Verdict.CONFLICT, Verdict.TIMEOUT, Verdict.ERROR)
 
@@ -289,7 +290,7 @@ def _execute(args: argparse.Namespace, claims: list) -> list[dict[str, Any]]:
 
 
 def _config(args: argparse.Namespace) -> Config:
-    from .cache import default_dir
+    from casteljau.runner.cache import default_dir
 
     cache = None
     if not getattr(args, "no_cache", True):
@@ -299,7 +300,7 @@ def _config(args: argparse.Namespace) -> Config:
 
 
 def cmd_run(args: argparse.Namespace, argv: list[str]) -> int:
-    from .regression import baseline_of, compare, improvements, load_baseline
+    from casteljau.runner.regression import baseline_of, compare, improvements, load_baseline
 
     claims = select(args.doc, args.claim)
     for path, opt in ((args.json, "--json"), (args.update_baseline, "--update-baseline")):
@@ -341,7 +342,7 @@ class ClaimFilesError(Exception):
 
 def load_claim_files(paths: list[str]) -> list[Any]:
     """Load every claim file; raise :class:`ClaimFilesError` listing each bad file's error."""
-    from .userclaims import ClaimFileError, load
+    from casteljau.runner.lang.userclaims import ClaimFileError, load
 
     docs, errors, seen = [], [], {}
     for path in paths:
@@ -363,7 +364,7 @@ def load_claim_files(paths: list[str]) -> list[Any]:
 
 
 def run_claim_files(args: argparse.Namespace, docs: list[Any]) -> list[dict[str, Any]]:
-    from .userclaims import finish_record
+    from casteljau.runner.lang.userclaims import finish_record
 
     claims = [c for d in docs for c in d.claims]
     records = _execute(args, claims)
@@ -487,7 +488,7 @@ def main(argv: list[str] | None = None) -> int:
 
         return subprocess.call([sys.executable, "-m", "casteljau.kernel.recheck", *argv[1:]])
     if argv[:1] == ["selftest"]:  # its own options (argparse cannot pass them through)
-        from .selftest import main as selftest_main
+        from casteljau.runner.selftest import main as selftest_main
 
         return selftest_main(argv[1:])
     try:

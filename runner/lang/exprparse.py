@@ -1,6 +1,6 @@
 r"""Parsing a user's formulas without ``eval``: two lark grammars, a neutral AST, a SymPy backend.
 
-A user's claim file (:mod:`casteljau.proofs.userclaims`) holds formulas as text, in a
+A user's claim file (:mod:`casteljau.runner.lang.userclaims`) holds formulas as text, in a
 SymPy-like syntax (``binomial(n, i)*t**i*(1-t)**(n-i)``, ``Sum(b[j]*t**j, (j, 0, n))``) or in a
 LaTeX subset (``\binom{n}{j} t^j (1-t)^{n-j}``, ``\sum_{j=0}^{n}``, ``\frac``, ``\cdot``,
 ``\sqrt``, ``b_{i+j}``).  The text is never given to ``eval``, ``exec``, ``sympify`` or
