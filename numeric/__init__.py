@@ -1,7 +1,9 @@
 """Independent arbitrary-precision evaluator (mpmath). Never imports symbolic.
 
 Layers (each imports only the ones above it, plus stdlib, mpmath and numpy):
-`precision` -> `bernstein` -> `sampling` -> `patches`; `maps` uses `precision` only.
+`precision` -> `bernstein` -> `sampling` -> `nets` (triangular control nets).
+A document's own evaluators live with the document (kms2007's four representations B0-B3 and
+its parameter maps: ``casteljau.proofs.kms2007.patches`` / ``.maps``).
 Curves: `rational`, `curves`; surfaces: `tensor` (tensor-product patches, jaklic2013 ch. 4),
 `triangular` (triangular patches, ch. 5), `simplex` (B-forms and blossoms in R^m, ch. 6);
 `fast` (numpy float fast paths: VS, Woźny–Chudy,
@@ -24,18 +26,8 @@ from .curves import (
     reduce_forward,
     subdivide,
 )
-from .maps import (
-    in_square,
-    in_triangle,
-    map3,
-    map3_inverse,
-    map6,
-    map6_inverse,
-    map8,
-    map8_inverse,
-)
-from .patches import B0, B1, B2, B3, B0_casteljau, Net, degree, random_net
-from .precision import one_minus, rel_diff, to_mpf, workdps
+from .nets import Net, degree, random_net
+from .precision import exact_or_mpf, one_minus, rel_diff, to_mpf, workdps
 from .rational import (
     barycentric_weights2,
     homogeneous_lift,
@@ -53,6 +45,8 @@ from .sampling import (
     grid_square,
     grid_triangle,
     hausdorff,
+    in_square,
+    in_triangle,
     random_point_square,
     random_point_triangle,
     random_rational,
@@ -63,6 +57,7 @@ __all__ = [
     "to_mpf",
     "one_minus",
     "rel_diff",
+    "exact_or_mpf",
     "binom",
     "multinomial",
     "bernstein",
@@ -70,18 +65,7 @@ __all__ = [
     "tri_bernstein",
     "Net",
     "degree",
-    "B0",
-    "B0_casteljau",
-    "B1",
-    "B2",
-    "B3",
     "random_net",
-    "map3",
-    "map3_inverse",
-    "map6",
-    "map6_inverse",
-    "map8",
-    "map8_inverse",
     "in_triangle",
     "in_square",
     "EXACT_PAIRS_LIMIT",

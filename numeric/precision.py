@@ -13,7 +13,8 @@ from fractions import Fraction
 
 import mpmath
 
-__all__ = ["workdps", "to_mpf", "one_minus", "rel_diff"]
+__all__ = [
+    "exact_or_mpf","workdps", "to_mpf", "one_minus", "rel_diff"]
 
 
 @contextmanager
@@ -100,3 +101,14 @@ def rel_diff(a: object, b: object) -> mpmath.mpf:
     num = max(abs(x - y) for x, y in zip(va, vb, strict=True))
     den = max([mpmath.mpf(1)] + [abs(x) for x in va] + [abs(y) for y in vb])
     return num / den
+
+
+def exact_or_mpf(*xs: object) -> list:
+    """All-rational inputs -> Fractions (exact arithmetic); anything else -> everything to mpf.
+
+    >>> exact_or_mpf(1, Fraction(1, 2)), exact_or_mpf(1, "0.5")
+    ([Fraction(1, 1), Fraction(1, 2)], [mpf('1.0'), mpf('0.5')])
+    """
+    if all(isinstance(x, numbers.Rational) for x in xs):
+        return [Fraction(x) for x in xs]  # type: ignore[arg-type]
+    return [to_mpf(x) for x in xs]

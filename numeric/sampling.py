@@ -13,10 +13,12 @@ from fractions import Fraction
 import mpmath
 import numpy as np
 
-from .precision import to_mpf
+from .precision import exact_or_mpf, to_mpf
 
 __all__ = [
     "EXACT_PAIRS_LIMIT",
+    "in_triangle",
+    "in_square",
     "random_rational",
     "random_point_square",
     "random_point_triangle",
@@ -163,3 +165,23 @@ def hausdorff(
     if exact is None:
         exact = len(A) * len(B) <= EXACT_PAIRS_LIMIT
     return _hausdorff_exact(A, B) if exact else _hausdorff_float(A, B)
+
+
+def in_triangle(x: object, y: object, tol: object = 0) -> bool:
+    """(x, y) in Δ = {x >= 0, y >= 0, x + y <= 1}, up to ``tol`` (exact by default).
+
+    >>> in_triangle(Fraction(1, 2), Fraction(1, 2)), in_triangle(Fraction(1, 2), Fraction(2, 3))
+    (True, False)
+    """
+    x, y, tol = exact_or_mpf(x, y, tol)
+    return x >= -tol and y >= -tol and x + y <= 1 + tol
+
+
+def in_square(u: object, v: object, tol: object = 0) -> bool:
+    """(u, v) in Q = [0, 1]^2, up to ``tol`` (exact by default).
+
+    >>> in_square(0, 1), in_square(Fraction(-1, 10**9), 0), in_square(-1e-9, 0, tol=1e-6)
+    (True, False, True)
+    """
+    u, v, tol = exact_or_mpf(u, v, tol)
+    return -tol <= u <= 1 + tol and -tol <= v <= 1 + tol

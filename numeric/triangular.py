@@ -7,7 +7,7 @@ evaluated in homogeneous form, so ``u + v + w = 1`` is *not* enforced (a directi
 ``d = (d, e, f)`` with ``d + e + f = 0`` is a legal blossom argument, (5.15)-(5.20)).  Results are
 tuples of mpf at the current precision (see :func:`casteljau.numeric.workdps`).
 
-:mod:`casteljau.numeric.patches` holds the kms2007 nets ``{(i, j): P}`` with ``k = n - i - j``;
+:mod:`casteljau.numeric.nets` holds the nets ``{(i, j): P}`` with ``k = n - i - j``;
 :func:`from_ij_net` converts one to this module's keys.
 """
 
@@ -42,7 +42,6 @@ __all__ = [
     "rational_tri_casteljau",
     "weight_points",
     "rational_directional_derivative",
-    "slika_5_2_data",
 ]
 
 TriNet = Mapping[tuple[int, int, int], Sequence[object]]
@@ -442,24 +441,3 @@ def rational_directional_derivative(net: TriNet, weights: Mapping[tuple[int, int
             acc = [a - c * dP[jj][dim] * y for a, y in zip(acc, vals[q - jj], strict=True)]
         vals.append(tuple(a / w0 for a in acc))
     return vals[r]
-
-
-def slika_5_2_data(m: int = 12) -> dict[str, object]:
-    """Data of Slika 5.2 (a cubic triangular patch with its control net): the net (exact
-    Fractions), the net's triangles as index triples, and the patch sampled at the points
-    ``(i, j, k)/m`` of the domain.
-
-    >>> data = slika_5_2_data(3)
-    >>> len(data["net"]), len(data["net_triangles"]), len(data["surface"])
-    (10, 9, 10)
-    """
-    F = Fraction
-    net = {(i, j, k): (F(i - k, 3) + F(j, 6), F(j, 3), F(i * j + j * k + k * i, 4) - F(j * j, 9))
-           for i, j, k in multi_indices(3)}
-    tris = []
-    for i, j, k in multi_indices(2):  # upward triangles
-        tris.append(((i + 1, j, k), (i, j + 1, k), (i, j, k + 1)))
-    for i, j, k in multi_indices(1):  # downward triangles
-        tris.append(((i + 1, j + 1, k), (i + 1, j, k + 1), (i, j + 1, k + 1)))
-    surface = {(i, j, k): tri_bezier(net, (F(i, m), F(j, m), F(k, m))) for i, j, k in multi_indices(m)}
-    return {"net": net, "net_triangles": tris, "surface": surface}

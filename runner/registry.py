@@ -8,21 +8,28 @@ from functools import cache
 
 from casteljau.model.claim import Claim
 
-#: citation key -> (title, modules holding ``CLAIMS`` in the order of the text)
-DOCUMENTS: dict[str, tuple[str, tuple[str, ...]]] = {
-    "kms2007": (
-        "Kapelyukhin, Malozemov, Sergeev: Bézier surfaces on a triangle. Reparametrization (2007)",
-        ("sec1", "sec2", "sec3", "sec4", "sec5"),
-    ),
-    "gms2006": (
-        "Grigoriev, Malozemov, Sergeev: Can a circle be built with Bézier curves? (2006)",
-        ("sec1", "sec2", "sec3", "sec4"),
-    ),
-    "jaklic2013": (
-        "Jaklič: Curves and surfaces in computer-aided geometric design (lecture notes, 2013)",
-        ("ch2", "ch3_bernstein", "ch3_blossom", "ch3_rational", "ch4", "ch5", "ch6"),
-    ),
-}
+
+def _discover() -> dict[str, tuple[str, tuple[str, ...]]]:
+    """Every package under :mod:`casteljau.proofs` is a document: its ``TITLE`` and ``PARTS``
+    (the modules holding ``CLAIMS``, in the order of the text).  A new document is one folder."""
+    import pkgutil
+
+    import casteljau.proofs as root
+
+    out = {}
+    for info in sorted(pkgutil.iter_modules(root.__path__), key=lambda m: m.name):
+        if not info.ispkg:
+            continue
+        pkg = importlib.import_module(f"casteljau.proofs.{info.name}")
+        title, parts = getattr(pkg, "TITLE", None), getattr(pkg, "PARTS", None)
+        if not isinstance(title, str) or not parts:
+            raise ValueError(f"document package casteljau.proofs.{info.name} lacks TITLE or PARTS")
+        out[info.name] = (title, tuple(parts))
+    return out
+
+
+#: citation key -> (title, modules holding ``CLAIMS`` in the order of the text), discovered
+DOCUMENTS: dict[str, tuple[str, tuple[str, ...]]] = _discover()
 
 
 class UnknownClaim(LookupError):

@@ -685,7 +685,7 @@ class Definition:
     net: Callable[..., set[tuple[int, ...]]]
     params: tuple[sp.Symbol, ...] = (N,)
     #: the evaluator's value at a numeric sample ``S`` (a tuple of coordinates), e.g.
-    #: ``lambda S: nm.B2(S.P_exact, S.exact["s"], S.exact["t"])``: the definition, evaluated
+    #: ``lambda S: B2(S.P_exact, S.exact["s"], S.exact["t"])`` (kms2007): the definition, evaluated
     #: exactly on the same net and values, must agree with it
     reference: Callable[[Any], Any] | None = None
 

@@ -31,6 +31,8 @@ from casteljau.model.claim import (
     Verdict,
 )
 from casteljau.model.outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
+from casteljau.proofs.kms2007 import maps as km
+from casteljau.proofs.kms2007 import patches as kp
 from casteljau.runner.engine import Config, combine, run_claim, run_claims
 from casteljau.runner.registry import select
 from casteljau.strategies.core import (
@@ -137,8 +139,8 @@ def swap_claim() -> Claim:
 
 def b1_b0_claim() -> Claim:
     return make("B1=B0(3)", SumIdentity(B0, B1, (u, v), subs={X: u, Y: (1 - u) * v}),
-                lambda S: (nm.B0(S.P_exact, *nm.map3(S.exact["u"], S.exact["v"])),
-                           nm.B1(S.P_exact, S.exact["u"], S.exact["v"])), SYM_NET_UV)
+                lambda S: (kp.B0(S.P_exact, *km.map3(S.exact["u"], S.exact["v"])),
+                           kp.B1(S.P_exact, S.exact["u"], S.exact["v"])), SYM_NET_UV)
 
 
 def poly_claim() -> Claim:
@@ -279,8 +281,8 @@ def _sum_cex_check(rec: dict, left, right) -> None:
 
 def test_b2_vs_b3_is_refuted():
     claim = make("B2=B3", SumIdentity(B2, B3, (s, t)),
-                 lambda S: (nm.B2(S.P_exact, S.exact["s"], S.exact["t"]),
-                            nm.B3(S.P_exact, S.exact["s"], S.exact["t"])), SYM_ST,
+                 lambda S: (kp.B2(S.P_exact, S.exact["s"], S.exact["t"]),
+                            kp.B3(S.P_exact, S.exact["s"], S.exact["t"])), SYM_ST,
                  expect=Verdict.REFUTED)
     rec = run_claim(claim, CFG)
     _assert_refuted(rec)

@@ -8,12 +8,14 @@ import mpmath
 import pytest
 
 from casteljau import numeric as nm
+from casteljau.proofs.kms2007 import figures as kms_figs
+from casteljau.proofs.kms2007 import patches as kp
 from casteljau.proofs.kms2007.sec5 import figure_net
 from casteljau.report import figures as figs
 
 TOL = 1e-9
 DOCS = ["kms2007", "gms2006"]
-# the geometry of the source figures, restated here independently of report/figures.py
+# the geometry of the source figures, restated here independently of the documents' figures.py
 CIRCLE = [(1, 0), (1, 1), (0, 1)]  # gms2006 Fig. 1: P0(r, 0), P1(r, r), P2(0, r), r = 1
 FRAME = [(0, 0), (2, 0), (Fraction(3, 5), Fraction(3, 2))]  # gms2006 Fig. 2: x1 = 2, x2 = 0.6, y2 = 1.5
 
@@ -34,7 +36,7 @@ def _expected(fig, params):
     net = figure_net()
     with mpmath.workdps(18):
         if tag in ("B0", "B1", "B2", "B3"):
-            return _floats(getattr(nm, tag)(net, *vals))
+            return _floats(getattr(kp, tag)(net, *vals))
         if tag == "net":
             return _floats(nm.to_mpf(c) for c in net[tuple(vals)])
         if tag == "polygon":
@@ -122,7 +124,7 @@ def test_kms2007_figures_share_view_and_axis_limits_containing_the_net(built):
     assert len({f.limits for f in kms}) == 1 and len({f.view for f in kms}) == 1
     lim = kms[0].limits
     assert lim is not None and len(lim) == 3
-    assert lim == figs.kms2007_axis_limits(figure_net())
+    assert lim == kms_figs.axis_limits(figure_net())
     for p in figure_net().values():
         assert all(lo <= float(c) <= hi for c, (lo, hi) in zip(p, lim, strict=True))
     for f in kms:  # the sampled surface points lie in the box too (convex hull property)
@@ -157,9 +159,9 @@ def test_dispatch_unknown_keys_and_repeats(tmp_path):
 
 
 def test_step_parameter(tmp_path):
-    fs = figs.kms2007_figures(tmp_path, m=4)
+    fs = kms_figs.figures(tmp_path, m=4)
     assert len(fs) == 4 and all("1/4" in f.caption for f in fs)
     grid = {p for p in nm.grid_square(4)}
     assert all(tuple(p[1:]) in grid for f in fs[1:] for p, _ in f.samples if p[0] != "net")
     with pytest.raises(ValueError):
-        figs.kms2007_figures(tmp_path, m=0)
+        kms_figs.figures(tmp_path, m=0)

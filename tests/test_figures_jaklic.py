@@ -7,8 +7,9 @@ from fractions import Fraction
 import mpmath
 
 from casteljau import numeric as nm
-from casteljau.numeric.triangular import slika_5_2_data
-from casteljau.report.figures import JAK_POLYGON, all_figures, jaklic2013_figures
+from casteljau.proofs.jaklic2013.figures import JAK_POLYGON, slika_5_2_data
+from casteljau.proofs.jaklic2013.figures import figures as jaklic2013_figures
+from casteljau.report.figures import all_figures
 
 
 def test_jaklic_figures_are_the_evaluators_values(tmp_path):

@@ -16,11 +16,6 @@ import mpmath
 import pytest
 
 from casteljau.numeric import (
-    B0,
-    B1,
-    B2,
-    B3,
-    B0_casteljau,
     bernstein,
     bernstein_basis,
     binom,
@@ -32,12 +27,6 @@ from casteljau.numeric import (
     hausdorff,
     in_square,
     in_triangle,
-    map3,
-    map3_inverse,
-    map6,
-    map6_inverse,
-    map8,
-    map8_inverse,
     multinomial,
     one_minus,
     random_net,
@@ -49,12 +38,16 @@ from casteljau.numeric import (
     tri_bernstein,
     workdps,
 )
+from casteljau.proofs.kms2007.maps import map3, map3_inverse, map6, map6_inverse, map8, map8_inverse
+from casteljau.proofs.kms2007.patches import B0, B1, B2, B3, B0_casteljau
 
 DIGITS = [15, 50, 200]
 DEGREES = range(7)
 NUMERIC_DIR = Path(__file__).resolve().parents[1] / "numeric"
-MODULES = ["precision", "bernstein", "maps", "sampling", "patches", "rational", "conics", "curves", "expr",
+MODULES = ["precision", "bernstein", "sampling", "nets", "rational", "conics", "curves", "expr",
            "tensor", "triangular", "fast", "simplex"]
+#: a document's own evaluators (its numeric side): only casteljau.numeric, mpmath and stdlib
+DOCUMENT_NUMERIC = ["casteljau.proofs.kms2007.patches", "casteljau.proofs.kms2007.maps"]
 
 
 # --- exact references (independent of the module) -------------------------------------------
@@ -470,11 +463,28 @@ def test_hausdorff() -> None:
 # --- hygiene --------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("name", MODULES)
+@pytest.mark.parametrize("name", MODULES + DOCUMENT_NUMERIC)
 def test_doctests(name: str) -> None:
-    module = importlib.import_module(f"casteljau.numeric.{name}")
+    module = importlib.import_module(name if "." in name else f"casteljau.numeric.{name}")
     result = doctest.testmod(module, optionflags=doctest.ELLIPSIS)
     assert result.attempted > 0 and result.failed == 0
+
+
+@pytest.mark.parametrize("name", DOCUMENT_NUMERIC)
+def test_a_documents_evaluators_import_only_the_numeric_side(name: str) -> None:
+    path = Path(importlib.import_module(name).__file__)
+    allowed = set(sys.stdlib_module_names) | {"mpmath", "__future__"}
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            mods = [a.name for a in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            assert node.level == 0, f"{path.name}: relative import"
+            mods = [node.module or ""]
+        else:
+            continue
+        for mod in mods:
+            assert mod.split(".")[0] in allowed or mod == "casteljau.numeric" or mod.startswith(
+                "casteljau.numeric."), (path.name, mod)
 
 
 def test_numeric_imports_only_stdlib_mpmath_numpy() -> None:

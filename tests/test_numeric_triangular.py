@@ -271,8 +271,6 @@ def test_net_validation_and_conversion():
     net = tr.from_ij_net({(0, 0): (1,), (1, 0): (2,), (0, 1): (3,)})
     assert net == {(0, 0, 1): (1,), (1, 0, 0): (2,), (0, 1, 0): (3,)}
     assert tr.multi_indices(2) == [(0, 0, 2), (1, 0, 1), (2, 0, 0), (0, 1, 1), (1, 1, 0), (0, 2, 0)]
-    data = tr.slika_5_2_data(4)
-    assert len(data["surface"]) == 15
 
 
 def test_doctests():

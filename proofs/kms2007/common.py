@@ -29,6 +29,9 @@ from casteljau.model.claim import Claim, Interval, Kind, Natural, Points, Source
 from casteljau.strategies.core import Box, Inclusion, N, Piece, SetEquality, SumIdentity
 from casteljau.symbolic.functions import C, bern
 
+from . import maps as km
+from . import patches as kp
+
 KEY = "kms2007"
 n = N
 i, j, k = sp.symbols("i j k", integer=True)
@@ -97,11 +100,11 @@ def cb(m: int, kk: int) -> int:
 
 def on6(S: Any) -> tuple[Any, Any]:
     """(s, t) related to the sample's (u, v) by (6), as the evaluator computes it."""
-    return nm.map6(S.exact["u"], S.exact["v"])
+    return km.map6(S.exact["u"], S.exact["v"])
 
 
 def on8(S: Any) -> tuple[Any, Any]:
-    return nm.map8(S.exact["u"], S.exact["v"])
+    return km.map8(S.exact["u"], S.exact["v"])
 
 
 def exact_on(rel_map: Callable[[Fraction, Fraction], tuple[Fraction, Fraction]]
@@ -197,11 +200,11 @@ def square_equality(G: sp.Expr, G_num: Callable, alpha: tuple[Piece, ...], beta:
         forward=Inclusion(B1, uv, G, st, alpha, text=forward),
         backward=Inclusion(G, st, B1, uv, beta, text=backward),
         numeric_check=set_numeric(
-            inclusion_numeric(nm.B1, G_num, lambda r, a, b: num_map(a, b), square_sample,
+            inclusion_numeric(kp.B1, G_num, lambda r, a, b: num_map(a, b), square_sample,
                               nm.in_square),
-            inclusion_numeric(G_num, nm.B1, lambda r, a, b: num_inverse(a, b), square_sample,
+            inclusion_numeric(G_num, kp.B1, lambda r, a, b: num_inverse(a, b), square_sample,
                               nm.in_square),
-            lambda net, m: [nm.B1(net, *p) for p in nm.grid_square(m)],
+            lambda net, m: [kp.B1(net, *p) for p in nm.grid_square(m)],
             lambda net, m: [G_num(net, *p) for p in nm.grid_square(m)],
         ),
     )

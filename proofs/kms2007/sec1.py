@@ -9,6 +9,7 @@ from casteljau import numeric as nm
 from casteljau.model.claim import Claim, Kind, Verdict
 from casteljau.strategies.core import Definition
 
+from . import patches as kp
 from .common import B0, NET, TRI, P, src, tri_net, vsum, x, y
 
 __all__ = ["CLAIMS"]
@@ -16,7 +17,7 @@ __all__ = ["CLAIMS"]
 
 def _eq1(S):
     lhs = vsum(S, lambda a, b: nm.tri_bernstein(a, b, S.n, S.x, S.y))
-    return lhs, nm.B0_casteljau(S.P_exact, S.exact["x"], S.exact["y"])
+    return lhs, kp.B0_casteljau(S.P_exact, S.exact["x"], S.exact["y"])
 
 
 CLAIMS = [
@@ -29,7 +30,7 @@ CLAIMS = [
         latex=r"B_0(x,y) = " + __import__("sympy").latex(B0),
         symbols={**NET, **TRI},
         strategy=Definition(B0, (x, y), P, net=tri_net,
-                            reference=lambda S: nm.B0_casteljau(S.P_exact, S.exact["x"], S.exact["y"])),
+                            reference=lambda S: kp.B0_casteljau(S.P_exact, S.exact["x"], S.exact["y"])),
         numeric=_eq1,
         expect=Verdict.PROVED_FIXED,
         note="A definition has no truth value; checked: the weights sum to 1 for each n <= max_n "

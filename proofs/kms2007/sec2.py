@@ -34,6 +34,8 @@ from casteljau.strategies.core import (
 )
 from casteljau.symbolic.linear import LinearDomain
 
+from . import maps as km
+from . import patches as kp
 from .common import (
     B0,
     B1,
@@ -75,7 +77,7 @@ SQ, TR = Box((u, v)), Simplex(x, y)
 
 def _b1(S):
     return (vsum(S, lambda a, b: cb(S.n, a) * S.u**a * (1 - S.u) ** (S.n - a) * cb(S.n - a, b)
-                 * S.v**b * (1 - S.v) ** (S.n - a - b)), nm.B1(S.P_exact, S.exact["u"], S.exact["v"]))
+                 * S.v**b * (1 - S.v) ** (S.n - a - b)), kp.B1(S.P_exact, S.exact["u"], S.exact["v"]))
 
 
 # Proposition 1 as a set equality: both inclusions, as the text proves them.
@@ -88,13 +90,13 @@ PROP1 = SetEquality(
               text="x = 1: u = 1, any v"),
     ), text="B0(Delta) in B1(Q) by the inverse of (3), x = 1 treated apart"),
     numeric_check=set_numeric(
-        inclusion_numeric(nm.B1, nm.B0, lambda r, a, b: nm.map3(a, b), square_sample,
+        inclusion_numeric(kp.B1, kp.B0, lambda r, a, b: km.map3(a, b), square_sample,
                           nm.in_triangle),
-        inclusion_numeric(nm.B0, nm.B1,
-                          lambda r, a, b: nm.map3_inverse(a, b, nm.random_rational(r)),
+        inclusion_numeric(kp.B0, kp.B1,
+                          lambda r, a, b: km.map3_inverse(a, b, nm.random_rational(r)),
                           triangle_sample, nm.in_square),
-        lambda net, m: [nm.B0(net, *p) for p in nm.grid_triangle(m)],
-        lambda net, m: [nm.B1(net, *p) for p in nm.grid_square(m)],
+        lambda net, m: [kp.B0(net, *p) for p in nm.grid_triangle(m)],
+        lambda net, m: [kp.B1(net, *p) for p in nm.grid_square(m)],
     ),
 )
 
@@ -106,7 +108,7 @@ CLAIMS: list[Claim] = [
         source=src(SEC, "def. B1", "B1(u,v) = sum sum P_ij b_i^n(u) b_j^{n-i}(v)"),
         kind=Kind.DEFINITION, statement=B1, latex=r"B_1(u,v) = " + sp.latex(B1),
         symbols={**NET, **SQ_UV}, strategy=Definition(B1, (u, v), P, net=tri_net,
-                            reference=lambda S: nm.B1(S.P_exact, S.exact["u"], S.exact["v"])), numeric=_b1,
+                            reference=lambda S: kp.B1(S.P_exact, S.exact["u"], S.exact["v"])), numeric=_b1,
         expect=Verdict.PROVED_FIXED,
         note="A definition: checked that the weights sum to 1 exactly for each n <= max_n, and "
              "that the printed basis agrees with the evaluator.",
@@ -127,7 +129,7 @@ CLAIMS: list[Claim] = [
         source=src(SEC, "proof of Prop. 1", "first equality after (3)"), kind=Kind.IDENTITY,
         statement=sp.Eq(x + y, 1 - (1 - u) + (1 - u) * v, evaluate=False),
         symbols=SQ_UV, strategy=PolyIdentity(x + y, 1 - (1 - u) + (1 - u) * v, (u, v), subs=MAP3),
-        numeric=lambda S: (sum(nm.map3(S.u, S.v)), 1 - (1 - S.u) + (1 - S.u) * S.v),
+        numeric=lambda S: (sum(km.map3(S.u, S.v)), 1 - (1 - S.u) + (1 - S.u) * S.v),
     ),
     Claim(
         id="kms2007:prop1/step2", title="1 - (1-u) + (1-u)v = 1 - (1-u)(1-v)",
@@ -151,7 +153,7 @@ CLAIMS: list[Claim] = [
         latex=r"(u,v)\in Q \Rightarrow x = u \ge 0,\ y = (1-u)v \ge 0,\ x + y \le 1",
         statement=sp.And(sp.Ge(u, 0), sp.Ge((1 - u) * v, 0), sp.Le(u + (1 - u) * v, 1)),
         symbols=SQ_UV, strategy=MapsInto(SQ, TR, (Piece((u, (1 - u) * v)),)),
-        numeric=lambda S: (int(nm.in_triangle(*nm.map3(S.exact["u"], S.exact["v"]))), 1),
+        numeric=lambda S: (int(nm.in_triangle(*km.map3(S.exact["u"], S.exact["v"]))), 1),
     ),
     Claim(
         id="kms2007:prop1/step5", title="on Delta, x = 1 forces y = 0",
@@ -167,7 +169,7 @@ CLAIMS: list[Claim] = [
         latex=r"x = u = 1,\ y = (1-u)v = 0 \quad (v \in [0,1])",
         statement=sp.Eq(sp.Tuple(u, (1 - u) * v).subs(u, 1), sp.Tuple(1, 0)), symbols=SQ_UV,
         strategy=PolyIdentity((1 - u) * v, sp.Integer(0), (v,), subs={u: sp.Integer(1)}),
-        numeric=lambda S: (nm.map3(1, S.v), (1, 0)),
+        numeric=lambda S: (km.map3(1, S.v), (1, 0)),
     ),
     Claim(
         id="kms2007:prop1/step7", title="x < 1: u = x, v = y/(1-x) satisfies (3)",
@@ -178,7 +180,7 @@ CLAIMS: list[Claim] = [
         strategy=PolyIdentity((1 - u) * v, y, (x, y), subs={u: x, v: y / (1 - x)}, nonzero=(1 - x,),
                               exact_points=lambda r: {x: sp.Rational(r.randint(0, 90), 97),
                                                       y: sp.Rational(r.randint(0, 5), 97)}),
-        numeric=lambda S: ((nm.map3(*nm.map3_inverse(S.x, S.y)) if S.exact["x"] != 1
+        numeric=lambda S: ((km.map3(*km.map3_inverse(S.x, S.y)) if S.exact["x"] != 1
                             else (S.x, S.y)), (S.x, S.y)),
     ),
     Claim(
@@ -187,13 +189,13 @@ CLAIMS: list[Claim] = [
         latex=r"(x,y)\in\Delta,\ x<1 \Rightarrow (x, y/(1-x)) \in Q",
         statement=sp.Le(y / (1 - x), 1), symbols=TRI,
         strategy=MapsInto(TR, SQ, (Piece((x, y / (1 - x)), nonzero=1 - x),)),
-        numeric=lambda S: (int(nm.in_square(*nm.map3_inverse(S.exact["x"], S.exact["y"]))), 1),
+        numeric=lambda S: (int(nm.in_square(*km.map3_inverse(S.exact["x"], S.exact["y"]))), 1),
     ),
     sum_claim(
         "eq4/line1", "(4), line 1: P = B1(u,v) written out", SEC, "(4)", "first line of (4)",
         B1, dsum(P[i, j] * C(n, i) * u**i * (1 - u) ** (n - i) * C(n - i, j) * v**j
                  * (1 - v) ** (n - i - j)), (u, v),
-        lambda S: (nm.B1(S.P_exact, S.exact["u"], S.exact["v"]),
+        lambda S: (kp.B1(S.P_exact, S.exact["u"], S.exact["v"]),
                    vsum(S, lambda a, b: cb(S.n, a) * S.u**a * (1 - S.u) ** (S.n - a)
                         * cb(S.n - a, b) * S.v**b * (1 - S.v) ** (S.n - a - b))),
         {**NET, **SQ_UV}),
@@ -213,7 +215,7 @@ CLAIMS: list[Claim] = [
         kind=Kind.IDENTITY, statement=sp.Eq((1 - u) * (1 - v), 1 - x - y, evaluate=False),
         symbols=SQ_UV,
         strategy=PolyIdentity(1 - x - y, (1 - u) * (1 - v), (u, v), subs=MAP3),
-        numeric=lambda S: ((1 - S.u) * (1 - S.v), 1 - sum(nm.map3(S.u, S.v))),
+        numeric=lambda S: ((1 - S.u) * (1 - S.v), 1 - sum(km.map3(S.u, S.v))),
     ),
     Claim(
         id="kms2007:multinomial", title="C_n^i C_{n-i}^j = n!/(i! j! (n-i-j)!)",
@@ -229,14 +231,14 @@ CLAIMS: list[Claim] = [
         "prop1/step10", "(4) under (3) is B0(x, y)", SEC, "proof of Prop. 1",
         "получаем P = sum sum P_ij n!/(i!j!(n-i-j)!) x^i y^j (1-x-y)^{n-i-j}",
         B0, EQ4, (u, v),
-        lambda S: (nm.B0(S.P_exact, *nm.map3(S.exact["u"], S.exact["v"])),
+        lambda S: (kp.B0(S.P_exact, *km.map3(S.exact["u"], S.exact["v"])),
                    vsum(S, lambda a, b: cb(S.n, a) * cb(S.n - a, b) * S.u**a
                         * ((1 - S.u) * S.v) ** b * ((1 - S.u) * (1 - S.v)) ** (S.n - a - b))),
         {**NET, **SQ_UV}, uses=("kms2007:prop1/step9", "kms2007:multinomial"), subs=MAP3),
     sum_claim(
         "B1-edge", "B1(1, v) = P_{n0} b_0^0(v)", SEC, "remark after Prop. 1",
         "B1(1, v) = P_{n0} b_0^0(v)", B1, P[n, 0] * bern(0, 0, v), (v,),
-        lambda S: (nm.B1(S.P_exact, 1, S.exact["v"]),
+        lambda S: (kp.B1(S.P_exact, 1, S.exact["v"]),
                    tuple(c * bn(0, 0, S.v) for c in S.P[(S.n, 0)])),
         _edge_syms, subs={u: sp.Integer(1)}),
     sum_claim(
@@ -245,7 +247,7 @@ CLAIMS: list[Claim] = [
         lambda S: (tuple(c * bn(0, 0, S.v) for c in S.P[(S.n, 0)]), S.P[(S.n, 0)]), _edge_syms),
     sum_claim(
         "B1-edge/B0", "P_{n0} = B0(1, 0)", SEC, "remark after Prop. 1", "P_{n0} = B0(1, 0)",
-        B0, P[n, 0], (), lambda S: (nm.B0(S.P_exact, 1, 0), S.P[(S.n, 0)]), NET,
+        B0, P[n, 0], (), lambda S: (kp.B0(S.P_exact, 1, 0), S.P[(S.n, 0)]), NET,
         subs={x: sp.Integer(1), y: sp.Integer(0)}),
 ]
 

@@ -30,6 +30,8 @@ from casteljau.strategies.core import (
 )
 from casteljau.symbolic.linear import LinearDomain
 
+from . import maps as km
+from . import patches as kp
 from .common import (
     B2,
     EQ4,
@@ -72,13 +74,13 @@ V6 = s / (s + (1 - s) * (1 - t))
 BETA6 = (Piece(((1 - s) * t, V6), nonzero=s, text="s > 0: u = (1-s)t, v = s/(1-u)"),
          Piece((t, sp.Integer(0)), zero={s: sp.Integer(0)}, text="s = 0: u = t, v = 0"))
 
-PROP2 = square_equality(B2, nm.B2, ALPHA6, BETA6, nm.map6, nm.map6_inverse,
+PROP2 = square_equality(B2, kp.B2, ALPHA6, BETA6, km.map6, km.map6_inverse,
                         "B1(Q) in B2(Q) by (6), u = 0 apart",
                         "B2(Q) in B1(Q) by the symmetric direction of (6), s = 0 apart")
 _on6_sides = relation_sides(on6)
 
 
-EXACT6 = exact_on(nm.map6)
+EXACT6 = exact_on(km.map6)
 SYM_ST = {**NET, **SQ_ST}
 SYM_UV6 = {**NET, **SQ_UV, **REL}
 
@@ -97,9 +99,9 @@ CLAIMS: list[Claim] = [
         source=src(SEC, "def. B2", "another form of the Bernstein polynomial"),
         kind=Kind.DEFINITION, statement=B2, latex=r"B_2(s,t) = " + sp.latex(B2),
         symbols=SYM_ST, strategy=Definition(B2, (s, t), P, net=tri_net,
-                            reference=lambda S: nm.B2(S.P_exact, S.exact["s"], S.exact["t"])),
+                            reference=lambda S: kp.B2(S.P_exact, S.exact["s"], S.exact["t"])),
         numeric=lambda S: (vsum(S, lambda a, b: bn(a, S.n, S.s) * bn(b, S.n - a, S.t),
-                                lambda a, b: (b, a)), nm.B2(S.P_exact, S.exact["s"], S.exact["t"])),
+                                lambda a, b: (b, a)), kp.B2(S.P_exact, S.exact["s"], S.exact["t"])),
         expect=Verdict.PROVED_FIXED,
         note="A definition: weights sum to 1 exactly for n <= max_n; agrees with the evaluator.",
     ),
@@ -141,7 +143,7 @@ CLAIMS: list[Claim] = [
         statement=sp.Tuple(*REL6).subs({u: 0, s: v, t: 0}), symbols=SQ_UV,
         strategy=PolyIdentity(REL6[0] ** 2 + REL6[1] ** 2, sp.Integer(0), (v,),
                               subs={u: sp.Integer(0), s: v, t: sp.Integer(0)}),
-        numeric=lambda S: (nm.map6(0, S.exact["v"]), (S.v, 0)),
+        numeric=lambda S: (km.map6(0, S.exact["v"]), (S.v, 0)),
     ),
     Claim(
         id="kms2007:prop2/step5", title="symmetric direction: (s, t) in Q gives (u, v) in Q",
@@ -149,7 +151,7 @@ CLAIMS: list[Claim] = [
         kind=Kind.INEQUALITY, latex=r"(s,t)\in Q \Rightarrow (u,v) = \left((1-s)t,\ "
         + sp.latex(V6) + r"\right) \in Q \ (s>0),\quad (t, 0)\ (s=0)",
         statement=sp.Le(V6, 1), symbols=SQ_ST, strategy=MapsInto(ST, UV, BETA6),
-        numeric=lambda S: (int(nm.in_square(*nm.map6_inverse(S.exact["s"], S.exact["t"]))), 1),
+        numeric=lambda S: (int(nm.in_square(*km.map6_inverse(S.exact["s"], S.exact["t"]))), 1),
     ),
     Claim(
         id="kms2007:prop2/step5b", title="the symmetric direction satisfies (6)",
@@ -159,7 +161,7 @@ CLAIMS: list[Claim] = [
         symbols=SQ_ST,
         strategy=PolyIdentity(REL6[0] ** 2 + REL6[1] ** 2, sp.Integer(0), (s, t),
                               subs={u: (1 - s) * t, v: V6}, nonzero=(sp.denom(V6),)),
-        numeric=lambda S: (nm.map6(*nm.map6_inverse(S.exact["s"], S.exact["t"]))[0], S.s),
+        numeric=lambda S: (km.map6(*km.map6_inverse(S.exact["s"], S.exact["t"]))[0], S.s),
     ),
     Claim(
         id="kms2007:prop2/step6", title="under (6): (1-u)(1-v) = 1 - u - s",
@@ -228,7 +230,7 @@ CLAIMS: list[Claim] = [
         sp.Sum(sp.Sum(P[i, j] * bern(j, n, s) * bern(i, n - j, t), (i, 0, n - j)), (j, 0, n)),
         B2, (s, t),
         lambda S: (vsum(S, lambda b, a: bn(b, S.n, S.s) * bn(a, S.n - b, S.t),
-                        lambda b, a: (a, b)), nm.B2(S.P_exact, S.exact["s"], S.exact["t"])),
+                        lambda b, a: (a, b)), kp.B2(S.P_exact, S.exact["s"], S.exact["t"])),
         SYM_ST),
 ]
 

@@ -27,6 +27,8 @@ from casteljau.strategies.core import (
 )
 from casteljau.symbolic.linear import LinearDomain
 
+from . import maps as km
+from . import patches as kp
 from .common import (
     B3,
     EQ4,
@@ -72,13 +74,13 @@ V8 = (1 - s) * (1 - t) / (s + (1 - s) * (1 - t))
 BETA8 = (Piece(((1 - s) * t, V8), nonzero=s, text="s > 0: u = (1-s)t, v = 1 - s/(1-u)"),
          Piece((t, sp.Integer(1)), zero={s: sp.Integer(0)}, text="s = 0: u = t, v = 1"))
 
-PROP3 = square_equality(B3, nm.B3, ALPHA8, BETA8, nm.map8, nm.map8_inverse,
+PROP3 = square_equality(B3, kp.B3, ALPHA8, BETA8, km.map8, km.map8_inverse,
                         "B1(Q) in B3(Q) by (8), u = 0 apart",
                         "B3(Q) in B1(Q) by the other direction of (8), s = 0 apart")
 _on8_sides = relation_sides(on8)
 
 
-EXACT8 = exact_on(nm.map8)
+EXACT8 = exact_on(km.map8)
 SYM_ST = {**NET, **SQ_ST}
 SYM_UV8 = {**NET, **SQ_UV, **REL}
 STEP7 = sp.Sum(sp.Sum(P[i, j] * C(i + j, i) * C(n, i + j) * ((1 - s) * t) ** i
@@ -129,10 +131,10 @@ CLAIMS: list[Claim] = [
         source=src(SEC, "def. B3", "the form on the right-to-left slanted rows"),
         kind=Kind.DEFINITION, statement=B3, latex=r"B_3(s,t) = " + sp.latex(B3),
         symbols=SYM_ST, strategy=Definition(B3, (s, t), P, net=tri_net,
-                            reference=lambda S: nm.B3(S.P_exact, S.exact["s"], S.exact["t"])),
+                            reference=lambda S: kp.B3(S.P_exact, S.exact["s"], S.exact["t"])),
         numeric=lambda S: (vsum(S, lambda a, b: bn(a, S.n, S.s) * bn(b, S.n - a, S.t),
                                 lambda a, b: (b, S.n - a - b)),
-                           nm.B3(S.P_exact, S.exact["s"], S.exact["t"])),
+                           kp.B3(S.P_exact, S.exact["s"], S.exact["t"])),
         expect=Verdict.PROVED_FIXED,
         note="A definition: weights sum to 1 exactly for n <= max_n; agrees with the evaluator.",
     ),
@@ -177,7 +179,7 @@ CLAIMS: list[Claim] = [
         latex=r"(s,t)\in Q \Rightarrow (u,v) = \left((1-s)t,\ " + sp.latex(V8)
         + r"\right) \in Q", statement=sp.Le(V8, 1), symbols=SQ_ST,
         strategy=MapsInto(ST, UV, BETA8),
-        numeric=lambda S: (int(nm.in_square(*nm.map8_inverse(S.exact["s"], S.exact["t"]))), 1),
+        numeric=lambda S: (int(nm.in_square(*km.map8_inverse(S.exact["s"], S.exact["t"]))), 1),
     ),
     Claim(
         id="kms2007:prop3/step3b", title="the backward direction satisfies (8)",
@@ -186,7 +188,7 @@ CLAIMS: list[Claim] = [
         statement=sp.Tuple(*REL8).subs({u: (1 - s) * t, v: V8}, simultaneous=True), symbols=SQ_ST,
         strategy=PolyIdentity(REL8[0] ** 2 + REL8[1] ** 2, sp.Integer(0), (s, t),
                               subs={u: (1 - s) * t, v: V8}, nonzero=(sp.denom(V8),)),
-        numeric=lambda S: (nm.map8(*nm.map8_inverse(S.exact["s"], S.exact["t"]))[0], S.s),
+        numeric=lambda S: (km.map8(*km.map8_inverse(S.exact["s"], S.exact["t"]))[0], S.s),
     ),
     Claim(
         id="kms2007:prop3/step4", title="under (8): (1-u)v = 1 - u - s",
@@ -249,7 +251,7 @@ CLAIMS: list[Claim] = [
         "proof of Prop. 3", "last line", STEP11, B3, (s, t),
         lambda S: (vsum(S, lambda kk, a: bn(kk, S.n, S.s) * bn(a, S.n - kk, S.t),
                         lambda kk, a: (a, S.n - kk - a)),
-                   nm.B3(S.P_exact, S.exact["s"], S.exact["t"])), SYM_ST),
+                   kp.B3(S.P_exact, S.exact["s"], S.exact["t"])), SYM_ST),
 ]
 
 

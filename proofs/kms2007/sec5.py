@@ -19,6 +19,8 @@ from casteljau.model.outcome import NumericOutcome
 from casteljau.strategies.core import AtDegree
 from casteljau.strategies.numcheck import tolerance
 
+from . import maps as km
+from . import patches as kp
 from .common import P, src
 from .sec2 import PROP1
 from .sec3 import PROP2
@@ -37,19 +39,19 @@ def _numeric(digits: int, seed: int) -> NumericOutcome:
     m = 24
     with mpmath.workdps(digits):
         img = {
-            "B0": [nm.B0(net, *p) for p in nm.grid_triangle(m)],
-            "B1": [nm.B1(net, *p) for p in nm.grid_square(m)],
-            "B2": [nm.B2(net, *p) for p in nm.grid_square(m)],
-            "B3": [nm.B3(net, *p) for p in nm.grid_square(m)],
+            "B0": [kp.B0(net, *p) for p in nm.grid_triangle(m)],
+            "B1": [kp.B1(net, *p) for p in nm.grid_square(m)],
+            "B2": [kp.B2(net, *p) for p in nm.grid_square(m)],
+            "B3": [kp.B3(net, *p) for p in nm.grid_square(m)],
         }
         h = max(nm.hausdorff(img["B0"], img[b]) for b in ("B1", "B2", "B3"))
         # pointwise: each square representation at a grid point equals B0 at its image
         worst = mpmath.mpf(0)
         for p in nm.grid_square(8):
-            b1 = nm.B1(net, *p)
-            worst = max(worst, nm.rel_diff(nm.B0(net, *nm.map3(*p)), b1))
-            worst = max(worst, nm.rel_diff(nm.B2(net, *nm.map6(*p)), b1))
-            worst = max(worst, nm.rel_diff(nm.B3(net, *nm.map8(*p)), b1))
+            b1 = kp.B1(net, *p)
+            worst = max(worst, nm.rel_diff(kp.B0(net, *km.map3(*p)), b1))
+            worst = max(worst, nm.rel_diff(kp.B2(net, *km.map6(*p)), b1))
+            worst = max(worst, nm.rel_diff(kp.B3(net, *km.map8(*p)), b1))
     tol = tolerance(digits)
     return NumericOutcome(ok=bool(worst <= tol), digits=digits, max_error=worst, points=3 * 81,
                           tolerance=tol, method="mpmath on the n = 3 figure net", hausdorff=h)

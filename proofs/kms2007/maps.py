@@ -16,10 +16,9 @@ Degenerate points, as the text treats them:
 
 from __future__ import annotations
 
-import numbers
-from fractions import Fraction
+from fractions import Fraction  # noqa: F401  (the doctests' numbers)
 
-from .precision import to_mpf
+from casteljau.numeric.precision import exact_or_mpf
 
 __all__ = [
     "map3",
@@ -28,16 +27,7 @@ __all__ = [
     "map6_inverse",
     "map8",
     "map8_inverse",
-    "in_triangle",
-    "in_square",
 ]
-
-
-def _coerce(*xs: object) -> list:
-    """All-rational inputs -> Fractions; anything else -> everything to mpf."""
-    if all(isinstance(x, numbers.Rational) for x in xs):
-        return [Fraction(x) for x in xs]  # type: ignore[arg-type]
-    return [to_mpf(x) for x in xs]
 
 
 def map3(u: object, v: object) -> tuple:
@@ -46,7 +36,7 @@ def map3(u: object, v: object) -> tuple:
     >>> map3(Fraction(1, 2), Fraction(1, 2))
     (Fraction(1, 2), Fraction(1, 4))
     """
-    u, v = _coerce(u, v)
+    u, v = exact_or_mpf(u, v)
     return u, (1 - u) * v
 
 
@@ -56,7 +46,7 @@ def map3_inverse(x: object, y: object, v_free: object = 0) -> tuple:
     >>> map3_inverse(Fraction(1, 2), Fraction(1, 4)), map3_inverse(1, 0, Fraction(1, 3))
     ((Fraction(1, 2), Fraction(1, 2)), (Fraction(1, 1), Fraction(1, 3)))
     """
-    x, y, v_free = _coerce(x, y, v_free)
+    x, y, v_free = exact_or_mpf(x, y, v_free)
     if x == 1:
         return x, v_free
     return x, y / (1 - x)
@@ -68,7 +58,7 @@ def map6(u: object, v: object) -> tuple:
     >>> map6(Fraction(1, 2), Fraction(1, 2)), map6(0, Fraction(1, 3))
     ((Fraction(1, 4), Fraction(2, 3)), (Fraction(1, 3), Fraction(0, 1)))
     """
-    u, v = _coerce(u, v)
+    u, v = exact_or_mpf(u, v)
     s = (1 - u) * v
     if u == 0:
         return s, u * 0
@@ -81,7 +71,7 @@ def map6_inverse(s: object, t: object) -> tuple:
     >>> map6_inverse(Fraction(1, 4), Fraction(2, 3)), map6_inverse(0, Fraction(1, 2))
     ((Fraction(1, 2), Fraction(1, 2)), (Fraction(1, 2), Fraction(0, 1)))
     """
-    s, t = _coerce(s, t)
+    s, t = exact_or_mpf(s, t)
     u = (1 - s) * t
     if s == 0:
         return u, s
@@ -94,7 +84,7 @@ def map8(u: object, v: object) -> tuple:
     >>> map8(Fraction(1, 2), Fraction(1, 2))
     (Fraction(1, 4), Fraction(2, 3))
     """
-    u, v = _coerce(u, v)
+    u, v = exact_or_mpf(u, v)
     return map6(u, 1 - v)
 
 
@@ -106,23 +96,3 @@ def map8_inverse(s: object, t: object) -> tuple:
     """
     u, w = map6_inverse(s, t)
     return u, 1 - w
-
-
-def in_triangle(x: object, y: object, tol: object = 0) -> bool:
-    """(x, y) in Δ = {x >= 0, y >= 0, x + y <= 1}, up to ``tol`` (exact by default).
-
-    >>> in_triangle(Fraction(1, 2), Fraction(1, 2)), in_triangle(Fraction(1, 2), Fraction(2, 3))
-    (True, False)
-    """
-    x, y, tol = _coerce(x, y, tol)
-    return x >= -tol and y >= -tol and x + y <= 1 + tol
-
-
-def in_square(u: object, v: object, tol: object = 0) -> bool:
-    """(u, v) in Q = [0, 1]^2, up to ``tol`` (exact by default).
-
-    >>> in_square(0, 1), in_square(Fraction(-1, 10**9), 0), in_square(-1e-9, 0, tol=1e-6)
-    (True, False, True)
-    """
-    u, v, tol = _coerce(u, v, tol)
-    return -tol <= u <= 1 + tol and -tol <= v <= 1 + tol

@@ -1,43 +1,22 @@
 """The four representations of one Bézier surface in kms2007: B0 (1) and B1, B2, B3 on Q.
 
-A control net is a dict ``{(i, j): point}`` over all i, j >= 0 with i + j <= n (a point is a
-tuple of numbers of any dimension); the degree n is inferred as max(i + j).
+A control net is a dict ``{(i, j): point}`` (:mod:`casteljau.numeric.nets`).  These evaluators
+are the document's own (its numeric side: they import only :mod:`casteljau.numeric` and mpmath).
 """
 
 from __future__ import annotations
 
-import random
-from collections.abc import Callable, Mapping, Sequence
-from fractions import Fraction
+from collections.abc import Callable
 
 import mpmath
 
-from .bernstein import bernstein_basis, multinomial
-from .precision import one_minus, to_mpf
-from .sampling import random_rational
+from casteljau.numeric.bernstein import bernstein_basis, multinomial
+from casteljau.numeric.nets import Net, degree
+from casteljau.numeric.precision import one_minus, to_mpf
 
-__all__ = ["Net", "degree", "B0", "B0_casteljau", "B1", "B2", "B3", "random_net"]
+__all__ = ["B0", "B0_casteljau", "B1", "B2", "B3"]
 
-Net = Mapping[tuple[int, int], Sequence[object]]
 Point = tuple[mpmath.mpf, ...]
-
-
-def degree(net: Net) -> int:
-    """Degree n = max(i + j) of a triangular control net (validates the net).
-
-    >>> degree({(0, 0): (0,), (1, 0): (1,), (0, 1): (2,)})
-    1
-    """
-    if not net:
-        raise ValueError("empty control net")
-    n = max(i + j for i, j in net)
-    expected = {(i, j) for i in range(n + 1) for j in range(n + 1 - i)}
-    if set(net) != expected:
-        raise ValueError(f"control net keys must be exactly {{(i, j): i, j >= 0, i + j <= {n}}}")
-    dims = {len(p) for p in net.values()}
-    if len(dims) != 1:
-        raise ValueError(f"control points of mixed dimensions {sorted(dims)}")
-    return n
 
 
 def _mpf_net(net: Net) -> tuple[int, dict[tuple[int, int], Point]]:
@@ -136,21 +115,3 @@ def B3(net: Net, s: object, t: object) -> Point:
     [0.125, 0.375]
     """
     return _square_sum(net, s, t, lambda n, i, j: (j, n - i - j))
-
-
-def random_net(
-    rng: random.Random, n: int, dim: int = 3, lo: int = -5, hi: int = 5, den: int = 97
-) -> dict[tuple[int, int], tuple[Fraction, ...]]:
-    """Random degree-n control net with Fraction coordinates p/q in [lo, hi], q in 1..den.
-
-    >>> net = random_net(random.Random(0), 2, dim=2)
-    >>> sorted(net) == [(0, 0), (0, 1), (0, 2), (1, 0), (1, 1), (2, 0)], degree(net)
-    (True, 2)
-    """
-    if n < 0 or dim < 1:
-        raise ValueError("need n >= 0 and dim >= 1")
-    return {
-        (i, j): tuple(random_rational(rng, lo, hi, den) for _ in range(dim))
-        for i in range(n + 1)
-        for j in range(n + 1 - i)
-    }
