@@ -1,5 +1,5 @@
 """jaklic2013 chapter 2: every claim gets its expected verdict; the helper strategies of
-ch2_support reject false statements (soundness), with counterexamples whose sides differ."""
+strategies.affine_sums reject false statements (soundness), with counterexamples whose sides differ."""
 
 from __future__ import annotations
 
@@ -11,8 +11,8 @@ from expected import verdict_tests
 
 from casteljau.model.outcome import FAILED, PROVED, REFUTED
 from casteljau.proofs.jaklic2013 import ch2
-from casteljau.proofs.jaklic2013.ch2_support import FiniteSumIdentity, LinearSolveNZ
 from casteljau.runner.engine import Config
+from casteljau.strategies.affine_sums import FiniteSumIdentity, LinearSolveNZ
 from casteljau.strategies.core import PolyIdentity
 
 CFG = Config(max_n=3, digits=30)

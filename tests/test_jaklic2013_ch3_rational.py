@@ -11,7 +11,9 @@ import sympy as sp
 from expected import verdict_tests
 
 from casteljau.proofs.jaklic2013 import ch3_rational as mod
-from casteljau.proofs.jaklic2013.ch3_rational_support import (
+from casteljau.runner.engine import Config, run_claim
+from casteljau.runner.registry import by_id
+from casteljau.strategies.per_degree import (
     PerDegree,
     SolutionSetsEqual,
     curve_crossings,
@@ -20,8 +22,6 @@ from casteljau.proofs.jaklic2013.ch3_rational_support import (
     numeric_pairs,
     polygon_crossings,
 )
-from casteljau.runner.engine import Config, run_claim
-from casteljau.runner.registry import by_id
 
 CFG = Config(max_n=4, digits=30)
 BY_ID = {c.id: c for c in mod.CLAIMS}

@@ -13,9 +13,9 @@ import sympy as sp
 from expected import verdict_tests
 
 from casteljau.proofs.jaklic2013 import ch4 as mod
-from casteljau.proofs.jaklic2013.ch4_support import PairCheck
 from casteljau.runner.engine import Config, run_claim
 from casteljau.strategies.core import SumIdentity
+from casteljau.strategies.tensor import PairCheck
 from casteljau.symbolic.functions import bern
 from casteljau.symbolic.linear import LinearDomain
 from casteljau.symbolic.sums import SumShapeError, differentiate

@@ -15,9 +15,9 @@ from expected import verdict_tests
 
 from casteljau.model.outcome import FAILED, PROVED, REFUTED
 from casteljau.proofs.jaklic2013 import ch5 as mod
-from casteljau.proofs.jaklic2013 import ch5_support as sup
-from casteljau.proofs.jaklic2013.ch3_rational_support import PerDegree
 from casteljau.runner.engine import Config
+from casteljau.strategies import triangular as sup
+from casteljau.strategies.per_degree import PerDegree
 from casteljau.strategies.rational import Argued, Deduction
 
 CFG = Config(max_n=3, digits=30, jobs=1)

@@ -13,7 +13,9 @@ import pytest
 from expected import assert_expected, recorded
 
 from casteljau.proofs.jaklic2013 import ch6 as mod
-from casteljau.proofs.jaklic2013.ch6_support import (
+from casteljau.runner.engine import Config, run_claim
+from casteljau.runner.registry import by_id
+from casteljau.strategies.simplex import (
     Facts,
     SameSubspace,
     common_vertices,
@@ -22,8 +24,6 @@ from casteljau.proofs.jaklic2013.ch6_support import (
     is_symmetric,
     sigma,
 )
-from casteljau.runner.engine import Config, run_claim
-from casteljau.runner.registry import by_id
 
 CFG = Config(max_n=3, digits=30, jobs=1)
 BY_ID = {c.id: c for c in mod.CLAIMS}

@@ -6,8 +6,8 @@ from __future__ import annotations
 import pytest
 
 from casteljau.kernel import GENERAL, REFUTED, Unsupported, check
-from casteljau.proofs.jaklic2013.ch4_support import Poly
 from casteljau.strategies import trace
+from casteljau.strategies.tensor import Poly
 
 
 def _traced(run):

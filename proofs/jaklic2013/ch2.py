@@ -40,11 +40,11 @@ import sympy as sp
 
 from casteljau import numeric as nm
 from casteljau.model.claim import Claim, Interval, Kind, Natural, Real, Verdict, awaiting_kernel
+from casteljau.strategies import affine_sums as h
+from casteljau.strategies.affine_sums import FiniteSumIdentity, LinearSolveNZ, NumericOnly
 from casteljau.strategies.core import Box, Nonnegative, PolyIdentity
 from casteljau.strategies.rational import AllOf, Deduction
 
-from . import ch2_support as h
-from .ch2_support import FiniteSumIdentity, LinearSolveNZ, NumericOnly
 from .common import KEY, b, j, n, s, src, t
 
 __all__ = ["CLAIMS"]

@@ -18,18 +18,18 @@ import sympy as sp
 
 from casteljau import numeric as nm
 from casteljau.model.claim import Claim, IndexRange, Interval, Kind, Natural, Points, Real, Verdict
+from casteljau.strategies.bernstein import (
+    FixedCheck,
+    Induction,
+    NonnegProduct,
+    casteljau_check,
+)
 from casteljau.strategies.core import SumIdentity, TermIdentity
 from casteljau.strategies.rational import AllOf, Argued, Deduction
 from casteljau.symbolic.exact import Exact
 from casteljau.symbolic.functions import bern, binom, unfold
 from casteljau.symbolic.linear import LinearDomain
 
-from .ch3_bernstein_support import (
-    FixedCheck,
-    Induction,
-    NonnegProduct,
-    casteljau_check,
-)
 from .common import KEY, b, i, j, k, n, r, src, t
 
 __all__ = ["CLAIMS"]
@@ -362,7 +362,7 @@ def _diffsum(S, shift_fn) -> tuple:
 
 
 def _eq310(deg: int) -> tuple[bool, dict | None]:
-    from .ch3_bernstein_support import casteljau_point
+    from casteljau.strategies.bernstein import casteljau_point
 
     E = Exact((t,))
     target = E.evaluate(BEZ, {n: deg})

@@ -47,12 +47,7 @@ from casteljau.model.claim import (
     awaiting_kernel,
 )
 from casteljau.model.outcome import NumericOutcome
-from casteljau.strategies.core import SumIdentity, TermIdentity
-from casteljau.strategies.rational import AllOf, Argued, Deduction
-from casteljau.symbolic.functions import bern, binom
-from casteljau.symbolic.linear import LinearDomain
-
-from .ch3_blossom_support import (
+from casteljau.strategies.blossom import (
     BlossomFixed,
     DerivativeFixed,
     ExactCheck,
@@ -65,6 +60,11 @@ from .ch3_blossom_support import (
     num_points,
     pts,
 )
+from casteljau.strategies.core import SumIdentity, TermIdentity
+from casteljau.strategies.rational import AllOf, Argued, Deduction
+from casteljau.symbolic.functions import bern, binom
+from casteljau.symbolic.linear import LinearDomain
+
 from .common import KEY, b, i, j, k, n, r, src, t
 
 __all__ = ["CLAIMS"]

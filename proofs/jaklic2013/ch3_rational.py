@@ -49,12 +49,7 @@ from casteljau.model.claim import (
 from casteljau.model.outcome import NumericOutcome
 from casteljau.strategies.core import IndexInequality, PolyIdentity, SumIdentity, Telescoping
 from casteljau.strategies.numcheck import tolerance
-from casteljau.strategies.rational import AllOf, Argued, Deduction
-from casteljau.symbolic.functions import bern, binom
-from casteljau.symbolic.linear import LinearDomain
-from casteljau.symbolic.sums import differentiate
-
-from .ch3_rational_support import (
+from casteljau.strategies.per_degree import (
     NumericOnly,
     PerDegree,
     SolutionSetsEqual,
@@ -63,6 +58,11 @@ from .ch3_rational_support import (
     numeric_pairs,
     polygon_crossings,
 )
+from casteljau.strategies.rational import AllOf, Argued, Deduction
+from casteljau.symbolic.functions import bern, binom
+from casteljau.symbolic.linear import LinearDomain
+from casteljau.symbolic.sums import differentiate
+
 from .common import KEY, b, j, n, src, t, u, v
 
 __all__ = ["CLAIMS"]

@@ -25,7 +25,8 @@ surfaces) and the remark that the other three boundary curves could serve as the
 
 A net is ``b[i, j]`` (``i = 0..m`` in u, ``j = 0..n`` in v), independent indexed points.  The
 exact method for fixed degrees expands both sides on python-flint polynomials whose generators
-are the control points (:class:`~.ch4_support.Poly`), for every ``m, n <= 8`` (fewer where noted).
+are the control points (:class:`~casteljau.strategies.tensor.Poly`), for every ``m, n <= 8``
+(fewer where noted).
 The general proofs are the core strategies: ``SumIdentity`` (sums differentiated summand by
 summand by :func:`casteljau.symbolic.sums.differentiate`) and ``Deduction`` from registered
 premises, each paired with its exact fixed-degree check by ``Argued``.
@@ -59,15 +60,15 @@ from casteljau.model.claim import (
     awaiting_kernel,
 )
 from casteljau.numeric import tensor as nt
+from casteljau.strategies.bernstein import FixedCheck
 from casteljau.strategies.core import Definition, PolyIdentity, SumIdentity
 from casteljau.strategies.rational import AllOf, Argued, Deduction
+from casteljau.strategies.tensor import ExactFacts, PairCheck, Poly, delta_u, delta_uv
 from casteljau.symbolic.exact import Exact
 from casteljau.symbolic.functions import bern
 from casteljau.symbolic.linear import LinearDomain
 from casteljau.symbolic.sums import differentiate
 
-from .ch3_bernstein_support import FixedCheck
-from .ch4_support import ExactFacts, PairCheck, Poly, delta_u, delta_uv
 from .common import KEY, b, i, j, k, m, n, r, src, u, v
 
 __all__ = ["CLAIMS"]

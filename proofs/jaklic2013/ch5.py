@@ -53,13 +53,9 @@ from casteljau.model.outcome import NumericOutcome
 from casteljau.numeric import triangular as tr
 from casteljau.strategies.core import N, Nonnegative, PolyIdentity, Simplex, SumIdentity, TermIdentity
 from casteljau.strategies.numcheck import tolerance
+from casteljau.strategies.per_degree import NumericOnly, PerDegree, numeric_pairs
 from casteljau.strategies.rational import AllOf, Argued, Deduction
-from casteljau.symbolic.functions import binom
-from casteljau.symbolic.linear import LinearDomain
-from casteljau.symbolic.sums import differentiate
-
-from .ch3_rational_support import NumericOnly, PerDegree, numeric_pairs
-from .ch5_support import (
+from casteljau.strategies.triangular import (
     RowSpaces,
     Witness,
     keys,
@@ -69,6 +65,10 @@ from .ch5_support import (
     slevels,
     snet,
 )
+from casteljau.symbolic.functions import binom
+from casteljau.symbolic.linear import LinearDomain
+from casteljau.symbolic.sums import differentiate
+
 from .common import KEY, b, i, j, n, r, src, t, u, v, w
 
 __all__ = ["CLAIMS"]

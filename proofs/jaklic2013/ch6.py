@@ -21,7 +21,8 @@ Everything here is for fixed dimensions m and degrees n (PROVED_FIXED at most): 
 built with independent symbolic coefficients (power form or B-form on concrete rational
 simplices) and every identity is decided by exact expansion over Q; the "iff" statements
 (Izrek 21-23, (6.8), (6.9)) are equalities of linear subspaces of the coefficients of the pieces
-(:class:`~.ch6_support.SameSubspace`: ranks of exact rational matrices).  Numeric cross-checks use
+(:class:`~casteljau.strategies.simplex.SameSubspace`: ranks of exact rational matrices).
+Numeric cross-checks use
 :mod:`casteljau.numeric.simplex` (mpmath).
 """
 
@@ -40,13 +41,9 @@ from casteljau import numeric as nm
 from casteljau.model.claim import Claim, Kind, Natural, Verdict, awaiting_kernel
 from casteljau.numeric import simplex as nsx
 from casteljau.strategies.core import N, SumIdentity
+from casteljau.strategies.per_degree import PerDegree, numeric_pairs
 from casteljau.strategies.rational import AllOf, Argued
-from casteljau.symbolic.functions import binom
-from casteljau.symbolic.linear import LinearDomain
-from casteljau.symbolic.sums import differentiate
-
-from .ch3_rational_support import PerDegree, numeric_pairs
-from .ch6_support import (
+from casteljau.strategies.simplex import (
     Case,
     Facts,
     Piece,
@@ -78,6 +75,10 @@ from .ch6_support import (
     taylor_blossom,
     taylor_coeffs,
 )
+from casteljau.symbolic.functions import binom
+from casteljau.symbolic.linear import LinearDomain
+from casteljau.symbolic.sums import differentiate
+
 from .common import KEY, src
 
 __all__ = ["CLAIMS"]

@@ -1,4 +1,4 @@
-"""Helpers for jaklic2013 §3.5-3.10 (derivatives, blossoms, subdivision, degree elevation).
+"""Strategies first written for jaklic2013 §3.5-3.10 (derivatives, blossoms, subdivision, degree elevation).
 
 Strategies for the fixed-degree checks of this part (the general proofs use
 :class:`~casteljau.strategies.core.SumIdentity`, whose sum algebra merges blocks):

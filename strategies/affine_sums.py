@@ -1,4 +1,4 @@
-r"""Helpers for jaklic2013 chapter 2 (affine combinations with a symbolic number of points).
+r"""Strategies first written for jaklic2013 chapter 2 (affine combinations with a symbolic number of points).
 
 * :class:`FiniteSumIdentity` -- ``lhs == rhs`` where both sides contain finite sums
   ``Sum(f(j), (j, 0 or 1, n))`` over points/weights indexed by ``j`` (``IndexedBase``), for all

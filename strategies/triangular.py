@@ -1,4 +1,4 @@
-"""Helpers for jaklic2013 Poglavje 5 (triangular Bézier patches).
+"""Strategies first written for jaklic2013 Poglavje 5 (triangular Bézier patches).
 
 Strategies added here (nothing elsewhere is changed; general proofs, deductions and the
 combination of a general proof with a fixed-degree check use the core strategies --

@@ -1,4 +1,4 @@
-"""Helpers for jaklic2013 chapter 4 (tensor-product Bézier surfaces).
+"""Strategies first written for jaklic2013 chapter 4 (tensor-product Bézier surfaces).
 
 * :class:`Poly` -- exact polynomial arithmetic over Q (python-flint ``fmpq_mpoly``) with every
   control point ``b_{i,j}`` an independent generator: the exact method for fixed degrees.  The

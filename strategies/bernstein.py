@@ -1,4 +1,4 @@
-"""Helpers for jaklic2013 §3.1-3.4 (Bernstein basis, de Casteljau, derivatives).
+"""Strategies first written for jaklic2013 §3.1-3.4 (Bernstein basis, de Casteljau, derivatives).
 
 * :class:`Induction` -- a deduction from a base and a step claim, with an exact check for each
   fixed degree.
