@@ -2,4 +2,5 @@
 
 TITLE = "Jaklič: Curves and surfaces in computer-aided geometric design (lecture notes, 2013)"
 #: the modules holding ``CLAIMS``, in the order of the text
-PARTS = ("ch2", "ch3_bernstein", "ch3_blossom", "ch3_rational", "ch4", "ch5", "ch6")
+PARTS = ("ch2", "ch3_bernstein", "ch3_blossom", "ch3_rational", "ch4", *(f"ch5_{k}" for k in range(1, 11)),
+         "ch6")

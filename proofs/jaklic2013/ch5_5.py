@@ -1,0 +1,895 @@
+"""jaklic2013 §5.5: directional derivatives."""
+
+from __future__ import annotations
+
+import random
+from math import factorial
+from typing import Any
+
+import mpmath
+import sympy as sp
+
+from casteljau.model.claim import Claim, IndexRange, Kind, Natural, Verdict
+from casteljau.numeric import triangular as tr
+from casteljau.strategies.core import SumIdentity, TermIdentity
+from casteljau.strategies.per_degree import PerDegree
+from casteljau.strategies.rational import Argued, Deduction
+from casteljau.strategies.triangular import (
+    keys,
+    sB,
+    sbez,
+    sblossom,
+    slevels,
+    snet,
+)
+from casteljau.symbolic.functions import binom
+from casteljau.symbolic.linear import LinearDomain
+from casteljau.symbolic.sums import differentiate
+
+from .ch5_4 import fa
+from .ch5_common import (
+    DIR,
+    HOM,
+    NPOS,
+    PATCH,
+    S2,
+    S55,
+    TB,
+    U1,
+    U3,
+    E,
+    check_all,
+    claim,
+    d,
+    e,
+    eq,
+    f,
+    fr,
+    l1,
+    l2,
+    mp,
+    nbary,
+    nbern_sum,
+    ndiff_dir,
+    nnet,
+    s_,
+    sym,
+)
+from .common import KEY, b, i, j, n, r, t, u, v, w
+
+# == 5.5 directional derivatives ============================================================
+
+k1 = n - 1 - i - j
+LINE2 = n * S2(
+    binom(n - 1, i - 1) * binom(n - i, j) * u ** (i - 1) * v**j * w ** (n - i - j) * b[i, j, n - i - j], n
+)
+LINE3 = n * S2(fa(n - 1) / (fa(i) * fa(j) * fa(k1)) * u**i * v**j * w**k1 * b[i + 1, j, k1], n - 1)
+LINE4 = n * S2(b[i + 1, j, k1] * TB(n - 1, i, j), n - 1)
+PD_L1 = SumIdentity(differentiate(PATCH, u), LINE2, HOM, nonzero=HOM)
+PD_L2 = SumIdentity(LINE2, LINE3, HOM, nonzero=HOM, param_domain=NPOS)
+PD_L3 = SumIdentity(LINE3, LINE4, HOM, param_domain=NPOS)
+PD_V = SumIdentity(
+    differentiate(PATCH, v),
+    n * S2(b[i, j + 1, k1] * TB(n - 1, i, j), n - 1),
+    HOM,
+    nonzero=HOM,
+    param_domain=NPOS,
+)
+PD_W = SumIdentity(
+    differentiate(PATCH, w),
+    n * S2(b[i, j, k1 + 1] * TB(n - 1, i, j), n - 1),
+    HOM,
+    nonzero=HOM,
+    param_domain=NPOS,
+)
+DHOM = (u, v, w, d, e, f)
+B1D = d * b[i + 1, j, k1] + e * b[i, j + 1, k1] + f * b[i, j, k1 + 1]
+RHS514 = n * S2(B1D * TB(n - 1, i, j), n - 1)
+DDIR = d * differentiate(PATCH, u) + e * differentiate(PATCH, v) + f * differentiate(PATCH, w)
+EQ514 = SumIdentity(DDIR, RHS514, DHOM, nonzero=HOM, param_domain=NPOS)
+EQ519_STEP = TermIdentity(
+    fa(n) / fa(n - r) * (n - r), fa(n) / fa(n - r - 1), LinearDomain((n, r), [r, n - r - 1])
+)
+
+i_, j_ = sp.symbols("i j", integer=True)
+
+
+def S4(term: sp.Expr, m1: Any, m2: Any) -> sp.Sum:
+    """sum_{|(i, j, .)| = m1} sum_{|(l1, l2, .)| = m2} term."""
+    return sp.Sum(sp.Sum(sp.Sum(sp.Sum(term, (l2, 0, m2 - l1)), (l1, 0, m2)), (j, 0, m1 - i)), (i, 0, m1))
+
+
+L19D = S4(b[i + l1, j + l2, n - i - j - l1 - l2] * TB(r, l1, l2, DIR[:2] + (f,)) * TB(n - r, i, j), n - r, r)
+R20D = S4(b[i + l1, j + l2, n - i - j - l1 - l2] * TB(n - r, l1, l2) * TB(r, i, j, DIR[:2] + (f,)), r, n - r)
+#: finite Fubini by the sum algebra (inner sums over b_{i+l}: compared whole after renaming i <-> l)
+SWAP = SumIdentity(L19D, R20D, (d, e, f, u, v, w), params=(n, r),
+                   param_domain=LinearDomain((n, r), [r, n - r]))
+EDGE = SumIdentity(
+    S2(b[i, j, n - i - j] * TB(n, i, j), n),
+    sp.Sum(b[0, j, n - j] * TB(n, 0, j), (j, 0, n)),
+    (v, w),
+    subs={u: sp.S.Zero},
+)
+
+
+def Dop(F: sp.Expr, D: tuple = DIR) -> sp.Expr:
+    """(5.13): D_d F = d F_u + e F_v + f F_w (partial derivatives of the homogeneous form)."""
+    return sp.expand(D[0] * sp.diff(F, u) + D[1] * sp.diff(F, v) + D[2] * sp.diff(F, w))
+
+
+def Dpow(F: sp.Expr, order: int, D: tuple = DIR) -> sp.Expr:
+    for _ in range(order):
+        F = Dop(F, D)
+    return F
+
+
+def _b_partial(deg: int) -> list:
+    net = snet(deg)
+    bz = sbez(net, U3)
+    l2_ = deg * sp.Add(
+        *[
+            fa(deg - 1) / (fa(a - 1) * fa(c) * fa(k_)) * u ** (a - 1) * v**c * w**k_ * net[(a, c, k_)]
+            for a, c, k_ in keys(deg)
+            if a >= 1
+        ]
+    )
+    l3_ = deg * sp.Add(
+        *[
+            fa(deg - 1) / (fa(a) * fa(c) * fa(k_)) * u**a * v**c * w**k_ * net[(a + 1, c, k_)]
+            for a, c, k_ in keys(deg - 1)
+        ]
+    )
+    l4_ = deg * sp.Add(*[net[(a + 1, c, k_)] * sB((a, c, k_), U3) for a, c, k_ in keys(deg - 1)])
+    pv_ = deg * sp.Add(*[net[(a, c + 1, k_)] * sB((a, c, k_), U3) for a, c, k_ in keys(deg - 1)])
+    pw_ = deg * sp.Add(*[net[(a, c, k_ + 1)] * sB((a, c, k_), U3) for a, c, k_ in keys(deg - 1)])
+    return [(sp.diff(bz, u), l2_), (l2_, l3_), (l3_, l4_), (sp.diff(bz, v), pv_), (sp.diff(bz, w), pw_)]
+
+
+def _pick(which: list[int]) -> Any:
+    return lambda deg: [_b_partial(deg)[q] for q in which]
+
+
+def _n_partial(which: int) -> Any:
+    def trial(rng: random.Random) -> list:
+        deg = rng.randint(1, 6)
+        net = nnet(rng, deg)
+        uu = nbary(rng)
+        D = [(1, 0, 0), (0, 1, 0), (0, 0, 1)][which]  # the partial derivative of the homogeneous form
+        shift = [(1, 0, 0), (0, 1, 0), (0, 0, 1)][which]
+        sub = {
+            key: net[tuple(a + c for a, c in zip(key, shift, strict=True))]
+            for key in tr.multi_indices(deg - 1)
+        }
+        rhs = tuple(deg * x for x in nbern_sum(sub, uu))
+        return [(ndiff_dir(net, uu, D, 1), rhs)]
+
+    return trial
+
+
+def _b_514(deg: int) -> list:
+    net = snet(deg)
+    lev1 = slevels(net, [DIR])[1]
+    return [
+        (Dop(sbez(net, U3)), sp.expand(deg * sp.Add(*[lev1[key] * sB(key, U3) for key in keys(deg - 1)])))
+    ]
+
+
+def _n_514(rng: random.Random) -> list:
+    deg = rng.randint(1, 6)
+    net = nnet(rng, deg)
+    uu, D = nbary(rng), nbary(rng, 0)
+    br = {
+        key: tuple(
+            mp(D[0]) * mp(x) + mp(D[1]) * mp(y) + mp(D[2]) * mp(z)
+            for x, y, z in zip(
+                net[(key[0] + 1, key[1], key[2])],
+                net[(key[0], key[1] + 1, key[2])],
+                net[(key[0], key[1], key[2] + 1)],
+                strict=True,
+            )
+        )
+        for key in tr.multi_indices(deg - 1)
+    }
+    return [(ndiff_dir(net, uu, D, 1), tuple(deg * x for x in nbern_sum(br, uu)))]
+
+
+def _b_516(deg: int) -> list:
+    net = snet(deg)
+    return [(Dop(sbez(net, U3)), sp.expand(deg * sblossom(net, [DIR] + [U3] * (deg - 1))))] if deg else []
+
+
+def _n_516(rng: random.Random) -> list:
+    deg = rng.randint(1, 6)
+    net = nnet(rng, deg)
+    uu, D = nbary(rng), nbary(rng, 0)
+    return [(ndiff_dir(net, uu, D, 1), tuple(deg * x for x in tr.tri_blossom(net, [D] + [uu] * (deg - 1))))]
+
+
+def _b_519(deg: int) -> list:
+    net = snet(deg)
+    bz = sbez(net, U3)
+    out = []
+    for rr in range(deg + 1):
+        lev = slevels(net, [DIR] * rr)[rr]
+        rhs = fa(deg) / fa(deg - rr) * sp.Add(*[lev[key] * sB(key, U3) for key in keys(deg - rr)])
+        out.append((Dpow(bz, rr), sp.expand(rhs)))
+    return out
+
+
+def _n_519(rng: random.Random) -> list:
+    deg = rng.randint(0, 5)
+    net = nnet(rng, deg)
+    uu, D = nbary(rng), nbary(rng, 0)
+    out = []
+    for rr in range(min(deg, 3) + 1):
+        lev = tr.tri_casteljau(net, D, all_levels=True)[rr] if deg else net
+        out.append(
+            (
+                ndiff_dir(net, uu, D, rr),
+                tuple(mpmath.mpf(factorial(deg) // factorial(deg - rr)) * x for x in nbern_sum(lev, uu)),
+            )
+        )
+    return out
+
+
+def _b_517(deg: int) -> list:
+    net = snet(deg)
+    bz = sbez(net, U3)
+    return [
+        (Dpow(bz, rr), sp.expand(fa(deg) / fa(deg - rr) * sblossom(net, [DIR] * rr + [U3] * (deg - rr))))
+        for rr in range(deg + 1)
+    ]
+
+
+def _n_517(rng: random.Random) -> list:
+    deg = rng.randint(0, 5)
+    net = nnet(rng, deg)
+    uu, D = nbary(rng), nbary(rng, 0)
+    return [
+        (
+            ndiff_dir(net, uu, D, rr),
+            tuple(
+                mpmath.mpf(factorial(deg) // factorial(deg - rr)) * x
+                for x in tr.tri_blossom(net, [D] * rr + [uu] * (deg - rr))
+            ),
+        )
+        for rr in range(min(deg, 3) + 1)
+    ]
+
+
+D2 = sp.symbols("g h", real=True)
+DIR2 = (D2[0], D2[1], -D2[0] - D2[1])
+
+
+def _b_518(deg: int) -> list:
+    net = snet(deg)
+    bz = sbez(net, U3)
+    out = []
+    for rr in range(deg + 1):
+        for ss in range(deg - rr + 1):
+            lhs = Dpow(Dpow(bz, ss, DIR2), rr, DIR)
+            rhs = (
+                fa(deg) / fa(deg - rr - ss) * sblossom(net, [DIR] * rr + [DIR2] * ss + [U3] * (deg - rr - ss))
+            )
+            out.append((lhs, sp.expand(rhs)))
+    return out
+
+
+def _n_518(rng: random.Random) -> list:
+    deg = rng.randint(0, 4)
+    net = nnet(rng, deg, 1)
+    uu, Da, Db = nbary(rng), nbary(rng, 0), nbary(rng, 0)
+    out = []
+    for rr in range(min(deg, 2) + 1):
+        for ss in range(min(deg - rr, 2) + 1):
+
+            def F(x: Any, y: Any) -> Any:
+                pt = [mp(a) + x * mp(c) + y * mp(g) for a, c, g in zip(uu, Da, Db, strict=True)]
+                return tr.tri_bezier(net, pt)[0]
+
+            lhs = mpmath.diff(F, (0, 0), (rr, ss)) if rr + ss else F(0, 0)
+            rhs = (
+                mpmath.mpf(factorial(deg) // factorial(deg - rr - ss))
+                * tr.tri_blossom(net, [Da] * rr + [Db] * ss + [uu] * (deg - rr - ss))[0]
+            )
+            out.append((lhs, rhs))
+    return out
+
+
+def _b_swap(deg: int) -> list:
+    net = snet(deg)
+    out = []
+    for rr in range(deg + 1):
+        lhs = sp.Add(
+            *[
+                net[tuple(a + c for a, c in zip(al, be, strict=True))] * sB(be, DIR) * sB(al, U3)
+                for al in keys(deg - rr)
+                for be in keys(rr)
+            ]
+        )
+        rhs = sp.Add(
+            *[
+                net[tuple(a + c for a, c in zip(al, be, strict=True))] * sB(al, DIR) * sB(be, U3)
+                for al in keys(rr)
+                for be in keys(deg - rr)
+            ]
+        )
+        out.append((sp.expand(lhs), sp.expand(rhs)))
+    return out
+
+
+def _b_520(deg: int) -> list:
+    net = snet(deg)
+    bz = sbez(net, U3)
+    out = []
+    for rr in range(deg + 1):
+        lev = slevels(net, [U3] * (deg - rr))[deg - rr]
+        rhs = fa(deg) / fa(deg - rr) * sp.Add(*[lev[key] * sB(key, DIR) for key in keys(rr)])
+        out.append((Dpow(bz, rr), sp.expand(rhs)))
+    return out
+
+
+def _n_520(rng: random.Random) -> list:
+    deg = rng.randint(0, 5)
+    net = nnet(rng, deg)
+    uu, D = nbary(rng), nbary(rng, 0)
+    levels = tr.tri_casteljau(net, uu, all_levels=True)
+    return [
+        (
+            ndiff_dir(net, uu, D, rr),
+            tuple(
+                mpmath.mpf(factorial(deg) // factorial(deg - rr)) * x for x in nbern_sum(levels[deg - rr], D)
+            ),
+        )
+        for rr in range(min(deg, 3) + 1)
+    ]
+
+
+def _b_520r1(deg: int) -> list:
+    if deg == 0:
+        return []
+    net = snet(deg)
+    lev = slevels(net, [U3] * (deg - 1))[deg - 1]
+    return [
+        (Dop(sbez(net, U3)), sp.expand(deg * (DIR[0] * lev[E[0]] + DIR[1] * lev[E[1]] + DIR[2] * lev[E[2]])))
+    ]
+
+
+def _n_520r1(rng: random.Random) -> list:
+    deg = rng.randint(1, 6)
+    net = nnet(rng, deg)
+    uu, D = nbary(rng), nbary(rng, 0)
+    lev = tr.tri_casteljau(net, uu, all_levels=True)[deg - 1]
+    return [
+        (
+            ndiff_dir(net, uu, D, 1),
+            tuple(
+                deg * (mp(D[0]) * x + mp(D[1]) * y + mp(D[2]) * z)
+                for x, y, z in zip(lev[E[0]], lev[E[1]], lev[E[2]], strict=True)
+            ),
+        )
+    ]
+
+
+def _b_tangent(deg: int) -> list:
+    if deg == 0:
+        return []
+    net = snet(deg)
+    lev = slevels(net, [U1] * (deg - 1))[deg - 1]
+    P1, P2, P3 = lev[E[0]], lev[E[1]], lev[E[2]]
+    bz = sbez(net, U1)
+    Dd = sp.expand(
+        DIR[0] * sp.diff(sbez(net, U3), u)
+        + DIR[1] * sp.diff(sbez(net, U3), v)
+        + DIR[2] * sp.diff(sbez(net, U3), w)
+    ).subs(w, 1 - u - v)
+    return [
+        (bz, sp.expand(u * P1 + v * P2 + (1 - u - v) * P3)),
+        (sp.expand(Dd), sp.expand(deg * (d * (P1 - P3) + e * (P2 - P3)))),
+    ]
+
+
+def _n_tangent(rng: random.Random) -> list:
+    deg = rng.randint(1, 6)
+    net = nnet(rng, deg)
+    uu, D = nbary(rng), nbary(rng, 0)
+    lev = tr.tri_casteljau(net, uu, all_levels=True)[deg - 1]
+    P1, P2, P3 = (tuple(mp(c) for c in lev[ee]) for ee in E)
+    nrm = (
+        (P1[1] - P3[1]) * (P2[2] - P3[2]) - (P1[2] - P3[2]) * (P2[1] - P3[1]),
+        (P1[2] - P3[2]) * (P2[0] - P3[0]) - (P1[0] - P3[0]) * (P2[2] - P3[2]),
+        (P1[0] - P3[0]) * (P2[1] - P3[1]) - (P1[1] - P3[1]) * (P2[0] - P3[0]),
+    )
+    X = tr.tri_bezier(net, uu)
+    dX = ndiff_dir(net, uu, D, 1)
+    dot = mpmath.fsum(a * (x - p) for a, x, p in zip(nrm, X, P3, strict=True))
+    dot2 = mpmath.fsum(a * x for a, x in zip(nrm, dX, strict=True))
+    return [((dot, dot2), (mpmath.mpf(0), mpmath.mpf(0)))]
+
+
+def _b_corner(deg: int) -> list:
+    if deg == 0:
+        return []
+    net = snet(deg)
+    out = []
+    for ee in E:
+        lev = slevels(net, [ee] * (deg - 1))[deg - 1]
+        for em in E:
+            key = tuple((deg - 1) * ee[c] + em[c] for c in range(3))
+            out.append((lev[em], net[key]))
+    return out
+
+
+def _n_corner(rng: random.Random) -> list:
+    deg = rng.randint(1, 6)
+    net = nnet(rng, deg)
+    lev = tr.tri_casteljau(net, E[1], all_levels=True)[deg - 1]
+    return [
+        (lev[E[0]], tuple(mp(c) for c in net[(1, deg - 1, 0)])),
+        (lev[E[1]], tuple(mp(c) for c in net[(0, deg, 0)])),
+        (lev[E[2]], tuple(mp(c) for c in net[(0, deg - 1, 1)])),
+    ]
+
+
+EDGE_U = (0, v, w)
+
+
+def _b_521(deg: int) -> list:
+    net = snet(deg)
+    bz = sbez(net, U3)
+    out = []
+    for rr in range(deg + 1):
+        lev = slevels(net, [DIR] * rr)[rr]
+        rhs = (
+            fa(deg)
+            / fa(deg - rr)
+            * sp.Add(
+                *[lev[(0, c, deg - rr - c)] * sB((0, c, deg - rr - c), EDGE_U) for c in range(deg - rr + 1)]
+            )
+        )
+        out.append((Dpow(bz, rr).subs(u, 0), sp.expand(rhs)))
+    return out
+
+
+def _n_521(rng: random.Random) -> list:
+    deg = rng.randint(0, 5)
+    net = nnet(rng, deg)
+    x = fr(rng, 0, 1, 97)
+    uu, D = (0, x, 1 - x), nbary(rng, 0)
+    out = []
+    for rr in range(min(deg, 3) + 1):
+        lev = tr.tri_casteljau(net, D, all_levels=True)[rr] if deg else net
+        sub = {key: p for key, p in lev.items()}
+        out.append(
+            (
+                ndiff_dir(net, uu, D, rr),
+                tuple(mpmath.mpf(factorial(deg) // factorial(deg - rr)) * c for c in nbern_sum(sub, uu)),
+            )
+        )
+    return out
+
+
+def _b_rows(deg: int) -> list:
+    net = snet(deg)
+    bz = sbez(net, U3)
+    out = []
+    for rr in range(deg + 1):
+        expr = sp.expand(Dpow(bz, rr).subs(u, 0))
+        out += [(expr.coeff(net[key]), sp.S.Zero) for key in keys(deg) if key[0] > rr]
+    return out
+
+
+def _n_rows(rng: random.Random) -> list:
+    deg = rng.randint(1, 5)
+    net = nnet(rng, deg)
+    rr = rng.randint(0, deg - 1)
+    other = {key: (p if key[0] <= rr else tuple(c + fr(rng) for c in p)) for key, p in net.items()}
+    x = fr(rng, 0, 1, 97)
+    D = nbary(rng, 0)
+    return [
+        (ndiff_dir(net, (0, x, 1 - x), D, q), ndiff_dir(other, (0, x, 1 - x), D, q)) for q in range(rr + 1)
+    ]
+
+
+DB = sym(r"D_{\mathbf{d}}\mathbf{b}^n(\mathbf{u})")
+
+
+def dclaim(
+    label: str,
+    title: str,
+    printed: str,
+    where: str,
+    statement: Any,
+    proof: Any,
+    build: Any,
+    num: Any,
+    uses: tuple = (),
+    lo: int = 0,
+    hi: int | None = 6,
+    **kw: Any,
+) -> Claim:
+    return claim(
+        label,
+        title,
+        S55,
+        printed,
+        where,
+        statement,
+        Argued(proof, PerDegree(build, where, check_all(num), lo=lo, hi=hi)),
+        expect=Verdict.PROVED_GENERAL,
+        uses=uses,
+        **kw,
+    )
+
+
+CLAIMS: list[Claim] = [
+    claim(
+        "eq5.13",
+        "(5.13): D_d x = d x_u + e x_v + f x_w is the tangent of the image of the line "
+        "u + t d at t = 0 (the geometric interpretation)",
+        S55,
+        "(5.13)",
+        "directional derivative",
+        eq(DB, sym(r"d\mathbf{x}_u+e\mathbf{x}_v+f\mathbf{x}_w")),
+        PerDegree(
+            lambda deg: [
+                (
+                    Dop(sbez(snet(deg), U3)),
+                    sp.expand(
+                        sp.diff(
+                            sbez(snet(deg), tuple(a + t * c for a, c in zip(U3, DIR, strict=True))), t
+                        ).subs(t, 0)
+                    ),
+                )
+            ],
+            "d/dt b(u + t d) at t = 0 against (5.13)",
+            check_all(_n_514),
+        ),
+        kind=Kind.DEFINITION,
+        note="A definition; checked that for the patch it is the derivative along the line through "
+        "u parallel to d (chain rule), as the text interprets it.",
+    ),
+    claim(
+        "tri/partial/line1",
+        "Partial derivative, line 1 -> 2: d/du sum n!/(i!j!k!) u^i v^j w^k b_i = "
+        "n sum (n-1)!/((i-1)! j! k!) u^{i-1} v^j w^k b_i",
+        S55,
+        "derivation of (5.14)",
+        "lines 1-2",
+        eq(sp.Derivative(PATCH, u), LINE2),
+        Argued(PD_L1, PerDegree(_pick([0]), "line 1-2", check_all(_n_partial(0)), lo=1)),
+        expect=Verdict.PROVED_GENERAL,
+        note="The sum is finite: differentiated summand by summand (casteljau.symbolic.sums."
+        "differentiate); d/du of u^i is i u^(i-1); the (i-1)! of the text is read with the zero "
+        "convention (the encoded binom(n-1, i-1) binom(n-i, j)).",
+    ),
+    claim(
+        "tri/partial/line2",
+        "Partial derivative, line 2 -> 3: the index shift i - 1 -> i",
+        S55,
+        "derivation of (5.14)",
+        "lines 2-3",
+        eq(LINE2, LINE3),
+        Argued(PD_L2, PerDegree(_pick([1]), "lines 2-3", check_all(_n_partial(0)), lo=1)),
+        expect=Verdict.PROVED_GENERAL,
+        symbols={n: Natural(1)},
+        note="Re-indexing i -> i + 1 (the term i = 0 vanishes).",
+    ),
+    claim(
+        "tri/partial/line3",
+        "Partial derivative, line 3 -> 4: = n sum_{|i|=n-1} b_{i+e1} B_i^{n-1}(u)",
+        S55,
+        "derivation of (5.14)",
+        "lines 3-4",
+        eq(LINE3, LINE4),
+        Argued(PD_L3, PerDegree(_pick([2]), "lines 3-4", check_all(_n_partial(0)), lo=1)),
+        expect=Verdict.PROVED_GENERAL,
+        symbols={n: Natural(1)},
+        uses=(f"{KEY}:eq5.8",),
+        note="(5.8) for degree n - 1. The extraction prints the last line with b_{i+e_i} (a bold "
+        "multi-index i as the subscript of e); read as e_1, as the derivation requires.",
+    ),
+    claim(
+        "tri/partial/v",
+        "'Similarly' for v: d/dv b^n = n sum_{|i|=n-1} b_{i+e2} B_i^{n-1}(u)",
+        S55,
+        "derivation of (5.14)",
+        "Podobno dobimo še parcialna odvoda glede na v",
+        eq(sp.Derivative(PATCH, v), n * S2(b[i, j + 1, k1] * TB(n - 1, i, j), n - 1)),
+        Argued(PD_V, PerDegree(_pick([3]), "d/dv", check_all(_n_partial(1)), lo=1)),
+        expect=Verdict.PROVED_GENERAL,
+        symbols={n: Natural(1)},
+        note="As for u (summand-by-summand derivative, then the index shift).",
+    ),
+    claim(
+        "tri/partial/w",
+        "'Similarly' for w: d/dw b^n = n sum_{|i|=n-1} b_{i+e3} B_i^{n-1}(u)",
+        S55,
+        "derivation of (5.14)",
+        "Podobno ... glede na w",
+        eq(sp.Derivative(PATCH, w), n * S2(b[i, j, k1 + 1] * TB(n - 1, i, j), n - 1)),
+        Argued(PD_W, PerDegree(_pick([4]), "d/dw", check_all(_n_partial(2)), lo=1)),
+        expect=Verdict.PROVED_GENERAL,
+        symbols={n: Natural(1)},
+        note="As for u (summand-by-summand derivative, then the index shift).",
+    ),
+    dclaim(
+        "eq5.14",
+        "(5.14): D_d b^n = n sum_{|i|=n-1} [d b_{i+e1} + e b_{i+e2} + f b_{i+e3}] B_i^{n-1}",
+        "(5.14)",
+        "directional derivative of the patch",
+        eq(DB, RHS514),
+        EQ514,
+        _b_514,
+        _n_514,
+        lo=1,
+        symbols={n: Natural(1)},
+        uses=(f"{KEY}:eq5.13", f"{KEY}:tri/partial/line3", f"{KEY}:tri/partial/v", f"{KEY}:tri/partial/w"),
+    ),
+    dclaim(
+        "eq5.15",
+        "(5.15): D_d b^n = n sum_{|i|=n-1} b_i^1(d) B_i^{n-1}(u)",
+        "(5.15)",
+        "one de Casteljau step with d",
+        eq(DB, n * S2(sym(r"\mathbf{b}^1_{\mathbf{i}}(\mathbf{d})") * TB(n - 1, i, j), n - 1)),
+        Deduction(
+            (f"{KEY}:eq5.14",),
+            "By (5.4), b_i^1(d) = d b_{i+e1} + e b_{i+e2} + f b_{i+e3}: the bracket of (5.14).",
+        ),
+        _b_514,
+        _n_514,
+        lo=1,
+        symbols={n: Natural(1)},
+        uses=(f"{KEY}:eq5.14",),
+    ),
+    dclaim(
+        "eq5.16",
+        "(5.16): D_d b^n(u) = n b[d, u^<n-1>]",
+        "(5.16)",
+        "in blossom form",
+        eq(DB, n * sym(r"\mathbf{b}[\mathbf{d},\mathbf{u}^{\langle n-1\rangle}]")),
+        Deduction(
+            (f"{KEY}:eq5.15", f"{KEY}:eq5.11"),
+            "b[d, u^<n-1>] is (5.4) with d at step 1 and u at steps 2..n, i.e. de Casteljau at u of the "
+            "degree n-1 net {b_i^1(d)}; by (5.11) (Izrek 18, for independent points, hence for any) it "
+            "is sum b_i^1(d) B_i^{n-1}(u), so (5.15) is (5.16).",
+        ),
+        _b_516,
+        _n_516,
+        lo=1,
+        hi=5,
+        symbols={n: Natural(1)},
+        uses=(f"{KEY}:eq5.15", f"{KEY}:eq5.11"),
+    ),
+    dclaim(
+        "eq5.17",
+        "(5.17): D_d^r b^n(u) = n!/(n-r)! b[d^<r>, u^<n-r>]",
+        "(5.17)",
+        "r-th derivative",
+        eq(
+            sym(r"D^r_{\mathbf{d}}\mathbf{b}^n(\mathbf{u})"),
+            fa(n)
+            / fa(n - r)
+            * sym(r"\mathbf{b}[\mathbf{d}^{\langle r\rangle},\mathbf{u}^{\langle n-r\rangle}]"),
+        ),
+        Deduction(
+            (f"{KEY}:eq5.19", f"{KEY}:eq5.11"),
+            "(5.19), and b[d^<r>, u^<n-r>] = de Casteljau at u of the net {b_j^r(d)} = "
+            "sum b_j^r(d) B_j^{n-r}(u) by (5.11) for that net.",
+        ),
+        _b_517,
+        _n_517,
+        hi=5,
+        uses=(f"{KEY}:eq5.19", f"{KEY}:eq5.11"),
+    ),
+    dclaim(
+        "eq5.18",
+        "(5.18): D^{r,s}_{d1,d2} b^n(u) = n!/(n-r-s)! b[d1^<r>, d2^<s>, u^<n-r-s>]",
+        "(5.18)",
+        "mixed directional derivatives",
+        eq(
+            sym(r"D^{r,s}_{\mathbf{d}_1,\mathbf{d}_2}\mathbf{b}^n(\mathbf{u})"),
+            fa(n)
+            / fa(n - r - s_)
+            * sym(
+                r"\mathbf{b}[\mathbf{d}_1^{\langle r\rangle},\mathbf{d}_2^{\langle s\rangle},"
+                r"\mathbf{u}^{\langle n-r-s\rangle}]"
+            ),
+        ),
+        Deduction(
+            (f"{KEY}:eq5.19", f"{KEY}:eq5.17", f"{KEY}:eq5.11"),
+            "D_{d1}, D_{d2} are constant-coefficient operators and commute; D^r_{d1} b = n!/(n-r)! "
+            "sum b_j^r(d1) B_j^{n-r}(u) (5.19); (5.19) with d2 for the degree n-r net {b_j^r(d1)} and "
+            "then (5.11) for the net after s steps with d2 give the blossom with arguments d1^<r>, "
+            "d2^<s>, u^<n-r-s> (in this order of de Casteljau steps).",
+        ),
+        _b_518,
+        _n_518,
+        hi=4,
+        uses=(f"{KEY}:eq5.19", f"{KEY}:eq5.17"),
+    ),
+    claim(
+        "eq5.19/step",
+        "Induction step of (5.19): (n-r) n!/(n-r)! = n!/(n-r-1)!",
+        S55,
+        "(5.19)",
+        "factor of one more derivative",
+        eq(fa(n) / fa(n - r) * (n - r), fa(n) / fa(n - r - 1)),
+        EQ519_STEP,
+        expect=Verdict.PROVED_GENERAL,
+        symbols={n: Natural(1), r: IndexRange(0, n - 1)},
+        numeric=lambda S: (
+            mpmath.mpf(factorial(S.n)) / factorial(S.n - S.r) * (S.n - S.r),
+            mpmath.mpf(factorial(S.n)) / factorial(S.n - S.r - 1),
+        ),
+    ),
+    dclaim(
+        "eq5.19",
+        "(5.19): D_d^r b^n(u) = n!/(n-r)! sum_{|j|=n-r} b_j^r(d) B_j^{n-r}(u)",
+        "(5.19)",
+        "r-th derivative in Bernstein form",
+        eq(
+            sym(r"D^r_{\mathbf{d}}\mathbf{b}^n(\mathbf{u})"),
+            fa(n) / fa(n - r) * S2(sym(r"\mathbf{b}^r_{\mathbf{j}}(\mathbf{d})") * TB(n - r, i, j), n - r),
+        ),
+        Deduction(
+            (f"{KEY}:eq5.15", f"{KEY}:eq5.11", f"{KEY}:eq5.19/step"),
+            "Induction on r. r = 0 is (5.11). Step: D_d of sum_{|j|=n-r} b_j^r(d) B_j^{n-r}(u) is (5.15) "
+            "for the degree n-r net {b_j^r(d)} (proved for independent points, hence for these), whose "
+            "one-step points at d are b_j^{r+1}(d) by (5.4); the factor is (n-r) n!/(n-r)! = "
+            "n!/(n-r-1)! (eq5.19/step).",
+        ),
+        _b_519,
+        _n_519,
+        hi=5,
+        uses=(f"{KEY}:eq5.15", f"{KEY}:eq5.11", f"{KEY}:eq5.19/step"),
+    ),
+    claim(
+        "eq5.20/swap",
+        "(5.19) and (5.20) with (5.10) inserted are the same double sum "
+        "sum_{|a|=n-r} sum_{|l|=r} b_{a+l} B_l^r(d) B_a^{n-r}(u) in the other order",
+        S55,
+        "(5.20)",
+        "Z izvajanjem de Casteljauovega algoritma v drugem vrstnem redu",
+        eq(L19D, R20D),
+        Argued(SWAP, PerDegree(_b_swap, "both orders expanded", check_all(_n_520))),
+        expect=Verdict.PROVED_GENERAL,
+        symbols={},
+        numeric=None,
+        uses=(f"{KEY}:thm18",),
+        note="The exchange of the order of summation (finite Fubini) by the sum algebra: the inner "
+        "sums over b_{i+l} compared whole, the two summation multi-indices renamed into each other.",
+    ),
+    dclaim(
+        "eq5.20",
+        "(5.20): D_d^r b^n(u) = n!/(n-r)! sum_{|j|=r} b_j^{n-r}(u) B_j^r(d)",
+        "(5.20)",
+        "the other order",
+        eq(
+            sym(r"D^r_{\mathbf{d}}\mathbf{b}^n(\mathbf{u})"),
+            fa(n)
+            / fa(n - r)
+            * S2(sym(r"\mathbf{b}^{n-r}_{\mathbf{j}}(\mathbf{u})") * TB(r, i, j, DIR[:2] + (f,)), r),
+        ),
+        Deduction(
+            (f"{KEY}:eq5.19", f"{KEY}:thm18", f"{KEY}:eq5.20/swap"),
+            "Insert (5.10) for b_j^r(d) in (5.19) and for b_j^{n-r}(u) in (5.20) (Izrek 18 holds for "
+            "any triple in homogeneous form); the two double sums agree by eq5.20/swap.",
+        ),
+        _b_520,
+        _n_520,
+        hi=5,
+        uses=(f"{KEY}:eq5.19", f"{KEY}:thm18", f"{KEY}:eq5.20/swap"),
+    ),
+    dclaim(
+        "eq5.20/r1",
+        "r = 1 in (5.20): D_d b^n = n (d b^{n-1}_{e1}(u) + e b^{n-1}_{e2}(u) + f b^{n-1}_{e3}(u))",
+        "after (5.20)",
+        "V enačbo (5.20) postavimo r = 1",
+        eq(
+            DB,
+            n
+            * sym(
+                r"(d\mathbf{b}^{n-1}_{\mathbf{e}_1}+e\mathbf{b}^{n-1}_{\mathbf{e}_2}+f\mathbf{b}^{n-1}_"
+                r"{\mathbf{e}_3})"
+            ),
+        ),
+        Deduction(
+            (f"{KEY}:eq5.20",),
+            "(5.20) at r = 1 with B^1_{e1}(d) = d, B^1_{e2}(d) = e, B^1_{e3}(d) = f.",
+        ),
+        _b_520r1,
+        _n_520r1,
+        lo=1,
+        symbols={n: Natural(1)},
+        uses=(f"{KEY}:eq5.20",),
+    ),
+    claim(
+        "tri/tangent-plane",
+        "The points b^{n-1}_{e1}(u), b^{n-1}_{e2}(u), b^{n-1}_{e3}(u) span the tangent "
+        "plane at b^n(u): b^n(u) is their combination with u, v, w and every D_d b^n is parallel to "
+        "their plane",
+        S55,
+        "after (5.20)",
+        "tangentno ravnino",
+        sym(
+            r"\mathbf{b}^n(\mathbf{u}),\ D_{\mathbf{d}}\mathbf{b}^n\in"
+            r"\text{plane of }\mathbf{b}^{n-1}_{\mathbf{e}_m}"
+        ),
+        PerDegree(
+            _b_tangent,
+            "b = u P1 + v P2 + w P3, D_d b = n (d (P1 - P3) + e (P2 - P3)) for d+e+f = 0",
+            check_all(_n_tangent),
+            lo=1,
+        ),
+        uses=(f"{KEY}:eq5.20/r1",),
+        note="The extraction lists b^{n-1}_{e3}(u) twice; the three points are those of e1, e2, e3.",
+    ),
+    claim(
+        "tri/tangent-plane/corner",
+        "At the corner b_{0,n,0} the tangent plane is spanned by b_{0,n,0}, "
+        "b_{0,n-1,1}, b_{1,n-1,0} (analogously at b_{n,0,0}, b_{0,0,n})",
+        S55,
+        "after (5.20)",
+        "V posebnem primeru - robni kontrolni točki",
+        sym(
+            r"\mathbf{b}^{n-1}_{\mathbf{e}_m}(\mathbf{e}_2)\in\{\mathbf{b}_{1,n-1,0},\mathbf{b}_{0,n,0},\mathbf{b}_{0,n-1,1}\}"
+        ),
+        PerDegree(_b_corner, "the points of level n-1 at each corner", check_all(_n_corner), lo=1),
+        uses=(f"{KEY}:tri/tangent-plane", f"{KEY}:thm16"),
+    ),
+    claim(
+        "eq5.21/edge",
+        "At u = 0 only the terms with i = 0 of a Bernstein sum remain",
+        S55,
+        "(5.21)",
+        "B_{i0}^{n-r}(u) at u = 0",
+        eq(
+            S2(b[i, j, n - i - j] * TB(n, i, j), n).subs(u, 0),
+            sp.Sum(b[0, j, n - j] * TB(n, 0, j), (j, 0, n)),
+        ),
+        EDGE,
+        expect=Verdict.PROVED_GENERAL,
+        symbols={n: Natural(0)},
+        numeric=lambda S: (mpmath.mpf(1), mpmath.mpf(1)),
+        note="Zero base 0^i split off (i = 0 / i >= 1); the points stand for any net, here the "
+        "net b^r(d) of (5.21). Numerically covered by eq5.21.",
+    ),
+    dclaim(
+        "eq5.21",
+        "(5.21): D_d^r b^n(u)|_{u=0} = n!/(n-r)! sum_{|i0|=n-r} b_{i0}^r(d) B_{i0}^{n-r}(u)|_{u=0}, "
+        "i0 = (0, j, k)",
+        "(5.21)",
+        "derivatives at the edge u = 0",
+        eq(
+            sym(r"D^r_{\mathbf{d}}\mathbf{b}^n|_{u=0}"),
+            fa(n)
+            / fa(n - r)
+            * sp.Sum(sym(r"\mathbf{b}^r_{0,j,n-r-j}(\mathbf{d})") * TB(n - r, 0, j), (j, 0, n - r)).subs(
+                u, 0
+            ),
+        ),
+        Deduction(
+            (f"{KEY}:eq5.19", f"{KEY}:eq5.21/edge"),
+            "(5.19) at u = 0 and eq5.21/edge for the net {b_j^r(d)}.",
+        ),
+        _b_521,
+        _n_521,
+        hi=5,
+        uses=(f"{KEY}:eq5.19", f"{KEY}:eq5.21/edge"),
+    ),
+    claim(
+        "eq5.21/rows",
+        "The derivatives of order <= r at the edge u = 0 depend only on the r+1 rows "
+        "b_{i,j,k}, i <= r, nearest the edge",
+        S55,
+        "after (5.21)",
+        "odvisen le od r+1 vrstic",
+        sym(r"\partial D^r_{\mathbf{d}}\mathbf{b}^n|_{u=0}/\partial\mathbf{b}_{ijk}=0,\ i>r"),
+        PerDegree(
+            _b_rows, "coefficient of every b_ijk with i > r in D_d^r b^n at u = 0 is 0", check_all(_n_rows)
+        ),
+        uses=(f"{KEY}:eq5.21",),
+        note="Numeric: changing the rows i > r leaves the derivatives of order <= r at the edge unchanged.",
+    ),
+]
