@@ -11,12 +11,24 @@ hash is not proved again: its record is checked.  Every other claim is run here.
 
 from __future__ import annotations
 
+import importlib
 import json
 import os
+import types
 from typing import Any
 
 from casteljau.runner.engine import KNOWN, Config, canonical_hash, run_claims
 from casteljau.runner.registry import by_id
+
+
+def chapter(common: str, *parts: str) -> types.SimpleNamespace:
+    """A chapter of jaklic2013 written as one module per section over a ``common`` module: one
+    namespace of every module's names, ``CLAIMS`` of the sections in order, the common docstring."""
+    mods = [importlib.import_module(f"casteljau.proofs.jaklic2013.{m}") for m in (common, *parts)]
+    ns = types.SimpleNamespace(**{k: v for m in mods for k, v in vars(m).items() if not k.startswith("__")})
+    ns.CLAIMS = [c for m in mods[1:] for c in m.CLAIMS]
+    ns.__doc__ = mods[0].__doc__
+    return ns
 
 
 def recorded(claims: list[Any]) -> dict[str, dict[str, Any]]:

@@ -6,15 +6,16 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-from expected import verdict_tests
+from expected import chapter, verdict_tests
 
-from casteljau.proofs.jaklic2013.ch3_blossom import CLAIMS
 from casteljau.runner.engine import Config, run_claim
 from casteljau.runner.registry import by_id
 
 CFG = Config(max_n=4, digits=30)
 
 
+#: §3.5-3.10, one module per section over ch3_blossom_common
+CLAIMS = chapter("ch3_blossom_common", *(f"ch3_{k}" for k in range(5, 11))).CLAIMS
 records, test_expected_verdict = verdict_tests(CLAIMS, CFG)
 
 

@@ -8,9 +8,8 @@ import random
 from fractions import Fraction
 
 import sympy as sp
-from expected import verdict_tests
+from expected import chapter, verdict_tests
 
-from casteljau.proofs.jaklic2013 import ch3_rational as mod
 from casteljau.runner.engine import Config, run_claim
 from casteljau.runner.registry import by_id
 from casteljau.strategies.per_degree import (
@@ -22,6 +21,10 @@ from casteljau.strategies.per_degree import (
     numeric_pairs,
     polygon_crossings,
 )
+
+#: §3.11-3.18, one module per section over ch3_rational_common
+mod = chapter("ch3_rational_common", "ch3_11", "ch3_12", "ch3_14", "ch3_15", "ch3_16", "ch3_18",
+              "ch3_11_converse")
 
 CFG = Config(max_n=4, digits=30)
 BY_ID = {c.id: c for c in mod.CLAIMS}

@@ -10,15 +10,17 @@ from fractions import Fraction
 
 import pytest
 import sympy as sp
-from expected import verdict_tests
+from expected import chapter, verdict_tests
 
-from casteljau.proofs.jaklic2013 import ch4 as mod
 from casteljau.runner.engine import Config, run_claim
 from casteljau.strategies.core import SumIdentity
 from casteljau.strategies.tensor import PairCheck
 from casteljau.symbolic.functions import bern
 from casteljau.symbolic.linear import LinearDomain
 from casteljau.symbolic.sums import SumShapeError, differentiate
+
+#: Poglavje 4 is one module per section (ch4_1_1 ... ch4_1_8) over ch4_common
+mod = chapter("ch4_common", *(f"ch4_1_{k}" for k in range(1, 9)))
 
 CFG = Config(max_n=3, digits=30)
 BY_ID = {c.id: c for c in mod.CLAIMS}

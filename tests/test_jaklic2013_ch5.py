@@ -6,17 +6,14 @@ vacuous."""
 
 from __future__ import annotations
 
-import importlib
 import random
 import re
-import types
 from dataclasses import replace
 
 import sympy as sp
-from expected import verdict_tests
+from expected import chapter, verdict_tests
 
 from casteljau.model.outcome import FAILED, PROVED, REFUTED
-from casteljau.proofs.jaklic2013 import ch5_common
 from casteljau.runner.engine import Config
 from casteljau.strategies import triangular as sup
 from casteljau.strategies.per_degree import PerDegree
@@ -24,11 +21,7 @@ from casteljau.strategies.rational import Argued, Deduction
 
 CFG = Config(max_n=3, digits=30, jobs=1)
 #: Poglavje 5 is one module per section (ch5_1 ... ch5_10) over ch5_common: one namespace here
-SECTIONS = [importlib.import_module(f"casteljau.proofs.jaklic2013.ch5_{k}") for k in range(1, 11)]
-mod = types.SimpleNamespace(**{k: v for m in (ch5_common, *SECTIONS) for k, v in vars(m).items()
-                               if not k.startswith("__")})
-mod.CLAIMS = [c for m in SECTIONS for c in m.CLAIMS]
-mod.__doc__ = ch5_common.__doc__
+mod = chapter("ch5_common", *(f"ch5_{k}" for k in range(1, 11)))
 BY_ID = {c.id: c for c in mod.CLAIMS}
 
 

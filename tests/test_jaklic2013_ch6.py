@@ -10,9 +10,8 @@ import random
 from fractions import Fraction
 
 import pytest
-from expected import assert_expected, recorded
+from expected import assert_expected, chapter, recorded
 
-from casteljau.proofs.jaklic2013 import ch6 as mod
 from casteljau.runner.engine import Config, run_claim
 from casteljau.runner.registry import by_id
 from casteljau.strategies.simplex import (
@@ -24,6 +23,9 @@ from casteljau.strategies.simplex import (
     is_symmetric,
     sigma,
 )
+
+#: Poglavje 6, one module per section over ch6_common
+mod = chapter("ch6_common", "ch6_0", "ch6_1", "ch6_2")
 
 CFG = Config(max_n=3, digits=30, jobs=1)
 BY_ID = {c.id: c for c in mod.CLAIMS}
