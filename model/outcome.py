@@ -2,17 +2,28 @@
 
 from __future__ import annotations
 
+import enum
 from dataclasses import dataclass, field
 from typing import Any
 
-PROVED, REFUTED, FAILED, NA = "proved", "refuted", "failed", "n/a"
+
+class Status(enum.StrEnum):
+    """The status of one method's outcome (its JSON value is the string)."""
+
+    PROVED = "proved"
+    REFUTED = "refuted"
+    FAILED = "failed"
+    NA = "n/a"
+
+
+PROVED, REFUTED, FAILED, NA = Status.PROVED, Status.REFUTED, Status.FAILED, Status.NA
 
 
 @dataclass
 class Outcome:
     """Result of one method: ``status`` is proved / refuted / failed / n/a."""
 
-    status: str
+    status: Status
     method: str
     certificate: str = ""
     detail: str = ""

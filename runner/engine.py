@@ -57,7 +57,6 @@ def combine(general: Outcome, exact: Outcome, numeric: NumericOutcome | None) ->
     if numeric is not None and not numeric.points:
         numeric = None
     num_ok = numeric is None or numeric.ok
-    num_bad = numeric is not None and not numeric.ok
     if general.status == PROVED:
         if exact.status == REFUTED:
             return Verdict.CONFLICT, "general proof succeeded but an exact check refutes"
@@ -84,10 +83,9 @@ def combine(general: Outcome, exact: Outcome, numeric: NumericOutcome | None) ->
         return Verdict.REFUTED, "" if numeric is None or not numeric.ok else \
             "the kernel's exact counterexample (the numeric samples agree elsewhere)"
     if exact.status == REFUTED:
-        if numeric is not None and not num_bad:
+        if numeric is not None and numeric.ok:
             return Verdict.CONFLICT, "exact counterexample, but the numeric check agrees"
         return Verdict.REFUTED, "" if numeric is not None else "no numeric encoding"
-    del num_bad
     if num_ok and numeric is not None:
         return Verdict.NUMERIC_ONLY, "no exact method applies or succeeded"
     return Verdict.UNKNOWN, "no method succeeded"

@@ -4,12 +4,13 @@ whose statement changed under the same id, is a regression.
 >>> old = {"header": {"schema_version": 1}, "claims": [{"id": "a:1", "verdict": "PROVED_GENERAL",
 ...        "statement_hash": "h"}]}
 >>> new = [{"id": "a:1", "verdict": "PROVED_FIXED", "statement_hash": "h", "doc": "a"}]
->>> [r.kind for r in compare(old, new, {"a:1"})]
+>>> [str(r.kind) for r in compare(old, new, {"a:1"})]
 ['weakened']
 """
 
 from __future__ import annotations
 
+import enum
 import json
 from dataclasses import dataclass
 from typing import Any
@@ -23,15 +24,24 @@ class BaselineError(ValueError):
     """The baseline cannot be used: unreadable, not JSON, wrong schema version."""
 
 
+class Change(enum.StrEnum):
+    """What happened to a claim of the baseline."""
+
+    WEAKENED = "weakened"
+    FLIPPED = "flipped"
+    DISAPPEARED = "disappeared"
+    STATEMENT_CHANGED = "statement changed"
+
+
 @dataclass(frozen=True)
 class Regression:
     id: str
-    kind: str  # weakened, flipped, disappeared, statement changed
+    kind: Change
     old: str
     new: str
 
     def __str__(self) -> str:
-        return f"{self.kind:<18} {self.id}: {self.old} -> {self.new}"
+        return f"{self.kind.value:<18} {self.id}: {self.old} -> {self.new}"
 
 
 def load_baseline(path: str) -> dict[str, Any]:
@@ -86,19 +96,19 @@ def compare(baseline: dict[str, Any], records: list[dict[str, Any]], scope: set[
             continue
         new = now.get(cid)
         if new is None:
-            out.append(Regression(cid, "disappeared", old["verdict"], "-"))
+            out.append(Regression(cid, Change.DISAPPEARED, old["verdict"], "-"))
             continue
         if new["statement_hash"] != old["statement_hash"]:
-            out.append(Regression(cid, "statement changed", old["statement_hash"],
+            out.append(Regression(cid, Change.STATEMENT_CHANGED, old["statement_hash"],
                                   new["statement_hash"]))
         ov, nv = old["verdict"], new["verdict"]
         if ov == nv:
             continue
         refuted = {ov, nv} & {Verdict.REFUTED.value}
         if refuted:
-            out.append(Regression(cid, "flipped", ov, nv))
+            out.append(Regression(cid, Change.FLIPPED, ov, nv))
         elif _rank(nv) < _rank(ov):
-            out.append(Regression(cid, "weakened", ov, nv))
+            out.append(Regression(cid, Change.WEAKENED, ov, nv))
     return out
 
 

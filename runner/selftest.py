@@ -52,6 +52,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import enum
 import json
 import random
 import sys
@@ -68,6 +69,22 @@ from casteljau.runner.engine import Config, run_claims
 PROVED = (Verdict.PROVED_GENERAL.value, Verdict.PROVED_FIXED.value)
 KILLING = (Verdict.REFUTED.value, Verdict.CONFLICT.value)
 OPS = ("sign", "index", "binom", "scale", "bound", "drop")
+
+
+class Fate(enum.StrEnum):
+    """What the engine made of a mutant."""
+
+    KILLED = "KILLED"  # REFUTED or CONFLICT: some method saw it false
+    SURVIVED = "SURVIVED"  # still PROVED_GENERAL / PROVED_FIXED
+    OTHER = "OTHER"  # NUMERIC_ONLY, UNKNOWN, TIMEOUT, ERROR
+
+
+class Equivalence(enum.StrEnum):
+    """The independent decision on a survivor."""
+
+    EQUIVALENT = "equivalent"
+    NON_EQUIVALENT = "NON-EQUIVALENT"  # a soundness bug
+    UNDECIDED = "undecided"
 
 #: dataclass fields that hold the statement of a strategy (recursed into); the others are
 #: proof hints, domains or knobs (``cont``, ``params``, ``domain``, ``relations`` ...), or
@@ -430,7 +447,7 @@ def truth_check(owner: Any, claim: Claim, rng: random.Random, check_n: int = 6
         if name == "SumIdentity":
             if owner.relations:
                 if not owner.param:
-                    return "undecided", "identity under relations without a parametrization", None
+                    return Equivalence.UNDECIDED, "identity under relations without a parametrization", None
                 fixed = dict(owner.param)
             else:
                 fixed = {}
@@ -446,7 +463,7 @@ def truth_check(owner: Any, claim: Claim, rng: random.Random, check_n: int = 6
                 if ok is False:
                     return "false", f"differs at {_env_text(env)}", {**_env_json(env), **(cex or {})}
                 if ok is None:
-                    return "undecided", f"not comparable at {_env_text(env)}", None
+                    return Equivalence.UNDECIDED, f"not comparable at {_env_text(env)}", None
             return "true", f"equal after plain SymPy expansion at {count} parameter points " \
                            f"(n <= {check_n})", None
         if name == "TermIdentity":
@@ -457,11 +474,11 @@ def truth_check(owner: Any, claim: Claim, rng: random.Random, check_n: int = 6
                 if ok is False:
                     return "false", f"differs at {_env_text(env)}", {**_env_json(env), **(cex or {})}
                 if ok is None:
-                    return "undecided", f"not comparable at {_env_text(env)}", None
+                    return Equivalence.UNDECIDED, f"not comparable at {_env_text(env)}", None
             return "true", f"equal at all {len(pts)} index points (coordinates <= {check_n + 1})", None
         if name == "PolyIdentity":
             if owner.relations and owner.exact_points is None:
-                return "undecided", "identity under relations without a sampler", None
+                return Equivalence.UNDECIDED, "identity under relations without a sampler", None
             lhs, rhs = owner._derive(owner.lhs), owner._derive(owner.rhs)
             if owner.subs:
                 lhs = lhs.subs(owner.subs, simultaneous=True)
@@ -544,8 +561,8 @@ def truth_check(owner: Any, claim: Claim, rng: random.Random, check_n: int = 6
         if name == "MapsInto":
             return _maps_into_check(owner, rng)
     except Exception as exc:  # noqa: BLE001 - an evaluator failure leaves the survivor undecided
-        return "undecided", f"fixed-value check failed: {type(exc).__name__}: {exc}", None
-    return "undecided", f"no independent fixed-value check for {name}", None
+        return Equivalence.UNDECIDED, f"fixed-value check failed: {type(exc).__name__}: {exc}", None
+    return Equivalence.UNDECIDED, f"no independent fixed-value check for {name}", None
 
 
 def _linear_fact_check(owner: Any) -> tuple[str, str, dict | None]:
@@ -560,7 +577,7 @@ def _linear_fact_check(owner: Any) -> tuple[str, str, dict | None]:
     box = LinearDomain(vs, list(owner.constraints))
     big = sp.Integer(10) ** 6
     if not all(box.implies(big - w) and box.implies(big + w) for w in vs):
-        return "undecided", "region not shown bounded", None
+        return Equivalence.UNDECIDED, "region not shown bounded", None
     rows = [*[(g, "ineq") for g in owner.constraints], *[(h, "eq") for h in owner.hypotheses]]
     vertices = []
     for combo in itertools.combinations(rows, len(vs)):
@@ -624,7 +641,7 @@ def definition_check(orig: Any, mut: Any, rng: random.Random, check_n: int = 5
         if ok is False:
             return "false", f"defines another object at n = {nn}", {"n": nn, **(cex or {})}
         if ok is None:
-            return "undecided", f"not comparable at n = {nn}", None
+            return Equivalence.UNDECIDED, f"not comparable at n = {nn}", None
     return "true", f"the same expression after expansion for n <= {check_n}", None
 
 
@@ -645,7 +662,8 @@ def decide(m: Mutant, check_n: int, seed: int) -> tuple[str, str, dict | None]:
         st, how, cex = definition_check(owner_o, owner_m, rng, min(check_n, 5))
     else:
         st, how, cex = truth_check(owner_m, m.claim, rng, check_n)
-    return {"true": "equivalent", "false": "NON-EQUIVALENT", "undecided": "undecided"}[st], how, cex
+    return {"true": Equivalence.EQUIVALENT, "false": Equivalence.NON_EQUIVALENT,
+            "undecided": Equivalence.UNDECIDED}[st], how, cex
 
 
 def equivalence_claim(m: Mutant) -> Claim | None:
@@ -666,10 +684,10 @@ def equivalence_claim(m: Mutant) -> Claim | None:
 # -- the self-test ----------------------------------------------------------------------------
 def classify(verdict: str) -> str:
     if verdict in KILLING:
-        return "KILLED"
+        return Fate.KILLED
     if verdict in PROVED:
-        return "SURVIVED"
-    return "OTHER"
+        return Fate.SURVIVED
+    return Fate.OTHER
 
 
 def selftest(claims: list[Claim], cfg: Config, per_claim: int = 6, check_n: int = 6,
@@ -699,15 +717,15 @@ def selftest(claims: list[Claim], cfg: Config, per_claim: int = 6, check_n: int 
             "reason": rec.get("reason", ""), "counterexample": rec.get("counterexample"),
             "seconds": rec.get("seconds"), "equivalence": None,
         })
-    survivors = [(m, r) for m, r in zip(muts, rows, strict=True) if r["class"] == "SURVIVED"]
+    survivors = [(m, r) for m, r in zip(muts, rows, strict=True) if r["class"] == Fate.SURVIVED]
     eq_claims = {m.claim.id: c for m, _ in survivors if (c := equivalence_claim(m)) is not None}
     eq_recs = {r["id"]: r for r in run_claims(list(eq_claims.values()), cfg)} if eq_claims else {}
     for m, r in survivors:
         status, how, cex = decide(m, check_n, cfg.seed)
         eng = eq_recs.get(f"{m.claim.id}~equiv")
         eng_v = eng["verdict"] if eng else None
-        if status == "undecided" and eng_v in PROVED:
-            status, how = "equivalent", f"the engine proves original == mutant ({eng_v})"
+        if status == Equivalence.UNDECIDED and eng_v in PROVED:
+            status, how = Equivalence.EQUIVALENT, f"the engine proves original == mutant ({eng_v})"
         r["equivalence"] = {"status": status, "how": how, "counterexample": cex,
                             "engine": eng_v}
     summary = summarize(rows, proved, unmutable)
@@ -717,19 +735,19 @@ def selftest(claims: list[Claim], cfg: Config, per_claim: int = 6, check_n: int 
             "skipped": {c.id: originals.get(c.id) for c in claims if c not in proved},
             "mutants": rows, "summary": summary,
             "bugs": [r for r in rows if r["equivalence"] and r["equivalence"]["status"]
-                     == "NON-EQUIVALENT"],
+                     == Equivalence.NON_EQUIVALENT],
             "seconds": round(time.perf_counter() - t0, 2)}
 
 
 def summarize(rows: list[dict[str, Any]], proved: list[Claim], unmutable: list[Claim] = ()
               ) -> dict[str, Any]:
     def count(rs: list[dict[str, Any]], ncl: int, nm: int = 0) -> dict[str, Any]:
-        eq = sum(1 for r in rs if r["equivalence"] and r["equivalence"]["status"] == "equivalent")
+        eq = sum(1 for r in rs if r["equivalence"] and r["equivalence"]["status"] == Equivalence.EQUIVALENT)
         bad = sum(1 for r in rs if r["equivalence"] and r["equivalence"]["status"]
-                  == "NON-EQUIVALENT")
-        und = sum(1 for r in rs if r["equivalence"] and r["equivalence"]["status"] == "undecided")
-        killed = sum(1 for r in rs if r["class"] == "KILLED")
-        other = sum(1 for r in rs if r["class"] == "OTHER")
+                  == Equivalence.NON_EQUIVALENT)
+        und = sum(1 for r in rs if r["equivalence"] and r["equivalence"]["status"] == Equivalence.UNDECIDED)
+        killed = sum(1 for r in rs if r["class"] == Fate.KILLED)
+        other = sum(1 for r in rs if r["class"] == Fate.OTHER)
         denom = len(rs) - eq
         return {"claims": ncl, "not_mutable": nm, "mutants": len(rs), "killed": killed, "equivalent": eq,
                 "non_equivalent": bad, "undecided": und, "other": other,
@@ -769,7 +787,7 @@ def print_report(result: dict[str, Any], file: Any = None) -> None:
                                                   "non_equivalent", "undecided", "other")), rate)
     console.print(ops)
     for r in result["mutants"]:
-        if r["class"] == "SURVIVED":
+        if r["class"] == Fate.SURVIVED:
             eq = r["equivalence"]
             tag = {"NON-EQUIVALENT": "SOUNDNESS BUG: NON-EQUIVALENT SURVIVOR",
                    "equivalent": "survivor, equivalent", "undecided": "survivor, UNDECIDED"}[
@@ -779,9 +797,9 @@ def print_report(result: dict[str, Any], file: Any = None) -> None:
                           + (f"; counterexample {json.dumps(eq['counterexample'])}"
                              if eq["counterexample"] else ""),
                           markup=False, highlight=False,
-                          style="bold red" if eq["status"] == "NON-EQUIVALENT" else None)
+                          style="bold red" if eq["status"] == Equivalence.NON_EQUIVALENT else None)
     for r in result["mutants"]:
-        if r["class"] == "OTHER":
+        if r["class"] == Fate.OTHER:
             console.print(f"not killed: {r['id']} {r['verdict']} [{r['op']} at {r['where']}] "
                           f"{_short(r['what'], 80)}: {_short(r['reason'], 100)}",
                           markup=False, highlight=False)

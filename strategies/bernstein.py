@@ -115,7 +115,6 @@ class NonnegProduct:
     var: sp.Symbol
 
     def prove(self, claim: Any) -> Outcome:
-        from casteljau.strategies.core import Box  # noqa: F401 - the region named in the certificate
         from casteljau.symbolic.positivity import nonneg_box
 
         lines = []

@@ -596,9 +596,8 @@ class Inclusion:
             if d.free_symbols and den is not None:
                 k = sp.degree(sp.Poly(d, *self.A.variables)) // max(
                     sp.degree(sp.Poly(den, *self.A.variables)), 1)
-                if sp.cancel(d / den**k).is_Rational and sp.cancel(d / den**k) > 0:
-                    pass
-                else:
+                ratio = sp.cancel(d / den**k)
+                if not (ratio.is_Rational and ratio > 0):
                     return False, [f"denominator {d} of a constraint has unknown sign"]
             elif not d.is_Rational or d < 0:
                 num = -num if d.is_Rational and d < 0 else num

@@ -86,7 +86,7 @@ def test_arbitrary_q_not_vacuous():
     wt = {k: sp.Integer(q + 1) for q, k in enumerate(sup.keys(2))}
     rows = []
     for qi in sup.keys(1):
-        ks = [tuple(a + c for a, c in zip(qi, em, strict=True)) for em in mod.E]
+        ks = [tuple(a + c for a, c in zip(qi, em, strict=True)) for em in mod.UNIT]
         s3 = sum(wt[x] for x in ks)
         q = tuple(sum(wt[x] * net2[x][c] for x in ks) / s3 for c in range(2))
         for c in range(2):
@@ -106,7 +106,8 @@ def test_swap_is_proved_by_the_sum_algebra_and_a_wrong_order_is_not():
     assert mod.SWAP.prove(None).status == PROVED
     n, r, i, j, l1, l2 = mod.n, mod.r, mod.i, mod.j, mod.l1, mod.l2
     dd = mod.DIR[:2] + (mod.f,)
-    wrong = mod.S4(mod.b[i + l1, j + l2, n - i - j - l1 - l2] * mod.TB(n - r, l1, l2, dd) * mod.TB(r, i, j),
+    wrong = mod.S4(mod.b[i + l1, j + l2, n - i - j - l1 - l2] * mod.tri_bern(n - r, l1, l2, dd)
+                   * mod.tri_bern(r, i, j),
                    r, n - r)
     bad = replace(mod.SWAP, rhs=wrong)
     assert bad.prove(None).status == FAILED

@@ -22,7 +22,7 @@ from casteljau.strategies.per_degree import (
 from casteljau.strategies.rational import (
     AllOf,
     Deduction,
-    Sign,  # noqa: E402
+    Sign,
 )
 
 from .ch3_16 import S_

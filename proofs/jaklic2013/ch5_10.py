@@ -29,7 +29,7 @@ from .ch5_common import (
     S510,
     TRI_UV,
     U1,
-    E,
+    UNIT,
     along,
     bool_check,
     check_all,
@@ -237,7 +237,7 @@ def _segments_witness() -> tuple[bool, dict]:
     tvar = sp.Symbol("tau")
     out, holds = {}, True
     for qi, opp in (((0, 0, 1), (1, 1, 0)), ((0, 1, 0), (1, 0, 1)), ((1, 0, 0), (0, 1, 1))):
-        ks = [tuple(a + c for a, c in zip(qi, em, strict=True)) for em in E]
+        ks = [tuple(a + c for a, c in zip(qi, em, strict=True)) for em in UNIT]
         s3 = sum(wt[x] for x in ks)
         q = tuple(sum(wt[x] * net[x][m] for x in ks) / s3 for m in range(3))
         sol = sp.solve([(1 - tvar) * q[m] + tvar * net[opp][m] - p[m] for m in range(3)], tvar, dict=True)
@@ -325,7 +325,7 @@ def _arbitrary_q() -> tuple[bool, dict]:
     rows = []
     qs = {}
     for qi, lam in bary.items():
-        ks = [tuple(a + c for a, c in zip(qi, em, strict=True)) for em in E]
+        ks = [tuple(a + c for a, c in zip(qi, em, strict=True)) for em in UNIT]
         q = tuple(sum(lam[m] * net[ks[m]][c] for m in range(3)) for c in range(2))
         qs[qi] = q
         for c in range(2):
@@ -346,7 +346,7 @@ def _n_arbitrary_q(rng: random.Random) -> str:
     rows = []
     ws = tr.multi_indices(2)
     for qi in tr.multi_indices(1):
-        ks = [tuple(a + c for a, c in zip(qi, em, strict=True)) for em in E]
+        ks = [tuple(a + c for a, c in zip(qi, em, strict=True)) for em in UNIT]
         lam = ninside(rng)
         q = [mpmath.fsum(mp(lam[m]) * mp(net[ks[m]][c]) for m in range(3)) for c in range(2)]
         for c in range(2):

@@ -21,7 +21,7 @@ from casteljau.strategies.triangular import (
     snet,
 )
 
-from .ch5_common import S53, U3, E, check_all, claim, eq, fr, mp, nbary, nbern_sum, nnet, sym
+from .ch5_common import S53, U3, UNIT, check_all, claim, eq, fr, mp, nbary, nbern_sum, nnet, sym
 from .common import KEY, u, v, w
 
 # == 5.3 the triangular blossom =============================================================
@@ -94,7 +94,7 @@ def _n_diag(rng: random.Random) -> list:
 
 
 def _ek(key: tuple) -> list:
-    return [E[0]] * key[0] + [E[1]] * key[1] + [E[2]] * key[2]
+    return [UNIT[0]] * key[0] + [UNIT[1]] * key[1] + [UNIT[2]] * key[2]
 
 
 def _b_thm16(deg: int) -> list:
@@ -112,14 +112,14 @@ def _b_thm16_step(deg: int) -> list:
     if deg == 0:
         return []
     net = snet(deg)
-    lev = slevels(net, [E[0]])[1]
+    lev = slevels(net, [UNIT[0]])[1]
     return [(lev[(a, c, k_)], net[(a + 1, c, k_)]) for a, c, k_ in keys(deg - 1)]
 
 
 def _n_thm16_step(rng: random.Random) -> list:
     deg = rng.randint(1, 6)
     net = nnet(rng, deg)
-    lev = tr.tri_casteljau(net, E[0], all_levels=True)[1]
+    lev = tr.tri_casteljau(net, UNIT[0], all_levels=True)[1]
     return [
         (lev[(a, c, k_)], tuple(mp(x) for x in net[(a + 1, c, k_)])) for a, c, k_ in tr.multi_indices(deg - 1)
     ]
@@ -168,7 +168,7 @@ def _n_eq56(digits: int, seed: int) -> NumericOutcome:
             net = nnet(rng, deg)
             for rr in range(deg + 1):
                 for a, c, k_ in tr.multi_indices(deg - rr):
-                    args = [nbary(rng)] * rr + [E[0]] * a + [E[1]] * a + [E[2]] * k_
+                    args = [nbary(rng)] * rr + [UNIT[0]] * a + [UNIT[1]] * a + [UNIT[2]] * k_
                     try:
                         tr.tri_blossom(net, args)
                     except ValueError as exc:

@@ -23,7 +23,21 @@ from casteljau.strategies.triangular import (
 )
 from casteljau.symbolic.linear import LinearDomain
 
-from .ch5_common import HOM, PATCH, S54, TB, U3, XTB, check_all, claim, eq, nbary, nbern_sum, nnet, sym
+from .ch5_common import (
+    HOM,
+    PATCH,
+    S54,
+    U3,
+    check_all,
+    claim,
+    eq,
+    nbary,
+    nbern_sum,
+    nnet,
+    sym,
+    tri_bern,
+    tri_bern_times,
+)
 from .common import KEY, b, i, j, n, r, u, v, w
 
 # == 5.4 Bernstein polynomials ==============================================================
@@ -45,26 +59,27 @@ MPAR = (r, i1, i2, i3)
 MDOM = LinearDomain(MPAR, list(MPAR))
 
 
-def SJ(term: sp.Expr, m: Any) -> sp.Sum:
+def sum_j(term: sp.Expr, m: Any) -> sp.Sum:
     """sum over |j| = m, j = (j1, j2, m - j1 - j2)."""
     return sp.Sum(sp.Sum(term, (j2, 0, m - j1)), (j1, 0, m))
 
 
-def PI(a: Any, c: Any, g: Any) -> sp.Indexed:
+def b_shift(a: Any, c: Any, g: Any) -> sp.Indexed:
     """b_{i + (a, c, g)} for the multi-index i = (i1, i2, i3)."""
     return b[i1 + a, i2 + c, i3 + g]
 
 
 TH18_L2 = (
-    u * SJ(PI(j1 + 1, j2, r - j1 - j2) * TB(r, j1, j2), r)
-    + v * SJ(PI(j1, j2 + 1, r - j1 - j2) * TB(r, j1, j2), r)
-    + w * SJ(PI(j1, j2, r - j1 - j2 + 1) * TB(r, j1, j2), r)
+    u * sum_j(b_shift(j1 + 1, j2, r - j1 - j2) * tri_bern(r, j1, j2), r)
+    + v * sum_j(b_shift(j1, j2 + 1, r - j1 - j2) * tri_bern(r, j1, j2), r)
+    + w * sum_j(b_shift(j1, j2, r - j1 - j2 + 1) * tri_bern(r, j1, j2), r)
 )
-_pt = PI(j1, j2, r + 1 - j1 - j2)
-TH18_L3 = SJ(_pt * XTB(0, r, j1 - 1, j2) + _pt * XTB(1, r, j1, j2 - 1) + _pt * XTB(2, r, j1, j2), r + 1)
-TH18_L4 = SJ(_pt * TB(r + 1, j1, j2), r + 1)
+_pt = b_shift(j1, j2, r + 1 - j1 - j2)
+TH18_L3 = sum_j(_pt * tri_bern_times(0, r, j1 - 1, j2) + _pt * tri_bern_times(1, r, j1, j2 - 1)
+                + _pt * tri_bern_times(2, r, j1, j2), r + 1)
+TH18_L4 = sum_j(_pt * tri_bern(r + 1, j1, j2), r + 1)
 TH18_BASE = SumIdentity(
-    SJ(PI(j1, j2, -j1 - j2) * TB(0, j1, j2), 0),
+    sum_j(b_shift(j1, j2, -j1 - j2) * tri_bern(0, j1, j2), 0),
     b[i1, i2, i3],
     HOM,
     params=(i1, i2, i3),
@@ -74,8 +89,8 @@ TH18_S3 = SumIdentity(TH18_L2, TH18_L3, HOM, params=MPAR, param_domain=MDOM, non
 TH18_S4 = SumIdentity(TH18_L3, TH18_L4, HOM, params=MPAR, param_domain=MDOM, nonzero=HOM)
 TRI1 = LinearDomain((n, i, j), [i, j, n - i - j, n - 1])
 THM17 = TermIdentity(
-    TB(n, i, j),
-    u * TB(n - 1, i - 1, j) + v * TB(n - 1, i, j - 1) + w * TB(n - 1, i, j),
+    tri_bern(n, i, j),
+    u * tri_bern(n - 1, i - 1, j) + v * tri_bern(n - 1, i, j - 1) + w * tri_bern(n - 1, i, j),
     TRI1,
     HOM,
     nonzero=HOM,
@@ -231,8 +246,8 @@ CLAIMS: list[Claim] = [
         S54,
         "(5.8)",
         "Bernstein polynomials of two variables",
-        eq(BFACT, TB(n, i, j)),
-        TermIdentity(BFACT, TB(n, i, j), TRI, HOM),
+        eq(BFACT, tri_bern(n, i, j)),
+        TermIdentity(BFACT, tri_bern(n, i, j), TRI, HOM),
         expect=Verdict.PROVED_GENERAL,
         kind=Kind.DEFINITION,
         symbols=IJ,
@@ -247,7 +262,8 @@ CLAIMS: list[Claim] = [
         S54,
         "Izrek 17, (5.9)",
         "recursion of the Bernstein polynomials",
-        eq(TB(n, i, j), u * TB(n - 1, i - 1, j) + v * TB(n - 1, i, j - 1) + w * TB(n - 1, i, j)),
+        eq(tri_bern(n, i, j),
+           u * tri_bern(n - 1, i - 1, j) + v * tri_bern(n - 1, i, j - 1) + w * tri_bern(n - 1, i, j)),
         Argued(THM17, PerDegree(_b_thm17, "every multi-index", lo=1)),
         expect=Verdict.PROVED_GENERAL,
         symbols={**IJ, n: Natural(1)},
@@ -264,9 +280,9 @@ CLAIMS: list[Claim] = [
         S54,
         "proof of Izrek 17",
         "first display",
-        eq(u * TB(n - 1, i - 1, j), fa(n - 1) / (fa(i - 1) * fa(j) * fa(kk)) * u**i * v**j * w**kk),
+        eq(u * tri_bern(n - 1, i - 1, j), fa(n - 1) / (fa(i - 1) * fa(j) * fa(kk)) * u**i * v**j * w**kk),
         TermIdentity(
-            u * TB(n - 1, i - 1, j),
+            u * tri_bern(n - 1, i - 1, j),
             fa(n - 1) / (fa(i - 1) * fa(j) * fa(kk)) * u**i * v**j * w**kk,
             I1,
             HOM,
@@ -319,7 +335,7 @@ CLAIMS: list[Claim] = [
         S54,
         "proof of Izrek 18",
         "induction base",
-        eq(SJ(PI(j1, j2, -j1 - j2) * TB(0, j1, j2), 0), b[i1, i2, i3]),
+        eq(sum_j(b_shift(j1, j2, -j1 - j2) * tri_bern(0, j1, j2), 0), b[i1, i2, i3]),
         TH18_BASE,
         expect=Verdict.PROVED_GENERAL,
         symbols={},

@@ -32,12 +32,10 @@ from .ch5_common import (
     HOM,
     NPOS,
     PATCH,
-    S2,
     S55,
-    TB,
     U1,
     U3,
-    E,
+    UNIT,
     check_all,
     claim,
     d,
@@ -53,38 +51,40 @@ from .ch5_common import (
     ndiff_dir,
     nnet,
     s_,
+    sum_tri,
     sym,
+    tri_bern,
 )
 from .common import KEY, b, i, j, n, r, t, u, v, w
 
 # == 5.5 directional derivatives ============================================================
 
 k1 = n - 1 - i - j
-LINE2 = n * S2(
+LINE2 = n * sum_tri(
     binom(n - 1, i - 1) * binom(n - i, j) * u ** (i - 1) * v**j * w ** (n - i - j) * b[i, j, n - i - j], n
 )
-LINE3 = n * S2(fa(n - 1) / (fa(i) * fa(j) * fa(k1)) * u**i * v**j * w**k1 * b[i + 1, j, k1], n - 1)
-LINE4 = n * S2(b[i + 1, j, k1] * TB(n - 1, i, j), n - 1)
+LINE3 = n * sum_tri(fa(n - 1) / (fa(i) * fa(j) * fa(k1)) * u**i * v**j * w**k1 * b[i + 1, j, k1], n - 1)
+LINE4 = n * sum_tri(b[i + 1, j, k1] * tri_bern(n - 1, i, j), n - 1)
 PD_L1 = SumIdentity(differentiate(PATCH, u), LINE2, HOM, nonzero=HOM)
 PD_L2 = SumIdentity(LINE2, LINE3, HOM, nonzero=HOM, param_domain=NPOS)
 PD_L3 = SumIdentity(LINE3, LINE4, HOM, param_domain=NPOS)
 PD_V = SumIdentity(
     differentiate(PATCH, v),
-    n * S2(b[i, j + 1, k1] * TB(n - 1, i, j), n - 1),
+    n * sum_tri(b[i, j + 1, k1] * tri_bern(n - 1, i, j), n - 1),
     HOM,
     nonzero=HOM,
     param_domain=NPOS,
 )
 PD_W = SumIdentity(
     differentiate(PATCH, w),
-    n * S2(b[i, j, k1 + 1] * TB(n - 1, i, j), n - 1),
+    n * sum_tri(b[i, j, k1 + 1] * tri_bern(n - 1, i, j), n - 1),
     HOM,
     nonzero=HOM,
     param_domain=NPOS,
 )
 DHOM = (u, v, w, d, e, f)
 B1D = d * b[i + 1, j, k1] + e * b[i, j + 1, k1] + f * b[i, j, k1 + 1]
-RHS514 = n * S2(B1D * TB(n - 1, i, j), n - 1)
+RHS514 = n * sum_tri(B1D * tri_bern(n - 1, i, j), n - 1)
 DDIR = d * differentiate(PATCH, u) + e * differentiate(PATCH, v) + f * differentiate(PATCH, w)
 EQ514 = SumIdentity(DDIR, RHS514, DHOM, nonzero=HOM, param_domain=NPOS)
 EQ519_STEP = TermIdentity(
@@ -99,14 +99,18 @@ def S4(term: sp.Expr, m1: Any, m2: Any) -> sp.Sum:
     return sp.Sum(sp.Sum(sp.Sum(sp.Sum(term, (l2, 0, m2 - l1)), (l1, 0, m2)), (j, 0, m1 - i)), (i, 0, m1))
 
 
-L19D = S4(b[i + l1, j + l2, n - i - j - l1 - l2] * TB(r, l1, l2, DIR[:2] + (f,)) * TB(n - r, i, j), n - r, r)
-R20D = S4(b[i + l1, j + l2, n - i - j - l1 - l2] * TB(n - r, l1, l2) * TB(r, i, j, DIR[:2] + (f,)), r, n - r)
+L19D = S4(b[i + l1, j + l2, n - i - j - l1 - l2] * tri_bern(r, l1, l2, DIR[:2] + (f,))
+          * tri_bern(n - r, i, j),
+          n - r, r)
+R20D = S4(b[i + l1, j + l2, n - i - j - l1 - l2] * tri_bern(n - r, l1, l2)
+          * tri_bern(r, i, j, DIR[:2] + (f,)),
+          r, n - r)
 #: finite Fubini by the sum algebra (inner sums over b_{i+l}: compared whole after renaming i <-> l)
 SWAP = SumIdentity(L19D, R20D, (d, e, f, u, v, w), params=(n, r),
                    param_domain=LinearDomain((n, r), [r, n - r]))
 EDGE = SumIdentity(
-    S2(b[i, j, n - i - j] * TB(n, i, j), n),
-    sp.Sum(b[0, j, n - j] * TB(n, 0, j), (j, 0, n)),
+    sum_tri(b[i, j, n - i - j] * tri_bern(n, i, j), n),
+    sp.Sum(b[0, j, n - j] * tri_bern(n, 0, j), (j, 0, n)),
     (v, w),
     subs={u: sp.S.Zero},
 )
@@ -351,7 +355,8 @@ def _b_520r1(deg: int) -> list:
     net = snet(deg)
     lev = slevels(net, [U3] * (deg - 1))[deg - 1]
     return [
-        (Dop(sbez(net, U3)), sp.expand(deg * (DIR[0] * lev[E[0]] + DIR[1] * lev[E[1]] + DIR[2] * lev[E[2]])))
+        (Dop(sbez(net, U3)),
+         sp.expand(deg * (DIR[0] * lev[UNIT[0]] + DIR[1] * lev[UNIT[1]] + DIR[2] * lev[UNIT[2]])))
     ]
 
 
@@ -365,7 +370,7 @@ def _n_520r1(rng: random.Random) -> list:
             ndiff_dir(net, uu, D, 1),
             tuple(
                 deg * (mp(D[0]) * x + mp(D[1]) * y + mp(D[2]) * z)
-                for x, y, z in zip(lev[E[0]], lev[E[1]], lev[E[2]], strict=True)
+                for x, y, z in zip(lev[UNIT[0]], lev[UNIT[1]], lev[UNIT[2]], strict=True)
             ),
         )
     ]
@@ -376,7 +381,7 @@ def _b_tangent(deg: int) -> list:
         return []
     net = snet(deg)
     lev = slevels(net, [U1] * (deg - 1))[deg - 1]
-    P1, P2, P3 = lev[E[0]], lev[E[1]], lev[E[2]]
+    P1, P2, P3 = lev[UNIT[0]], lev[UNIT[1]], lev[UNIT[2]]
     bz = sbez(net, U1)
     Dd = sp.expand(
         DIR[0] * sp.diff(sbez(net, U3), u)
@@ -394,7 +399,7 @@ def _n_tangent(rng: random.Random) -> list:
     net = nnet(rng, deg)
     uu, D = nbary(rng), nbary(rng, 0)
     lev = tr.tri_casteljau(net, uu, all_levels=True)[deg - 1]
-    P1, P2, P3 = (tuple(mp(c) for c in lev[ee]) for ee in E)
+    P1, P2, P3 = (tuple(mp(c) for c in lev[ee]) for ee in UNIT)
     nrm = (
         (P1[1] - P3[1]) * (P2[2] - P3[2]) - (P1[2] - P3[2]) * (P2[1] - P3[1]),
         (P1[2] - P3[2]) * (P2[0] - P3[0]) - (P1[0] - P3[0]) * (P2[2] - P3[2]),
@@ -412,9 +417,9 @@ def _b_corner(deg: int) -> list:
         return []
     net = snet(deg)
     out = []
-    for ee in E:
+    for ee in UNIT:
         lev = slevels(net, [ee] * (deg - 1))[deg - 1]
-        for em in E:
+        for em in UNIT:
             key = tuple((deg - 1) * ee[c] + em[c] for c in range(3))
             out.append((lev[em], net[key]))
     return out
@@ -423,11 +428,11 @@ def _b_corner(deg: int) -> list:
 def _n_corner(rng: random.Random) -> list:
     deg = rng.randint(1, 6)
     net = nnet(rng, deg)
-    lev = tr.tri_casteljau(net, E[1], all_levels=True)[deg - 1]
+    lev = tr.tri_casteljau(net, UNIT[1], all_levels=True)[deg - 1]
     return [
-        (lev[E[0]], tuple(mp(c) for c in net[(1, deg - 1, 0)])),
-        (lev[E[1]], tuple(mp(c) for c in net[(0, deg, 0)])),
-        (lev[E[2]], tuple(mp(c) for c in net[(0, deg - 1, 1)])),
+        (lev[UNIT[0]], tuple(mp(c) for c in net[(1, deg - 1, 0)])),
+        (lev[UNIT[1]], tuple(mp(c) for c in net[(0, deg, 0)])),
+        (lev[UNIT[2]], tuple(mp(c) for c in net[(0, deg - 1, 1)])),
     ]
 
 
@@ -595,7 +600,7 @@ CLAIMS: list[Claim] = [
         S55,
         "derivation of (5.14)",
         "Podobno dobimo še parcialna odvoda glede na v",
-        eq(sp.Derivative(PATCH, v), n * S2(b[i, j + 1, k1] * TB(n - 1, i, j), n - 1)),
+        eq(sp.Derivative(PATCH, v), n * sum_tri(b[i, j + 1, k1] * tri_bern(n - 1, i, j), n - 1)),
         Argued(PD_V, PerDegree(_pick([3]), "d/dv", check_all(_n_partial(1)), lo=1)),
         expect=Verdict.PROVED_GENERAL,
         symbols={n: Natural(1)},
@@ -607,7 +612,7 @@ CLAIMS: list[Claim] = [
         S55,
         "derivation of (5.14)",
         "Podobno ... glede na w",
-        eq(sp.Derivative(PATCH, w), n * S2(b[i, j, k1 + 1] * TB(n - 1, i, j), n - 1)),
+        eq(sp.Derivative(PATCH, w), n * sum_tri(b[i, j, k1 + 1] * tri_bern(n - 1, i, j), n - 1)),
         Argued(PD_W, PerDegree(_pick([4]), "d/dw", check_all(_n_partial(2)), lo=1)),
         expect=Verdict.PROVED_GENERAL,
         symbols={n: Natural(1)},
@@ -631,7 +636,7 @@ CLAIMS: list[Claim] = [
         "(5.15): D_d b^n = n sum_{|i|=n-1} b_i^1(d) B_i^{n-1}(u)",
         "(5.15)",
         "one de Casteljau step with d",
-        eq(DB, n * S2(sym(r"\mathbf{b}^1_{\mathbf{i}}(\mathbf{d})") * TB(n - 1, i, j), n - 1)),
+        eq(DB, n * sum_tri(sym(r"\mathbf{b}^1_{\mathbf{i}}(\mathbf{d})") * tri_bern(n - 1, i, j), n - 1)),
         Deduction(
             (f"{KEY}:eq5.14",),
             "By (5.4), b_i^1(d) = d b_{i+e1} + e b_{i+e2} + f b_{i+e3}: the bracket of (5.14).",
@@ -730,7 +735,8 @@ CLAIMS: list[Claim] = [
         "r-th derivative in Bernstein form",
         eq(
             sym(r"D^r_{\mathbf{d}}\mathbf{b}^n(\mathbf{u})"),
-            fa(n) / fa(n - r) * S2(sym(r"\mathbf{b}^r_{\mathbf{j}}(\mathbf{d})") * TB(n - r, i, j), n - r),
+            fa(n) / fa(n - r)
+            * sum_tri(sym(r"\mathbf{b}^r_{\mathbf{j}}(\mathbf{d})") * tri_bern(n - r, i, j), n - r),
         ),
         Deduction(
             (f"{KEY}:eq5.15", f"{KEY}:eq5.11", f"{KEY}:eq5.19/step"),
@@ -769,7 +775,8 @@ CLAIMS: list[Claim] = [
             sym(r"D^r_{\mathbf{d}}\mathbf{b}^n(\mathbf{u})"),
             fa(n)
             / fa(n - r)
-            * S2(sym(r"\mathbf{b}^{n-r}_{\mathbf{j}}(\mathbf{u})") * TB(r, i, j, DIR[:2] + (f,)), r),
+            * sum_tri(sym(r"\mathbf{b}^{n-r}_{\mathbf{j}}(\mathbf{u})")
+                      * tri_bern(r, i, j, DIR[:2] + (f,)), r),
         ),
         Deduction(
             (f"{KEY}:eq5.19", f"{KEY}:thm18", f"{KEY}:eq5.20/swap"),
@@ -845,8 +852,8 @@ CLAIMS: list[Claim] = [
         "(5.21)",
         "B_{i0}^{n-r}(u) at u = 0",
         eq(
-            S2(b[i, j, n - i - j] * TB(n, i, j), n).subs(u, 0),
-            sp.Sum(b[0, j, n - j] * TB(n, 0, j), (j, 0, n)),
+            sum_tri(b[i, j, n - i - j] * tri_bern(n, i, j), n).subs(u, 0),
+            sp.Sum(b[0, j, n - j] * tri_bern(n, 0, j), (j, 0, n)),
         ),
         EDGE,
         expect=Verdict.PROVED_GENERAL,
@@ -865,7 +872,8 @@ CLAIMS: list[Claim] = [
             sym(r"D^r_{\mathbf{d}}\mathbf{b}^n|_{u=0}"),
             fa(n)
             / fa(n - r)
-            * sp.Sum(sym(r"\mathbf{b}^r_{0,j,n-r-j}(\mathbf{d})") * TB(n - r, 0, j), (j, 0, n - r)).subs(
+            * sp.Sum(sym(r"\mathbf{b}^r_{0,j,n-r-j}(\mathbf{d})") * tri_bern(n - r, 0, j),
+                     (j, 0, n - r)).subs(
                 u, 0
             ),
         ),

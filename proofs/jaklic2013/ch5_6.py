@@ -25,7 +25,7 @@ from casteljau.strategies.triangular import (
 
 from .ch5_1 import _classify
 from .ch5_2 import _convex_num
-from .ch5_common import S56, U3, E, bool_check, check_all, claim, eq, fr, mp, nbary, ninside, nnet, sym
+from .ch5_common import S56, U3, UNIT, bool_check, check_all, claim, eq, fr, mp, nbary, ninside, nnet, sym
 from .common import KEY, u, v, w
 
 # == 5.6 extension and subdivision ==========================================================
@@ -35,13 +35,13 @@ NU = sp.symbols("nu1:4", real=True)  # the barycentric coordinates v of the poin
 
 def _ext_net(net: dict, V: tuple) -> dict:
     deg = sum(next(iter(net)))
-    return {key: sblossom(net, [V] * key[0] + [E[1]] * key[1] + [E[2]] * key[2]) for key in keys(deg)}
+    return {key: sblossom(net, [V] * key[0] + [UNIT[1]] * key[1] + [UNIT[2]] * key[2]) for key in keys(deg)}
 
 
 def _b_522(deg: int) -> list:
     net = snet(deg)
     c = _ext_net(net, NU)
-    img = tuple(u * NU[q] + v * E[1][q] + w * E[2][q] for q in range(3))
+    img = tuple(u * NU[q] + v * UNIT[1][q] + w * UNIT[2][q] for q in range(3))
     return [(sbez(c, U3), sbez(net, img))]
 
 
@@ -51,7 +51,7 @@ def _n_522(rng: random.Random) -> list:
     V = nbary(rng, spread=2)
     c = tr.extend(net, V)
     up = nbary(rng)
-    img = tuple(up[0] * V[q] + up[1] * E[1][q] + up[2] * E[2][q] for q in range(3))
+    img = tuple(up[0] * V[q] + up[1] * UNIT[1][q] + up[2] * UNIT[2][q] for q in range(3))
     return [(tr.tri_bezier(c, up), tr.tri_bezier(net, img))]
 
 
@@ -91,7 +91,7 @@ def _b_sub(deg: int) -> list:
     net = snet(deg)
     out = []
     for pos in range(3):
-        tri = list(E)
+        tri = list(UNIT)
         tri[pos] = NU
         c = {
             key: sblossom(net, [tri[0]] * key[0] + [tri[1]] * key[1] + [tri[2]] * key[2]) for key in keys(deg)
@@ -107,7 +107,7 @@ def _n_sub(rng: random.Random) -> list:
     V = ninside(rng)
     out = []
     for pos, sub in enumerate(tr.subdivide3(net, V)):
-        tri = list(E)
+        tri = list(UNIT)
         tri[pos] = V
         up = nbary(rng)
         img = tuple(sum(up[m] * tri[m][q] for m in range(3)) for q in range(3))

@@ -31,7 +31,7 @@ from .ch5_common import (
     DIR,
     S57,
     U3,
-    E,
+    UNIT,
     bool_check,
     check_all,
     claim,
@@ -97,8 +97,8 @@ def _cs_pair(rng: random.Random, break_row: int | None) -> tuple:
         hat[key] = tuple(x + 1 for x in hat[key])
     x = fr(rng, 0, 1, 97)
     up, dp = (0, x, 1 - x), nbary(rng, 0)
-    uu = tuple(up[0] * V[q] + up[1] * E[1][q] + up[2] * E[2][q] for q in range(3))
-    dd = tuple(dp[0] * V[q] + dp[1] * E[1][q] + dp[2] * E[2][q] for q in range(3))
+    uu = tuple(up[0] * V[q] + up[1] * UNIT[1][q] + up[2] * UNIT[2][q] for q in range(3))
+    dd = tuple(dp[0] * V[q] + dp[1] * UNIT[1][q] + dp[2] * UNIT[2][q] for q in range(3))
     return net, hat, uu, dd, up, dp, ss
 
 
@@ -186,7 +186,8 @@ def _insufficient() -> tuple[bool, dict]:
     ]
     ext = {
         key: tuple(
-            sblossom({k: p[m] for k, p in net.items()}, [V] * key[0] + [E[1]] * key[1] + [E[2]] * key[2])
+            sblossom({k: p[m] for k, p in net.items()},
+                     [V] * key[0] + [UNIT[1]] * key[1] + [UNIT[2]] * key[2])
             for m in range(3)
         )
         for key in keys(2)

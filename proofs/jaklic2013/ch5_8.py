@@ -24,15 +24,15 @@ from casteljau.strategies.triangular import (
 )
 from casteljau.symbolic.linear import LinearDomain
 
-from .ch5_common import HOM, PATCH, S2, S58, TB, U1, U3, check_all, claim, eq, nbary, nnet, sym
+from .ch5_common import HOM, PATCH, S58, U1, U3, check_all, claim, eq, nbary, nnet, sum_tri, sym, tri_bern
 from .common import KEY, b, i, j, n, u, v, w
 
 # == 5.8 degree elevation ===================================================================
 
-ELEV = S2(
+ELEV = sum_tri(
     (i * b[i - 1, j, n + 1 - i - j] + j * b[i, j - 1, n + 1 - i - j] + (n + 1 - i - j) * b[i, j, n - i - j])
     / (n + 1)
-    * TB(n + 1, i, j),
+    * tri_bern(n + 1, i, j),
     n + 1,
 )
 EQ524 = SumIdentity(PATCH, ELEV, HOM, relations=(u + v + w - 1,), nonzero=HOM)

@@ -21,7 +21,23 @@ from casteljau.strategies.triangular import (
 )
 
 from .ch5_5 import k1
-from .ch5_common import HOM, NPOS, S2, S59, TB, U1, U3, check_all, claim, eq, fr, mp, nbary, nnet, sym
+from .ch5_common import (
+    HOM,
+    NPOS,
+    S59,
+    U1,
+    U3,
+    check_all,
+    claim,
+    eq,
+    fr,
+    mp,
+    nbary,
+    nnet,
+    sum_tri,
+    sym,
+    tri_bern,
+)
 from .common import KEY, b, i, j, n, u, v, w
 
 # == 5.9 non-parametric patches =============================================================
@@ -79,7 +95,8 @@ def _n_linstep(rng: random.Random) -> list:
 
 #: sum_{|i|=n} (i_q/n) b_i B_i^n = u_q sum_{|i|=n-1} b_{i+e_q} B_i^{n-1} (independent u, v, w, any net)
 LIN_STEP = AllOf(tuple(
-    SumIdentity(S2(c / n * b[i, j, n - i - j] * TB(n, i, j), n), X * S2(p * TB(n - 1, i, j), n - 1), HOM,
+    SumIdentity(sum_tri(c / n * b[i, j, n - i - j] * tri_bern(n, i, j), n),
+                X * sum_tri(p * tri_bern(n - 1, i, j), n - 1), HOM,
                 nonzero=HOM, param_domain=NPOS)
     for c, X, p in ((i, u, b[i + 1, j, k1]), (j, v, b[i, j + 1, k1]), (n - i - j, w, b[i, j, k1 + 1]))
 ))
@@ -111,7 +128,8 @@ CLAIMS: list[Claim] = [
         S59,
         "§5.9",
         "ohranjanja premic (index shift)",
-        eq(S2(i / n * b[i, j, n - i - j] * TB(n, i, j), n), u * S2(b[i + 1, j, k1] * TB(n - 1, i, j), n - 1)),
+        eq(sum_tri(i / n * b[i, j, n - i - j] * tri_bern(n, i, j), n),
+           u * sum_tri(b[i + 1, j, k1] * tri_bern(n - 1, i, j), n - 1)),
         Argued(LIN_STEP, PerDegree(_b_linstep, "the three coordinates, independent u, v, w",
                                    check_all(_n_linstep), lo=1)),
         expect=Verdict.PROVED_GENERAL,

@@ -70,7 +70,7 @@ U3 = (u, v, w)
 U1 = (u, v, 1 - u - v)  # on u + v + w = 1
 TRI_UV = {(u, v): Triangle()}  # the instances' (u, v): a point of the triangle
 DIR = (d, e, -d - e)  # a direction, d + e + f = 0
-E = ((1, 0, 0), (0, 1, 0), (0, 0, 1))
+UNIT = ((1, 0, 0), (0, 1, 0), (0, 0, 1))
 NAT = {n: Natural(0)}
 HOM = (u, v, w)  # independent parameters (homogeneous form); nonzero where a power u^(i-1) occurs
 
@@ -120,12 +120,12 @@ def sym(text: str) -> sp.Symbol:
 # -- general (symbolic n) building blocks ---------------------------------------------------
 
 
-def TB(m: Any, a: Any, c: Any, X: tuple = U3) -> sp.Expr:
+def tri_bern(m: Any, a: Any, c: Any, X: tuple = U3) -> sp.Expr:
     """B^m_{a, c, m-a-c}(X) with the zero convention."""
     return binom(m, a) * binom(m - a, c) * X[0] ** a * X[1] ** c * X[2] ** (m - a - c)
 
 
-def XTB(q: int, m: Any, a: Any, c: Any, X: tuple = U3) -> sp.Expr:
+def tri_bern_times(q: int, m: Any, a: Any, c: Any, X: tuple = U3) -> sp.Expr:
     """X_q * B^m_{a, c, m-a-c}(X) with the factor X_q absorbed into its power (so that no
     negative power occurs where the zero convention kills the term)."""
     ex = [a, c, m - a - c]
@@ -133,12 +133,12 @@ def XTB(q: int, m: Any, a: Any, c: Any, X: tuple = U3) -> sp.Expr:
     return binom(m, a) * binom(m - a, c) * X[0] ** ex[0] * X[1] ** ex[1] * X[2] ** ex[2]
 
 
-def S2(term: sp.Expr, m: Any, a: sp.Symbol = i, c: sp.Symbol = j) -> sp.Sum:
+def sum_tri(term: sp.Expr, m: Any, a: sp.Symbol = i, c: sp.Symbol = j) -> sp.Sum:
     """sum_{|(a, c, m-a-c)| = m} term."""
     return sp.Sum(sp.Sum(term, (c, 0, m - a)), (a, 0, m))
 
 
-PATCH = S2(b[i, j, n - i - j] * TB(n, i, j), n)  # (5.11)
+PATCH = sum_tri(b[i, j, n - i - j] * tri_bern(n, i, j), n)  # (5.11)
 NPOS = LinearDomain((N,), [N - 1])  # n >= 1
 
 

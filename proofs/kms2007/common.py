@@ -90,14 +90,6 @@ def vsum(S: Any, weight: Callable[[int, int], Any], index: Callable[[int, int], 
     return tuple(acc)
 
 
-def bn(kk: int, m: int, z: Any) -> Any:
-    return nm.bernstein(kk, m, z)
-
-
-def cb(m: int, kk: int) -> int:
-    return nm.binom(m, kk)
-
-
 def on6(S: Any) -> tuple[Any, Any]:
     """(s, t) related to the sample's (u, v) by (6), as the evaluator computes it."""
     return km.map6(S.exact["u"], S.exact["v"])

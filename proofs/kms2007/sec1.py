@@ -5,6 +5,8 @@ Claims: ``kms2007:eq1`` (the definition of B0 as an affine combination of the po
 
 from __future__ import annotations
 
+import sympy as sp
+
 from casteljau import numeric as nm
 from casteljau.model.claim import Claim, Kind, Verdict
 from casteljau.strategies.core import Definition
@@ -27,7 +29,7 @@ CLAIMS = [
         source=src("1°", "(1)", "definition of B0(x, y) on the triangle"),
         kind=Kind.DEFINITION,
         statement=B0,
-        latex=r"B_0(x,y) = " + __import__("sympy").latex(B0),
+        latex=r"B_0(x,y) = " + sp.latex(B0),
         symbols={**NET, **TRI},
         strategy=Definition(B0, (x, y), P, net=tri_net,
                             reference=lambda S: kp.B0_casteljau(S.P_exact, S.exact["x"], S.exact["y"])),

@@ -47,8 +47,6 @@ from .common import (
     C,
     P,
     bern,
-    bn,
-    cb,
     dsum,
     i,
     inclusion_numeric,
@@ -76,7 +74,7 @@ SQ, TR = Box((u, v)), Simplex(x, y)
 
 
 def _b1(S):
-    return (vsum(S, lambda a, b: cb(S.n, a) * S.u**a * (1 - S.u) ** (S.n - a) * cb(S.n - a, b)
+    return (vsum(S, lambda a, b: nm.binom(S.n, a) * S.u**a * (1 - S.u) ** (S.n - a) * nm.binom(S.n - a, b)
                  * S.v**b * (1 - S.v) ** (S.n - a - b)), kp.B1(S.P_exact, S.exact["u"], S.exact["v"]))
 
 
@@ -196,17 +194,17 @@ CLAIMS: list[Claim] = [
         B1, dsum(P[i, j] * C(n, i) * u**i * (1 - u) ** (n - i) * C(n - i, j) * v**j
                  * (1 - v) ** (n - i - j)), (u, v),
         lambda S: (kp.B1(S.P_exact, S.exact["u"], S.exact["v"]),
-                   vsum(S, lambda a, b: cb(S.n, a) * S.u**a * (1 - S.u) ** (S.n - a)
-                        * cb(S.n - a, b) * S.v**b * (1 - S.v) ** (S.n - a - b))),
+                   vsum(S, lambda a, b: nm.binom(S.n, a) * S.u**a * (1 - S.u) ** (S.n - a)
+                        * nm.binom(S.n - a, b) * S.v**b * (1 - S.v) ** (S.n - a - b))),
         {**NET, **SQ_UV}),
     sum_claim(
         "eq4/line2", "(4), line 2: regrouped in u, (1-u)v, (1-u)(1-v)", SEC, "(4)",
         "second line of (4)",
         dsum(P[i, j] * C(n, i) * u**i * (1 - u) ** (n - i) * C(n - i, j) * v**j
              * (1 - v) ** (n - i - j)), EQ4, (u, v),
-        lambda S: (vsum(S, lambda a, b: cb(S.n, a) * S.u**a * (1 - S.u) ** (S.n - a)
-                        * cb(S.n - a, b) * S.v**b * (1 - S.v) ** (S.n - a - b)),
-                   vsum(S, lambda a, b: cb(S.n, a) * cb(S.n - a, b) * S.u**a
+        lambda S: (vsum(S, lambda a, b: nm.binom(S.n, a) * S.u**a * (1 - S.u) ** (S.n - a)
+                        * nm.binom(S.n - a, b) * S.v**b * (1 - S.v) ** (S.n - a - b)),
+                   vsum(S, lambda a, b: nm.binom(S.n, a) * nm.binom(S.n - a, b) * S.u**a
                         * ((1 - S.u) * S.v) ** b * ((1 - S.u) * (1 - S.v)) ** (S.n - a - b))),
         {**NET, **SQ_UV}),
     Claim(
@@ -224,7 +222,7 @@ CLAIMS: list[Claim] = [
         symbols={n: Natural(0), i: IndexRange(0, n), j: IndexRange(0, n - i)},
         strategy=TermIdentity(C(n, i) * C(n - i, j), multinomial(i, j),
                               LinearDomain((n, i, j), [n, i, n - i, j, n - i - j])),
-        numeric=lambda S: (nm.to_mpf(cb(S.n, S.i) * cb(S.n - S.i, S.j)),
+        numeric=lambda S: (nm.to_mpf(nm.binom(S.n, S.i) * nm.binom(S.n - S.i, S.j)),
                            nm.to_mpf(nm.multinomial(S.n, S.i, S.j))),
     ),
     sum_claim(
@@ -232,19 +230,19 @@ CLAIMS: list[Claim] = [
         "получаем P = sum sum P_ij n!/(i!j!(n-i-j)!) x^i y^j (1-x-y)^{n-i-j}",
         B0, EQ4, (u, v),
         lambda S: (kp.B0(S.P_exact, *km.map3(S.exact["u"], S.exact["v"])),
-                   vsum(S, lambda a, b: cb(S.n, a) * cb(S.n - a, b) * S.u**a
+                   vsum(S, lambda a, b: nm.binom(S.n, a) * nm.binom(S.n - a, b) * S.u**a
                         * ((1 - S.u) * S.v) ** b * ((1 - S.u) * (1 - S.v)) ** (S.n - a - b))),
         {**NET, **SQ_UV}, uses=("kms2007:prop1/step9", "kms2007:multinomial"), subs=MAP3),
     sum_claim(
         "B1-edge", "B1(1, v) = P_{n0} b_0^0(v)", SEC, "remark after Prop. 1",
         "B1(1, v) = P_{n0} b_0^0(v)", B1, P[n, 0] * bern(0, 0, v), (v,),
         lambda S: (kp.B1(S.P_exact, 1, S.exact["v"]),
-                   tuple(c * bn(0, 0, S.v) for c in S.P[(S.n, 0)])),
+                   tuple(c * nm.bernstein(0, 0, S.v) for c in S.P[(S.n, 0)])),
         _edge_syms, subs={u: sp.Integer(1)}),
     sum_claim(
         "B1-edge/unit", "P_{n0} b_0^0(v) = P_{n0} for all v", SEC, "remark after Prop. 1",
         "P_{n0} b_0^0(v) ≡ P_{n0}", P[n, 0] * bern(0, 0, v), P[n, 0], (v,),
-        lambda S: (tuple(c * bn(0, 0, S.v) for c in S.P[(S.n, 0)]), S.P[(S.n, 0)]), _edge_syms),
+        lambda S: (tuple(c * nm.bernstein(0, 0, S.v) for c in S.P[(S.n, 0)]), S.P[(S.n, 0)]), _edge_syms),
     sum_claim(
         "B1-edge/B0", "P_{n0} = B0(1, 0)", SEC, "remark after Prop. 1", "P_{n0} = B0(1, 0)",
         B0, P[n, 0], (), lambda S: (kp.B0(S.P_exact, 1, 0), S.P[(S.n, 0)]), NET,

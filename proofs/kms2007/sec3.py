@@ -43,8 +43,6 @@ from .common import (
     C,
     P,
     bern,
-    bn,
-    cb,
     exact_on,
     i,
     j,
@@ -87,9 +85,9 @@ SYM_UV6 = {**NET, **SQ_UV, **REL}
 
 def _step9(S):
     ss, tt = (nm.to_mpf(z) for z in on6(S))
-    return (vsum(S, lambda a, b: cb(S.n, a) * cb(S.n - a, b) * S.u**a * ((1 - S.u) * S.v) ** b
+    return (vsum(S, lambda a, b: nm.binom(S.n, a) * nm.binom(S.n - a, b) * S.u**a * ((1 - S.u) * S.v) ** b
                  * ((1 - S.u) * (1 - S.v)) ** (S.n - a - b)),
-            vsum(S, lambda a, b: cb(S.n, b) * cb(S.n - b, a) * ((1 - ss) * tt) ** a * ss**b
+            vsum(S, lambda a, b: nm.binom(S.n, b) * nm.binom(S.n - b, a) * ((1 - ss) * tt) ** a * ss**b
                  * ((1 - ss) * (1 - tt)) ** (S.n - b - a)))
 
 
@@ -100,7 +98,7 @@ CLAIMS: list[Claim] = [
         kind=Kind.DEFINITION, statement=B2, latex=r"B_2(s,t) = " + sp.latex(B2),
         symbols=SYM_ST, strategy=Definition(B2, (s, t), P, net=tri_net,
                             reference=lambda S: kp.B2(S.P_exact, S.exact["s"], S.exact["t"])),
-        numeric=lambda S: (vsum(S, lambda a, b: bn(a, S.n, S.s) * bn(b, S.n - a, S.t),
+        numeric=lambda S: (vsum(S, lambda a, b: nm.bernstein(a, S.n, S.s) * nm.bernstein(b, S.n - a, S.t),
                                 lambda a, b: (b, a)), kp.B2(S.P_exact, S.exact["s"], S.exact["t"])),
         expect=Verdict.PROVED_FIXED,
         note="A definition: weights sum to 1 exactly for n <= max_n; agrees with the evaluator.",
@@ -194,8 +192,8 @@ CLAIMS: list[Claim] = [
         symbols={n: Natural(0), i: IndexRange(0, n), j: IndexRange(0, n - i)},
         strategy=TermIdentity(C(n, i) * C(n - i, j), C(n, j) * C(n - j, i),
                               LinearDomain((n, i, j), [n, i, n - i, j, n - i - j])),
-        numeric=lambda S: (nm.to_mpf(cb(S.n, S.i) * cb(S.n - S.i, S.j)),
-                           nm.to_mpf(cb(S.n, S.j) * cb(S.n - S.j, S.i))),
+        numeric=lambda S: (nm.to_mpf(nm.binom(S.n, S.i) * nm.binom(S.n - S.i, S.j)),
+                           nm.to_mpf(nm.binom(S.n, S.j) * nm.binom(S.n - S.j, S.i))),
     ),
     sum_claim(
         "prop2/step9", "(4) under (6): sum P_ij C_n^j C_{n-j}^i ((1-s)t)^i s^j ((1-s)(1-t))^{n-j-i}",
@@ -212,24 +210,24 @@ CLAIMS: list[Claim] = [
                       * ((1 - s) * (1 - t)) ** (n - j - i), (j, 0, n - i)), (i, 0, n)),
         sp.Sum(sp.Sum(P[i, j] * bern(j, n, s) * bern(i, n - j, t), (j, 0, n - i)), (i, 0, n)),
         (s, t),
-        lambda S: (vsum(S, lambda a, b: cb(S.n, b) * cb(S.n - b, a) * ((1 - S.s) * S.t) ** a
+        lambda S: (vsum(S, lambda a, b: nm.binom(S.n, b) * nm.binom(S.n - b, a) * ((1 - S.s) * S.t) ** a
                         * S.s**b * ((1 - S.s) * (1 - S.t)) ** (S.n - b - a)),
-                   vsum(S, lambda a, b: bn(b, S.n, S.s) * bn(a, S.n - b, S.t))), SYM_ST),
+                   vsum(S, lambda a, b: nm.bernstein(b, S.n, S.s) * nm.bernstein(a, S.n - b, S.t))), SYM_ST),
     sum_claim(
         "prop2/step11", "swap the order of summation", SEC, "proof of Prop. 2",
         "second line, second equality",
         sp.Sum(sp.Sum(P[i, j] * bern(j, n, s) * bern(i, n - j, t), (j, 0, n - i)), (i, 0, n)),
         sp.Sum(sp.Sum(P[i, j] * bern(j, n, s) * bern(i, n - j, t), (i, 0, n - j)), (j, 0, n)),
         (s, t),
-        lambda S: (vsum(S, lambda a, b: bn(b, S.n, S.s) * bn(a, S.n - b, S.t)),
-                   vsum(S, lambda b, a: bn(b, S.n, S.s) * bn(a, S.n - b, S.t),
+        lambda S: (vsum(S, lambda a, b: nm.bernstein(b, S.n, S.s) * nm.bernstein(a, S.n - b, S.t)),
+                   vsum(S, lambda b, a: nm.bernstein(b, S.n, S.s) * nm.bernstein(a, S.n - b, S.t),
                         lambda b, a: (a, b))), SYM_ST),
     sum_claim(
         "prop2/step12", "rename i <-> j: = sum sum P_ji b_i^n(s) b_j^{n-i}(t) = B2(s, t)", SEC,
         "proof of Prop. 2", "third line",
         sp.Sum(sp.Sum(P[i, j] * bern(j, n, s) * bern(i, n - j, t), (i, 0, n - j)), (j, 0, n)),
         B2, (s, t),
-        lambda S: (vsum(S, lambda b, a: bn(b, S.n, S.s) * bn(a, S.n - b, S.t),
+        lambda S: (vsum(S, lambda b, a: nm.bernstein(b, S.n, S.s) * nm.bernstein(a, S.n - b, S.t),
                         lambda b, a: (a, b)), kp.B2(S.P_exact, S.exact["s"], S.exact["t"])),
         SYM_ST),
 ]

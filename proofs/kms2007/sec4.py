@@ -41,8 +41,6 @@ from .common import (
     C,
     P,
     bern,
-    bn,
-    cb,
     exact_on,
     i,
     j,
@@ -96,28 +94,28 @@ STEP11 = sp.Sum(sp.Sum(P[i, n - k - i] * bern(k, n, s) * bern(i, n - k, t), (i, 
 
 
 def _w7(S, ss, tt):
-    return lambda a, b: (cb(a + b, a) * cb(S.n, a + b) * ((1 - ss) * tt) ** a
+    return lambda a, b: (nm.binom(a + b, a) * nm.binom(S.n, a + b) * ((1 - ss) * tt) ** a
                          * ((1 - ss) * (1 - tt)) ** b * ss ** (S.n - a - b))
 
 
 def _step7(S):
     ss, tt = (nm.to_mpf(z) for z in on8(S))
-    return (vsum(S, lambda a, b: cb(S.n, a) * cb(S.n - a, b) * S.u**a * ((1 - S.u) * S.v) ** b
+    return (vsum(S, lambda a, b: nm.binom(S.n, a) * nm.binom(S.n - a, b) * S.u**a * ((1 - S.u) * S.v) ** b
                  * ((1 - S.u) * (1 - S.v)) ** (S.n - a - b)), vsum(S, _w7(S, ss, tt)))
 
 
 def _w8(S):
-    return lambda a, b: (cb(S.n, a + b) * S.s ** (S.n - a - b) * (1 - S.s) ** (a + b)
-                         * cb(a + b, a) * S.t**a * (1 - S.t) ** b)
+    return lambda a, b: (nm.binom(S.n, a + b) * S.s ** (S.n - a - b) * (1 - S.s) ** (a + b)
+                         * nm.binom(a + b, a) * S.t**a * (1 - S.t) ** b)
 
 
 def _w9(S):
-    return lambda a, kk: (cb(S.n, kk) * S.s**kk * (1 - S.s) ** (S.n - kk) * cb(S.n - kk, a)
+    return lambda a, kk: (nm.binom(S.n, kk) * S.s**kk * (1 - S.s) ** (S.n - kk) * nm.binom(S.n - kk, a)
                           * S.t**a * (1 - S.t) ** (S.n - a - kk))
 
 
 def _w10(S):
-    return lambda a, kk: bn(kk, S.n, S.s) * bn(a, S.n - kk, S.t)
+    return lambda a, kk: nm.bernstein(kk, S.n, S.s) * nm.bernstein(a, S.n - kk, S.t)
 
 
 def _idx9(S):
@@ -132,7 +130,7 @@ CLAIMS: list[Claim] = [
         kind=Kind.DEFINITION, statement=B3, latex=r"B_3(s,t) = " + sp.latex(B3),
         symbols=SYM_ST, strategy=Definition(B3, (s, t), P, net=tri_net,
                             reference=lambda S: kp.B3(S.P_exact, S.exact["s"], S.exact["t"])),
-        numeric=lambda S: (vsum(S, lambda a, b: bn(a, S.n, S.s) * bn(b, S.n - a, S.t),
+        numeric=lambda S: (vsum(S, lambda a, b: nm.bernstein(a, S.n, S.s) * nm.bernstein(b, S.n - a, S.t),
                                 lambda a, b: (b, S.n - a - b)),
                            kp.B3(S.P_exact, S.exact["s"], S.exact["t"])),
         expect=Verdict.PROVED_FIXED,
@@ -220,8 +218,8 @@ CLAIMS: list[Claim] = [
         symbols={n: Natural(0), i: IndexRange(0, n), j: IndexRange(0, n - i)},
         strategy=TermIdentity(C(n, i) * C(n - i, j), C(i + j, i) * C(n, i + j),
                               LinearDomain((n, i, j), [n, i, n - i, j, n - i - j])),
-        numeric=lambda S: (nm.to_mpf(cb(S.n, S.i) * cb(S.n - S.i, S.j)),
-                           nm.to_mpf(cb(S.i + S.j, S.i) * cb(S.n, S.i + S.j))),
+        numeric=lambda S: (nm.to_mpf(nm.binom(S.n, S.i) * nm.binom(S.n - S.i, S.j)),
+                           nm.to_mpf(nm.binom(S.i + S.j, S.i) * nm.binom(S.n, S.i + S.j))),
     ),
     sum_claim(
         "prop3/step7", "(4) under (8)", SEC, "proof of Prop. 3", "получаем P = ... (first line)",
@@ -244,12 +242,12 @@ CLAIMS: list[Claim] = [
         "prop3/step11", "swap the order of summation", SEC, "proof of Prop. 3",
         "fourth line, second equality", STEP10, STEP11, (s, t),
         lambda S: (vsum(S, _w10(S), _idx9(S)),
-                   vsum(S, lambda kk, a: bn(kk, S.n, S.s) * bn(a, S.n - kk, S.t),
+                   vsum(S, lambda kk, a: nm.bernstein(kk, S.n, S.s) * nm.bernstein(a, S.n - kk, S.t),
                         lambda kk, a: (a, S.n - kk - a))), SYM_ST),
     sum_claim(
         "prop3/step12", "renamed: = sum sum P_{j,n-i-j} b_i^n(s) b_j^{n-i}(t) = B3(s, t)", SEC,
         "proof of Prop. 3", "last line", STEP11, B3, (s, t),
-        lambda S: (vsum(S, lambda kk, a: bn(kk, S.n, S.s) * bn(a, S.n - kk, S.t),
+        lambda S: (vsum(S, lambda kk, a: nm.bernstein(kk, S.n, S.s) * nm.bernstein(a, S.n - kk, S.t),
                         lambda kk, a: (a, S.n - kk - a)),
                    kp.B3(S.P_exact, S.exact["s"], S.exact["t"])), SYM_ST),
 ]
