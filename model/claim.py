@@ -206,6 +206,27 @@ def _canon(obj: Any) -> str:
     return f"<{type(obj).__name__}>"  # no addresses: the text is the same in every process
 
 
+def claim(*, doc: str, label: str, title: str, section: str, printed: str, where: str,
+          statement: Any, symbols: dict[Any, Any], strategy: Any, expect: Verdict,
+          kind: Kind = Kind.IDENTITY, numeric: Callable[..., Any] | None = None,
+          latex: str | None = None, uses: tuple[str, ...] = (), corrected_by: str | None = None,
+          corrects: str | None = None, note: str = "", extra: dict[str, Any] | None = None) -> Claim:
+    """The one constructor of a document's claim, every argument by keyword: the id is
+    ``doc:label``, the source ``(section, printed label, where)``, and ``expect`` is always
+    stated (a document binds ``doc`` once: ``claim = functools.partial(claim, doc=KEY)``).
+
+    >>> c = claim(doc="notes", label="eq1", title="t", section="1", printed="(1)", where="w",
+    ...           statement=sp.Eq(sp.Symbol("x"), sp.Symbol("x")), symbols={}, strategy=None,
+    ...           expect=Verdict.PROVED_GENERAL)
+    >>> c.id, str(c.source)
+    ('notes:eq1', 'notes 1 (1): w')
+    """
+    return Claim(id=f"{doc}:{label}", title=title, source=Source(doc, section, printed, where),
+                 kind=kind, statement=statement, symbols=symbols, strategy=strategy,
+                 numeric=numeric, uses=tuple(uses), expect=expect, corrected_by=corrected_by,
+                 corrects=corrects, latex=latex, note=note, extra=dict(extra or {}))
+
+
 def awaiting_kernel(claims: list[Claim], pending: dict[str, tuple[Verdict, str]]) -> list[Claim]:
     """Claims whose argument the kernel cannot check yet (by label): the expected verdict is the
     one the kernel gives, and the note says what is missing.  An earlier prover's proof of such a

@@ -221,6 +221,23 @@ class Squares:
 
 
 @dataclass
+class Cited:
+    """A theorem the text cites and this project does not prove: no proof, no exact check, the
+    claim's numeric encoding only (at most NUMERIC_ONLY)."""
+
+    theorem: str
+
+    def prove(self, claim: Any) -> Outcome:
+        return Outcome(NA, f"cited theorem ({self.theorem}); not proved here")
+
+    def exact(self, claim: Any, max_n: int, rng: random.Random) -> Outcome:
+        return Outcome(NA, "cited theorem; no exact check")
+
+    def numeric(self, claim: Any, digits: int, seed: int) -> NumericOutcome | None:
+        return numcheck.check(claim, digits, seed)
+
+
+@dataclass
 class Deduction:
     """Follows from the ``premises`` (claim ids, each re-run here and required PROVED_GENERAL)
     and from ``cited`` theorems that the text cites and this project does not prove."""

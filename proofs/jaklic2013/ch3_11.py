@@ -12,6 +12,7 @@ import sympy as sp
 from casteljau.model.claim import (
     Claim,
     Kind,
+    Natural,
     Verdict,
 )
 from casteljau.model.outcome import NumericOutcome
@@ -23,7 +24,8 @@ from casteljau.strategies.per_degree import (
     polygon_crossings,
 )
 
-from .ch3_rational_common import S311, claim, rq
+from .ch3_rational_common import S311, rq
+from .common import claim, n
 
 # == 3.11: Izrek 11, variation diminishing ==================================================
 
@@ -36,9 +38,15 @@ def _count_check(trial: Any, count: int, method: str) -> Any:
             msg = trial(rng)
             if msg:
                 bad.append(msg)
-        return NumericOutcome(ok=not bad, digits=digits, max_error=mpmath.mpf(len(bad)),
-                              points=count, tolerance=tolerance(digits), method=method,
-                              worst={"violations": bad[:3]} if bad else None)
+        return NumericOutcome(
+            ok=not bad,
+            digits=digits,
+            max_error=mpmath.mpf(len(bad)),
+            points=count,
+            tolerance=tolerance(digits),
+            method=method,
+            worst={"violations": bad[:3]} if bad else None,
+        )
 
     return check
 
@@ -80,27 +88,62 @@ def _convex_trial(rng: random.Random) -> str:
     return "" if cc <= 2 else f"curve meets a line {cc} times"
 
 
-THM11_NOTE = ("The proof is a limit argument (degree elevation, (2.10), convergence (3.33)); here "
-              "the statement is checked on seeded random polygons: the intersections are counted "
-              "exactly (rational arithmetic, Sturm sequences for the curve's roots in [0, 1]).")
+THM11_NOTE = (
+    "The proof is a limit argument (degree elevation, (2.10), convergence (3.33)); here "
+    "the statement is checked on seeded random polygons: the intersections are counted "
+    "exactly (rational arithmetic, Sturm sequences for the curve's roots in [0, 1])."
+)
 
 CLAIMS: list[Claim] = [
-    claim("thm11", "Izrek 11: a Bézier curve meets a plane at most as often as its polygon", S311,
-          "Izrek 11", "seka ravnino R v kvečjemu toliko točkah",
-          sp.Symbol(r"\#(\mathcal{B}P\cap\mathcal{R})\le\#(P\cap\mathcal{R})"),
-          NumericOnly(THM11_NOTE, _count_check(_thm11_trial, 300, "exact crossing counts at "
-                                               "300 seeded random polygons and planes")),
-          kind=Kind.INEQUALITY, expect=Verdict.NUMERIC_ONLY, note=THM11_NOTE),
-    claim("thm11/elevation-step", "proof of Izrek 11: E^r P meets a plane at most as often as "
-          "E^(r-1) P", S311, "Dokaz Izreka 11", "kvečjemu toliko presečišč ... kot E^{r-1}P",
-          sp.Symbol(r"\#(\mathcal{E}P\cap\mathcal{R})\le\#(P\cap\mathcal{R})"),
-          NumericOnly("rests on (2.10) (ch. 2)", _count_check(
-              _elev_trial, 300, "exact crossing counts before/after one elevation")),
-          kind=Kind.INEQUALITY, expect=Verdict.NUMERIC_ONLY, note=THM11_NOTE),
-    claim("thm11/corollary", "Posledica: a convex control polygon gives a convex Bézier curve",
-          S311, "Posledica", "Konveksni kontrolni poligon določa konveksno Bézierovo krivuljo",
-          sp.Symbol(r"\#(\mathcal{B}P\cap\ell)\le 2"),
-          NumericOnly("a consequence of Izrek 11 in the plane", _count_check(
-              _convex_trial, 300, "exact crossing counts, convex polygons on the unit circle")),
-          kind=Kind.INEQUALITY, expect=Verdict.NUMERIC_ONLY, note=THM11_NOTE),
+    claim(
+        label="thm11",
+        title="Izrek 11: a Bézier curve meets a plane at most as often as its polygon",
+        section=S311,
+        printed="Izrek 11",
+        where="seka ravnino R v kvečjemu toliko točkah",
+        kind=Kind.INEQUALITY,
+        statement=sp.Symbol(r"\#(\mathcal{B}P\cap\mathcal{R})\le\#(P\cap\mathcal{R})"),
+        symbols={n: Natural(0)},
+        strategy=NumericOnly(
+            THM11_NOTE,
+            _count_check(_thm11_trial, 300, "exact crossing counts at 300 seeded random polygons and planes"),
+        ),
+        numeric=None,
+        expect=Verdict.NUMERIC_ONLY,
+        note=THM11_NOTE,
+    ),
+    claim(
+        label="thm11/elevation-step",
+        title="proof of Izrek 11: E^r P meets a plane at most as often as E^(r-1) P",
+        section=S311,
+        printed="Dokaz Izreka 11",
+        where="kvečjemu toliko presečišč ... kot E^{r-1}P",
+        kind=Kind.INEQUALITY,
+        statement=sp.Symbol(r"\#(\mathcal{E}P\cap\mathcal{R})\le\#(P\cap\mathcal{R})"),
+        symbols={n: Natural(0)},
+        strategy=NumericOnly(
+            "rests on (2.10) (ch. 2)",
+            _count_check(_elev_trial, 300, "exact crossing counts before/after one elevation"),
+        ),
+        numeric=None,
+        expect=Verdict.NUMERIC_ONLY,
+        note=THM11_NOTE,
+    ),
+    claim(
+        label="thm11/corollary",
+        title="Posledica: a convex control polygon gives a convex Bézier curve",
+        section=S311,
+        printed="Posledica",
+        where="Konveksni kontrolni poligon določa konveksno Bézierovo krivuljo",
+        kind=Kind.INEQUALITY,
+        statement=sp.Symbol(r"\#(\mathcal{B}P\cap\ell)\le 2"),
+        symbols={n: Natural(0)},
+        strategy=NumericOnly(
+            "a consequence of Izrek 11 in the plane",
+            _count_check(_convex_trial, 300, "exact crossing counts, convex polygons on the unit circle"),
+        ),
+        numeric=None,
+        expect=Verdict.NUMERIC_ONLY,
+        note=THM11_NOTE,
+    ),
 ]

@@ -37,17 +37,14 @@ import sympy as sp
 
 from casteljau import numeric as nm
 from casteljau.model.claim import (
-    Claim,
-    Kind,
     Points,
-    Verdict,
 )
 from casteljau.strategies.blossom import (
     num_points,
 )
 from casteljau.symbolic.functions import bern, binom
 
-from .common import KEY, b, i, j, n, r, src, t
+from .common import b, i, j, n, r, t
 
 t1, t2, t3, c, d, s, al = sp.symbols("t1 t2 t3 c d s alpha", real=True)
 a_, b_ = sp.symbols("a beta", real=True)
@@ -129,16 +126,7 @@ def nderiv(points: list[tuple], rr: int, x: Any) -> tuple:
 
 def args_of(S: Any, count: int) -> list[Any]:
     """``count`` blossom arguments from the sampled t and s (distinct in general)."""
-    return [(S.t * (q + 1) + S.s * (count - q)) / (count + 1) + mpmath.mpf(q) / 7
-            for q in range(count)]
-
-
-def claim(label: str, title: str, section: str, printed: str, where: str, kind: Kind,
-          statement: Any, symbols: dict, strategy: Any, numeric: Any, expect: Verdict,
-          **kw: Any) -> Claim:
-    return Claim(id=f"{KEY}:{label}", title=title, source=src(section, printed, where),
-                 kind=kind, statement=statement, symbols=symbols, strategy=strategy,
-                 numeric=numeric, expect=expect, **kw)
+    return [(S.t * (q + 1) + S.s * (count - q)) / (count + 1) + mpmath.mpf(q) / 7 for q in range(count)]
 
 
 def eq(lhs: Any, rhs: Any) -> sp.Eq:

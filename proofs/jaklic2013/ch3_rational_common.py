@@ -37,14 +37,6 @@ import mpmath
 import sympy as sp
 
 from casteljau import numeric as nm
-from casteljau.model.claim import (
-    Claim,
-    Kind,
-    Natural,
-    Verdict,
-)
-
-from .common import KEY, n, src
 
 S311, S314, S315 = "3.11", "3.14", "3.15"
 S316, S317, S3171, S318 = "3.16", "3.17", "3.17.1", "3.18"
@@ -79,8 +71,12 @@ def bez(cs: list[Any], x: Any) -> sp.Expr:
 def hom(cs: list[Any], uu: Any, vv: Any) -> sp.Expr:
     """The barycentric form (3.42): sum_{i+j=m} m!/(i! j!) u^i v^j c_j."""
     m_ = len(cs) - 1
-    return sp.Add(*[sp.factorial(m_) / (sp.factorial(m_ - jj) * sp.factorial(jj)) * uu ** (m_ - jj)
-                    * vv**jj * c for jj, c in enumerate(cs)])
+    return sp.Add(
+        *[
+            sp.factorial(m_) / (sp.factorial(m_ - jj) * sp.factorial(jj)) * uu ** (m_ - jj) * vv**jj * c
+            for jj, c in enumerate(cs)
+        ]
+    )
 
 
 def casteljau_levels(cs: list[Any], steps: list[tuple[Any, Any]]) -> list[list[sp.Expr]]:
@@ -98,14 +94,6 @@ def fwd(cs: list[Any], r_: int) -> list[Any]:
     for _ in range(r_):
         out = [out[k_ + 1] - out[k_] for k_ in range(len(out) - 1)]
     return out
-
-
-def claim(label: str, title: str, section: str, printed: str, where: str, statement: Any,
-          strategy: Any, symbols: dict | None = None, numeric: Any = None,
-          expect: Verdict = Verdict.PROVED_FIXED, kind: Kind = Kind.IDENTITY, **kw: Any) -> Claim:
-    return Claim(id=f"{KEY}:{label}", title=title, source=src(section, printed, where), kind=kind,
-                 statement=statement, symbols=symbols or {n: Natural(0)}, strategy=strategy,
-                 numeric=numeric, expect=expect, **kw)
 
 
 # -- numeric helpers (mpmath, Fractions, casteljau.numeric only) ------------------------------

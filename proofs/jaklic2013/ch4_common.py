@@ -46,9 +46,7 @@ import sympy as sp
 
 from casteljau import numeric as nm
 from casteljau.model.claim import (
-    Claim,
     Interval,
-    Kind,
     Natural,
     Points,
 )
@@ -57,7 +55,7 @@ from casteljau.symbolic.exact import Exact
 from casteljau.symbolic.functions import bern
 from casteljau.symbolic.linear import LinearDomain
 
-from .common import KEY, b, i, j, m, n, src, u, v
+from .common import KEY, b, i, j, m, n, u, v
 
 s, l = sp.symbols("s l", integer=True)  # noqa: E741 - the text's index names
 vh, uh, c = sp.symbols(r"\hat{v} \hat{u} c", real=True)
@@ -70,12 +68,6 @@ def _id(label: str) -> str:
     return f"{KEY}:{label}"
 
 
-def _claim(label: str, title: str, printed: str, where: str, statement, strategy, numeric,
-           symbols: dict, section: str, kind: Kind = Kind.IDENTITY, **kw) -> Claim:
-    return Claim(id=_id(label), title=title, source=src(section, printed, where), kind=kind,
-                 statement=statement, symbols=symbols, strategy=strategy, numeric=numeric, **kw)
-
-
 # -- numeric helpers (mpmath and casteljau.numeric only) --------------------------------------
 def _rng(S, tag: str) -> random.Random:
     key = sorted((kk, str(vv)) for kk, vv in S.exact.items() if not isinstance(vv, tuple))
@@ -85,14 +77,18 @@ def _rng(S, tag: str) -> random.Random:
 def _rnet(S, mm: int, nn: int, tag: str = "b", dim: int = 3) -> list[list[tuple]]:
     """A seeded random net of degree (mm, nn) (exact Fractions) for the sample S."""
     rng = _rng(S, tag)
-    return [[tuple(Fraction(rng.randint(-400, 400), rng.randint(1, 97)) for _ in range(dim))
-             for _ in range(nn + 1)] for _ in range(mm + 1)]
+    return [
+        [
+            tuple(Fraction(rng.randint(-400, 400), rng.randint(1, 97)) for _ in range(dim))
+            for _ in range(nn + 1)
+        ]
+        for _ in range(mm + 1)
+    ]
 
 
 def _rweights(S, mm: int, nn: int, tag: str = "w") -> list[list[Fraction]]:
     rng = _rng(S, tag)
-    return [[Fraction(rng.randint(1, 400), rng.randint(1, 97)) for _ in range(nn + 1)]
-            for _ in range(mm + 1)]
+    return [[Fraction(rng.randint(1, 400), rng.randint(1, 97)) for _ in range(nn + 1)] for _ in range(mm + 1)]
 
 
 def _bs(deg: int, kk: int, x) -> mpmath.mpf:
@@ -102,9 +98,14 @@ def _bs(deg: int, kk: int, x) -> mpmath.mpf:
 def _sum2(net, x, y) -> tuple:
     """sum_i sum_j net[i][j] B_i^m(x) B_j^n(y), written out here (not the module's function)."""
     mm, nn = len(net) - 1, len(net[0]) - 1
-    return tuple(mpmath.fsum(_bs(mm, a, x) * _bs(nn, q, y) * nm.to_mpf(net[a][q][d])
-                             for a in range(mm + 1) for q in range(nn + 1))
-                 for d in range(len(net[0][0])))
+    return tuple(
+        mpmath.fsum(
+            _bs(mm, a, x) * _bs(nn, q, y) * nm.to_mpf(net[a][q][d])
+            for a in range(mm + 1)
+            for q in range(nn + 1)
+        )
+        for d in range(len(net[0][0]))
+    )
 
 
 def _vec(p) -> tuple:
@@ -118,8 +119,9 @@ def _lin(*terms) -> tuple:
 
 
 # -- exact helpers ----------------------------------------------------------------------------
-def _sum_pairs(lhs: sp.Expr, rhs: sp.Expr, cont: tuple, cap: int = 8, lo=(0, 0),
-               extra: dict | None = None) -> PairCheck:
+def _sum_pairs(
+    lhs: sp.Expr, rhs: sp.Expr, cont: tuple, cap: int = 8, lo=(0, 0), extra: dict | None = None
+) -> PairCheck:
     """Exact check of a statement in m, n (SymPy sums) on flint, for every m, n <= cap."""
 
     def check(a: int, cc: int) -> tuple[bool, dict | None]:

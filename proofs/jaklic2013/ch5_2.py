@@ -28,8 +28,8 @@ from casteljau.symbolic.functions import binom
 from casteljau.symbolic.linear import LinearDomain
 
 from .ch5_1 import BARY, NONDEGENERATE, PLANE, _tri, ax, ay, bx, by, cx, cy, px, py
-from .ch5_common import PATCH, S52, U1, before, check_all, claim, eq, fr, mp, nbary, nnet, srng, sym
-from .common import KEY, b, i, n, u, v, w
+from .ch5_common import NAT, PATCH, S52, U1, before, check_all, eq, fr, mp, nbary, nnet, srng, sym
+from .common import KEY, b, claim, i, n, u, v, w
 
 # == 5.2 the de Casteljau algorithm ==========================================================
 
@@ -137,32 +137,36 @@ def _convex_num(S: Any) -> tuple:
 
 CLAIMS: list[Claim] = [
     claim(
-        "tri/dimPn",
-        "The control net has dim P^n = binom(n+2, 2) = (n+1)(n+2)/2 points",
-        S52,
-        "§5.2",
-        "Kontrolno mrežo določa dim P^n ...",
-        eq(binom(n + 2, 2), (n + 1) * (n + 2) / 2),
-        TermIdentity(binom(n + 2, 2), (n + 1) * (n + 2) / 2, LinearDomain((n,), [n])),
-        expect=Verdict.PROVED_GENERAL,
+        label="tri/dimPn",
+        title="The control net has dim P^n = binom(n+2, 2) = (n+1)(n+2)/2 points",
+        section=S52,
+        printed="§5.2",
+        where="Kontrolno mrežo določa dim P^n ...",
+        kind=Kind.IDENTITY,
+        statement=eq(binom(n + 2, 2), (n + 1) * (n + 2) / 2),
+        symbols=dict(NAT),
+        strategy=TermIdentity(binom(n + 2, 2), (n + 1) * (n + 2) / 2, LinearDomain((n,), [n])),
         numeric=lambda S: (mpmath.mpf(len(tr.multi_indices(S.n))), mpmath.mpf((S.n + 1) * (S.n + 2)) / 2),
+        expect=Verdict.PROVED_GENERAL,
         note="Numeric: the count of the evaluator's multi-indices i + j + k = n.",
     ),
     claim(
-        "eq5.4",
-        "(5.4): the de Casteljau algorithm; every b_i^r(u) is an affine combination of "
+        label="eq5.4",
+        title="(5.4): the de Casteljau algorithm; every b_i^r(u) is an affine combination of "
         "the control points (weights sum to 1 for u + v + w = 1)",
-        S52,
-        "(5.4)",
-        "de Casteljau",
-        eq(
+        section=S52,
+        printed="(5.4)",
+        where="de Casteljau",
+        kind=Kind.DEFINITION,
+        statement=eq(
             sym(r"\mathbf{b}_{\mathbf{i}}^r(\mathbf{u})"),
             sym(
                 r"u\mathbf{b}^{r-1}_{\mathbf{i}+\mathbf{e}_1}+v\mathbf{b}^{r-1}_{\mathbf{i}+\mathbf{e}_2}"
                 r"+w\mathbf{b}^{r-1}_{\mathbf{i}+\mathbf{e}_3}"
             ),
         ),
-        PerDegree(
+        symbols=dict(NAT),
+        strategy=PerDegree(
             _b54,
             "every level of (5.4) on the all-ones net is 1 (u + v + w = 1)",
             check_all(
@@ -172,69 +176,84 @@ CLAIMS: list[Claim] = [
                 ]
             ),
         ),
-        kind=Kind.DEFINITION,
+        numeric=None,
+        expect=Verdict.PROVED_FIXED,
         note="A definition: checked that each point of each level is an affine combination of the "
         "net (exact, n <= 6); that b_0^n is the Bernstein form is Izrek 18 / (5.11).",
     ),
     claim(
-        "tri/affine",
-        "Triangular patches are affinely invariant (de Casteljau uses only linear interpolation)",
-        S52,
-        "Afina invariantnost",
-        "§5.2 properties",
-        eq(sym(r"\Phi(\mathbf{b}^n(\mathbf{u}))"), sym(r"(\Phi\mathbf{b})^n(\mathbf{u})")),
-        PerDegree(
+        label="tri/affine",
+        title="Triangular patches are affinely invariant (de Casteljau uses only linear interpolation)",
+        section=S52,
+        printed="Afina invariantnost",
+        where="§5.2 properties",
+        kind=Kind.IDENTITY,
+        statement=eq(sym(r"\Phi(\mathbf{b}^n(\mathbf{u}))"), sym(r"(\Phi\mathbf{b})^n(\mathbf{u})")),
+        symbols=dict(NAT),
+        strategy=PerDegree(
             _b_aff,
             "A b(u) + z = de Casteljau of the mapped net, points in R^2, A, z symbolic",
             check_all(_n_aff),
             hi=4,
         ),
+        numeric=None,
+        expect=Verdict.PROVED_FIXED,
     ),
     claim(
-        "tri/param-affine",
-        "Invariance under affine maps of the parameter: barycentric "
+        label="tri/param-affine",
+        title="Invariance under affine maps of the parameter: barycentric "
         "coordinates do not change under an affine map of the domain triangle",
-        S52,
-        "Invariantnost za afine transformacije parametra",
-        "§5.2 properties",
-        eq(
+        section=S52,
+        printed="Invariantnost za afine transformacije parametra",
+        where="§5.2 properties",
+        kind=Kind.IDENTITY,
+        statement=eq(
             sym(r"\mathbf{u}(\Psi\mathbf{p};\Psi\mathbf{a},\Psi\mathbf{b},\Psi\mathbf{c})"),
             sym(r"\mathbf{u}(\mathbf{p};\mathbf{a},\mathbf{b},\mathbf{c})"),
         ),
-        AllOf(tuple(PolyIdentity(c.subs(PSI, simultaneous=True), c, PARAM_CONT,
-                                 nonzero=(*NONDEGENERATE, gA.det())) for c in BARY)),
-        expect=Verdict.PROVED_GENERAL,
         symbols={},
+        strategy=AllOf(
+            tuple(
+                PolyIdentity(
+                    c.subs(PSI, simultaneous=True), c, PARAM_CONT, nonzero=(*NONDEGENERATE, gA.det())
+                )
+                for c in BARY
+            )
+        ),
         numeric=lambda S: _n_param(srng(S))[0],
+        expect=Verdict.PROVED_GENERAL,
         uses=(f"{KEY}:eq5.2",),
         note="By (5.2): each area is multiplied by det A, which cancels (det A != 0).",
     ),
     claim(
-        "tri/convex-hull",
-        "Convex hull property: for 0 <= u, v, w <= 1 every b_i^r is a convex combination of the b^{r-1}",
-        S52,
-        "Lastnost konveksne ovojnice",
-        "§5.2 properties",
-        sym(r"u,v,w\ge0,\ u+v+w=1"),
-        Nonnegative((u, v, 1 - u - v), Simplex(u, v)),
-        expect=Verdict.PROVED_GENERAL,
+        label="tri/convex-hull",
+        title="Convex hull property: for 0 <= u, v, w <= 1 every b_i^r is a convex "
+        "combination of the b^{r-1}",
+        section=S52,
+        printed="Lastnost konveksne ovojnice",
+        where="§5.2 properties",
         kind=Kind.INEQUALITY,
+        statement=sym(r"u,v,w\ge0,\ u+v+w=1"),
         symbols={(u, v): Triangle()},
+        strategy=Nonnegative((u, v, 1 - u - v), Simplex(u, v)),
         numeric=_convex_num,
+        expect=Verdict.PROVED_GENERAL,
         note="The weights of each step of (5.4) are u, v, w = 1 - u - v: nonnegative on the "
         "triangle (certificate) and summing to 1, for every n, r and i.",
     ),
     claim(
-        "tri/boundary-curves",
-        "Boundary curves: b^n(u, 0, 1-u) is the Bézier curve of the boundary points b_{i,0,n-i}",
-        S52,
-        "Robne krivulje",
-        "for v = 0",
-        eq(
+        label="tri/boundary-curves",
+        title="Boundary curves: b^n(u, 0, 1-u) is the Bézier curve of the boundary points b_{i,0,n-i}",
+        section=S52,
+        printed="Robne krivulje",
+        where="for v = 0",
+        kind=Kind.IDENTITY,
+        statement=eq(
             sym(r"\mathbf{b}^n(u,0,1-u)"),
             sp.Sum(b[i, 0, n - i] * binom(n, i) * u**i * (1 - u) ** (n - i), (i, 0, n)),
         ),
-        Argued(
+        symbols=dict(NAT),
+        strategy=Argued(
             SumIdentity(
                 PATCH,
                 sp.Sum(b[i, 0, n - i] * binom(n, i) * u**i * (1 - u) ** (n - i), (i, 0, n)),
@@ -243,25 +262,30 @@ CLAIMS: list[Claim] = [
             ),
             NumericOnly("boundary curve", check_all(lambda rng: _n_boundary(rng)[:1])),
         ),
+        numeric=None,
         expect=Verdict.PROVED_GENERAL,
         uses=(f"{KEY}:eq5.11",),
     ),
     claim(
-        "tri/boundary-curves/casteljau",
-        "At v = 0: b_i^r(u, 0, w) = u b^{r-1}_{i+e1} + w b^{r-1}_{i+e3}, "
+        label="tri/boundary-curves/casteljau",
+        title="At v = 0: b_i^r(u, 0, w) = u b^{r-1}_{i+e1} + w b^{r-1}_{i+e3}, "
         "and the row j = 0 is the curve de Casteljau scheme of the boundary points",
-        S52,
-        "Robne krivulje",
-        "displayed formula",
-        eq(
+        section=S52,
+        printed="Robne krivulje",
+        where="displayed formula",
+        kind=Kind.IDENTITY,
+        statement=eq(
             sym(r"\mathbf{b}_{\mathbf{i}}^r(u,0,w)"),
             sym(r"u\mathbf{b}^{r-1}_{\mathbf{i}+\mathbf{e}_1}+w\mathbf{b}^{r-1}_{\mathbf{i}+\mathbf{e}_3}"),
         ),
-        PerDegree(
+        symbols=dict(NAT),
+        strategy=PerDegree(
             _b_boundary_levels,
             "levels at (u, 0, 1-u) against the curve scheme",
             check_all(lambda rng: _n_boundary(rng)[1:]),
         ),
+        numeric=None,
+        expect=Verdict.PROVED_FIXED,
     ),
 ]
 
@@ -303,26 +327,30 @@ def _scheme_num(digits: int, seed: int) -> NumericOutcome:
 CLAIMS.insert(
     before(CLAIMS, "tri/dimPn"),
     claim(
-        "tri/scheme-n4",
-        "The n = 4 scheme of control points: row i (from the bottom) has middle index i, "
+        label="tri/scheme-n4",
+        title="The n = 4 scheme of control points: row i (from the bottom) has middle index i, "
         "the first index runs 0..n-i from left to right, k = n - i - j",
-        S52,
-        "§5.2",
-        "V primeru n = 4",
-        sym(
+        section=S52,
+        printed="§5.2",
+        where="V primeru n = 4",
+        kind=Kind.CLASSIFICATION,
+        statement=sym(
             r"\mathbf{b}_{040};\ \mathbf{b}_{031}\,\mathbf{b}_{130};\ \ldots;\ "
             r"\mathbf{b}_{004}\cdots\mathbf{b}_{400}"
         ),
-        Witness(_scheme, "the printed array", _scheme_num),
-        kind=Kind.CLASSIFICATION,
         symbols={},
+        strategy=Witness(_scheme, "the printed array", _scheme_num),
+        numeric=None,
+        expect=Verdict.PROVED_FIXED,
     ),
 )
 
 
 # claims whose argument the kernel cannot check yet: the verdict the kernel gives (an
 # earlier prover's proof stays in the record as untrusted evidence)
-CLAIMS = awaiting_kernel(CLAIMS, {
-    "tri/scheme-n4": (Verdict.NUMERIC_ONLY,
-        "one concrete configuration decided outside the kernel."),
-})
+CLAIMS = awaiting_kernel(
+    CLAIMS,
+    {
+        "tri/scheme-n4": (Verdict.NUMERIC_ONLY, "one concrete configuration decided outside the kernel."),
+    },
+)

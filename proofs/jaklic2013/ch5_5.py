@@ -30,6 +30,7 @@ from .ch5_4 import fa
 from .ch5_common import (
     DIR,
     HOM,
+    NAT,
     NPOS,
     PATCH,
     S55,
@@ -37,7 +38,6 @@ from .ch5_common import (
     U3,
     UNIT,
     check_all,
-    claim,
     d,
     e,
     eq,
@@ -55,7 +55,7 @@ from .ch5_common import (
     sym,
     tri_bern,
 )
-from .common import KEY, b, i, j, n, r, t, u, v, w
+from .common import KEY, b, claim, i, j, n, r, t, u, v, w
 
 # == 5.5 directional derivatives ============================================================
 
@@ -99,15 +99,20 @@ def S4(term: sp.Expr, m1: Any, m2: Any) -> sp.Sum:
     return sp.Sum(sp.Sum(sp.Sum(sp.Sum(term, (l2, 0, m2 - l1)), (l1, 0, m2)), (j, 0, m1 - i)), (i, 0, m1))
 
 
-L19D = S4(b[i + l1, j + l2, n - i - j - l1 - l2] * tri_bern(r, l1, l2, DIR[:2] + (f,))
-          * tri_bern(n - r, i, j),
-          n - r, r)
-R20D = S4(b[i + l1, j + l2, n - i - j - l1 - l2] * tri_bern(n - r, l1, l2)
-          * tri_bern(r, i, j, DIR[:2] + (f,)),
-          r, n - r)
+L19D = S4(
+    b[i + l1, j + l2, n - i - j - l1 - l2] * tri_bern(r, l1, l2, DIR[:2] + (f,)) * tri_bern(n - r, i, j),
+    n - r,
+    r,
+)
+R20D = S4(
+    b[i + l1, j + l2, n - i - j - l1 - l2] * tri_bern(n - r, l1, l2) * tri_bern(r, i, j, DIR[:2] + (f,)),
+    r,
+    n - r,
+)
 #: finite Fubini by the sum algebra (inner sums over b_{i+l}: compared whole after renaming i <-> l)
-SWAP = SumIdentity(L19D, R20D, (d, e, f, u, v, w), params=(n, r),
-                   param_domain=LinearDomain((n, r), [r, n - r]))
+SWAP = SumIdentity(
+    L19D, R20D, (d, e, f, u, v, w), params=(n, r), param_domain=LinearDomain((n, r), [r, n - r])
+)
 EDGE = SumIdentity(
     sum_tri(b[i, j, n - i - j] * tri_bern(n, i, j), n),
     sp.Sum(b[0, j, n - j] * tri_bern(n, 0, j), (j, 0, n)),
@@ -355,8 +360,10 @@ def _b_520r1(deg: int) -> list:
     net = snet(deg)
     lev = slevels(net, [U3] * (deg - 1))[deg - 1]
     return [
-        (Dop(sbez(net, U3)),
-         sp.expand(deg * (DIR[0] * lev[UNIT[0]] + DIR[1] * lev[UNIT[1]] + DIR[2] * lev[UNIT[2]])))
+        (
+            Dop(sbez(net, U3)),
+            sp.expand(deg * (DIR[0] * lev[UNIT[0]] + DIR[1] * lev[UNIT[1]] + DIR[2] * lev[UNIT[2]])),
+        )
     ]
 
 
@@ -500,6 +507,7 @@ DB = sym(r"D_{\mathbf{d}}\mathbf{b}^n(\mathbf{u})")
 
 
 def dclaim(
+    *,
     label: str,
     title: str,
     printed: str,
@@ -511,17 +519,20 @@ def dclaim(
     uses: tuple = (),
     lo: int = 0,
     hi: int | None = 6,
+    expect: Verdict,
     **kw: Any,
 ) -> Claim:
+    """A claim of §5.5 proved for all n by ``proof`` and checked per degree by ``build``."""
     return claim(
-        label,
-        title,
-        S55,
-        printed,
-        where,
-        statement,
-        Argued(proof, PerDegree(build, where, check_all(num), lo=lo, hi=hi)),
-        expect=Verdict.PROVED_GENERAL,
+        label=label,
+        title=title,
+        section=S55,
+        printed=printed,
+        where=where,
+        statement=statement,
+        symbols=kw.pop("symbols", dict(NAT)),
+        strategy=Argued(proof, PerDegree(build, where, check_all(num), lo=lo, hi=hi)),
+        expect=expect,
         uses=uses,
         **kw,
     )
@@ -529,14 +540,16 @@ def dclaim(
 
 CLAIMS: list[Claim] = [
     claim(
-        "eq5.13",
-        "(5.13): D_d x = d x_u + e x_v + f x_w is the tangent of the image of the line "
+        label="eq5.13",
+        title="(5.13): D_d x = d x_u + e x_v + f x_w is the tangent of the image of the line "
         "u + t d at t = 0 (the geometric interpretation)",
-        S55,
-        "(5.13)",
-        "directional derivative",
-        eq(DB, sym(r"d\mathbf{x}_u+e\mathbf{x}_v+f\mathbf{x}_w")),
-        PerDegree(
+        section=S55,
+        printed="(5.13)",
+        where="directional derivative",
+        kind=Kind.DEFINITION,
+        statement=eq(DB, sym(r"d\mathbf{x}_u+e\mathbf{x}_v+f\mathbf{x}_w")),
+        symbols=dict(NAT),
+        strategy=PerDegree(
             lambda deg: [
                 (
                     Dop(sbez(snet(deg), U3)),
@@ -550,149 +563,168 @@ CLAIMS: list[Claim] = [
             "d/dt b(u + t d) at t = 0 against (5.13)",
             check_all(_n_514),
         ),
-        kind=Kind.DEFINITION,
+        numeric=None,
+        expect=Verdict.PROVED_FIXED,
         note="A definition; checked that for the patch it is the derivative along the line through "
         "u parallel to d (chain rule), as the text interprets it.",
     ),
     claim(
-        "tri/partial/line1",
-        "Partial derivative, line 1 -> 2: d/du sum n!/(i!j!k!) u^i v^j w^k b_i = "
+        label="tri/partial/line1",
+        title="Partial derivative, line 1 -> 2: d/du sum n!/(i!j!k!) u^i v^j w^k b_i = "
         "n sum (n-1)!/((i-1)! j! k!) u^{i-1} v^j w^k b_i",
-        S55,
-        "derivation of (5.14)",
-        "lines 1-2",
-        eq(sp.Derivative(PATCH, u), LINE2),
-        Argued(PD_L1, PerDegree(_pick([0]), "line 1-2", check_all(_n_partial(0)), lo=1)),
+        section=S55,
+        printed="derivation of (5.14)",
+        where="lines 1-2",
+        kind=Kind.IDENTITY,
+        statement=eq(sp.Derivative(PATCH, u), LINE2),
+        symbols=dict(NAT),
+        strategy=Argued(PD_L1, PerDegree(_pick([0]), "line 1-2", check_all(_n_partial(0)), lo=1)),
+        numeric=None,
         expect=Verdict.PROVED_GENERAL,
         note="The sum is finite: differentiated summand by summand (casteljau.symbolic.sums."
         "differentiate); d/du of u^i is i u^(i-1); the (i-1)! of the text is read with the zero "
         "convention (the encoded binom(n-1, i-1) binom(n-i, j)).",
     ),
     claim(
-        "tri/partial/line2",
-        "Partial derivative, line 2 -> 3: the index shift i - 1 -> i",
-        S55,
-        "derivation of (5.14)",
-        "lines 2-3",
-        eq(LINE2, LINE3),
-        Argued(PD_L2, PerDegree(_pick([1]), "lines 2-3", check_all(_n_partial(0)), lo=1)),
-        expect=Verdict.PROVED_GENERAL,
+        label="tri/partial/line2",
+        title="Partial derivative, line 2 -> 3: the index shift i - 1 -> i",
+        section=S55,
+        printed="derivation of (5.14)",
+        where="lines 2-3",
+        kind=Kind.IDENTITY,
+        statement=eq(LINE2, LINE3),
         symbols={n: Natural(1)},
+        strategy=Argued(PD_L2, PerDegree(_pick([1]), "lines 2-3", check_all(_n_partial(0)), lo=1)),
+        numeric=None,
+        expect=Verdict.PROVED_GENERAL,
         note="Re-indexing i -> i + 1 (the term i = 0 vanishes).",
     ),
     claim(
-        "tri/partial/line3",
-        "Partial derivative, line 3 -> 4: = n sum_{|i|=n-1} b_{i+e1} B_i^{n-1}(u)",
-        S55,
-        "derivation of (5.14)",
-        "lines 3-4",
-        eq(LINE3, LINE4),
-        Argued(PD_L3, PerDegree(_pick([2]), "lines 3-4", check_all(_n_partial(0)), lo=1)),
-        expect=Verdict.PROVED_GENERAL,
+        label="tri/partial/line3",
+        title="Partial derivative, line 3 -> 4: = n sum_{|i|=n-1} b_{i+e1} B_i^{n-1}(u)",
+        section=S55,
+        printed="derivation of (5.14)",
+        where="lines 3-4",
+        kind=Kind.IDENTITY,
+        statement=eq(LINE3, LINE4),
         symbols={n: Natural(1)},
+        strategy=Argued(PD_L3, PerDegree(_pick([2]), "lines 3-4", check_all(_n_partial(0)), lo=1)),
+        numeric=None,
+        expect=Verdict.PROVED_GENERAL,
         uses=(f"{KEY}:eq5.8",),
         note="(5.8) for degree n - 1. The extraction prints the last line with b_{i+e_i} (a bold "
         "multi-index i as the subscript of e); read as e_1, as the derivation requires.",
     ),
     claim(
-        "tri/partial/v",
-        "'Similarly' for v: d/dv b^n = n sum_{|i|=n-1} b_{i+e2} B_i^{n-1}(u)",
-        S55,
-        "derivation of (5.14)",
-        "Podobno dobimo še parcialna odvoda glede na v",
-        eq(sp.Derivative(PATCH, v), n * sum_tri(b[i, j + 1, k1] * tri_bern(n - 1, i, j), n - 1)),
-        Argued(PD_V, PerDegree(_pick([3]), "d/dv", check_all(_n_partial(1)), lo=1)),
-        expect=Verdict.PROVED_GENERAL,
+        label="tri/partial/v",
+        title="'Similarly' for v: d/dv b^n = n sum_{|i|=n-1} b_{i+e2} B_i^{n-1}(u)",
+        section=S55,
+        printed="derivation of (5.14)",
+        where="Podobno dobimo še parcialna odvoda glede na v",
+        kind=Kind.IDENTITY,
+        statement=eq(sp.Derivative(PATCH, v), n * sum_tri(b[i, j + 1, k1] * tri_bern(n - 1, i, j), n - 1)),
         symbols={n: Natural(1)},
+        strategy=Argued(PD_V, PerDegree(_pick([3]), "d/dv", check_all(_n_partial(1)), lo=1)),
+        numeric=None,
+        expect=Verdict.PROVED_GENERAL,
         note="As for u (summand-by-summand derivative, then the index shift).",
     ),
     claim(
-        "tri/partial/w",
-        "'Similarly' for w: d/dw b^n = n sum_{|i|=n-1} b_{i+e3} B_i^{n-1}(u)",
-        S55,
-        "derivation of (5.14)",
-        "Podobno ... glede na w",
-        eq(sp.Derivative(PATCH, w), n * sum_tri(b[i, j, k1 + 1] * tri_bern(n - 1, i, j), n - 1)),
-        Argued(PD_W, PerDegree(_pick([4]), "d/dw", check_all(_n_partial(2)), lo=1)),
-        expect=Verdict.PROVED_GENERAL,
+        label="tri/partial/w",
+        title="'Similarly' for w: d/dw b^n = n sum_{|i|=n-1} b_{i+e3} B_i^{n-1}(u)",
+        section=S55,
+        printed="derivation of (5.14)",
+        where="Podobno ... glede na w",
+        kind=Kind.IDENTITY,
+        statement=eq(sp.Derivative(PATCH, w), n * sum_tri(b[i, j, k1 + 1] * tri_bern(n - 1, i, j), n - 1)),
         symbols={n: Natural(1)},
+        strategy=Argued(PD_W, PerDegree(_pick([4]), "d/dw", check_all(_n_partial(2)), lo=1)),
+        numeric=None,
+        expect=Verdict.PROVED_GENERAL,
         note="As for u (summand-by-summand derivative, then the index shift).",
     ),
     dclaim(
-        "eq5.14",
-        "(5.14): D_d b^n = n sum_{|i|=n-1} [d b_{i+e1} + e b_{i+e2} + f b_{i+e3}] B_i^{n-1}",
-        "(5.14)",
-        "directional derivative of the patch",
-        eq(DB, RHS514),
-        EQ514,
-        _b_514,
-        _n_514,
+        expect=Verdict.PROVED_GENERAL,
+        label="eq5.14",
+        title="(5.14): D_d b^n = n sum_{|i|=n-1} [d b_{i+e1} + e b_{i+e2} + f b_{i+e3}] B_i^{n-1}",
+        printed="(5.14)",
+        where="directional derivative of the patch",
+        statement=eq(DB, RHS514),
+        proof=EQ514,
+        build=_b_514,
+        num=_n_514,
         lo=1,
         symbols={n: Natural(1)},
         uses=(f"{KEY}:eq5.13", f"{KEY}:tri/partial/line3", f"{KEY}:tri/partial/v", f"{KEY}:tri/partial/w"),
     ),
     dclaim(
-        "eq5.15",
-        "(5.15): D_d b^n = n sum_{|i|=n-1} b_i^1(d) B_i^{n-1}(u)",
-        "(5.15)",
-        "one de Casteljau step with d",
-        eq(DB, n * sum_tri(sym(r"\mathbf{b}^1_{\mathbf{i}}(\mathbf{d})") * tri_bern(n - 1, i, j), n - 1)),
-        Deduction(
+        expect=Verdict.PROVED_GENERAL,
+        label="eq5.15",
+        title="(5.15): D_d b^n = n sum_{|i|=n-1} b_i^1(d) B_i^{n-1}(u)",
+        printed="(5.15)",
+        where="one de Casteljau step with d",
+        statement=eq(
+            DB, n * sum_tri(sym(r"\mathbf{b}^1_{\mathbf{i}}(\mathbf{d})") * tri_bern(n - 1, i, j), n - 1)
+        ),
+        proof=Deduction(
             (f"{KEY}:eq5.14",),
             "By (5.4), b_i^1(d) = d b_{i+e1} + e b_{i+e2} + f b_{i+e3}: the bracket of (5.14).",
         ),
-        _b_514,
-        _n_514,
+        build=_b_514,
+        num=_n_514,
         lo=1,
         symbols={n: Natural(1)},
         uses=(f"{KEY}:eq5.14",),
     ),
     dclaim(
-        "eq5.16",
-        "(5.16): D_d b^n(u) = n b[d, u^<n-1>]",
-        "(5.16)",
-        "in blossom form",
-        eq(DB, n * sym(r"\mathbf{b}[\mathbf{d},\mathbf{u}^{\langle n-1\rangle}]")),
-        Deduction(
+        expect=Verdict.PROVED_GENERAL,
+        label="eq5.16",
+        title="(5.16): D_d b^n(u) = n b[d, u^<n-1>]",
+        printed="(5.16)",
+        where="in blossom form",
+        statement=eq(DB, n * sym(r"\mathbf{b}[\mathbf{d},\mathbf{u}^{\langle n-1\rangle}]")),
+        proof=Deduction(
             (f"{KEY}:eq5.15", f"{KEY}:eq5.11"),
             "b[d, u^<n-1>] is (5.4) with d at step 1 and u at steps 2..n, i.e. de Casteljau at u of the "
             "degree n-1 net {b_i^1(d)}; by (5.11) (Izrek 18, for independent points, hence for any) it "
             "is sum b_i^1(d) B_i^{n-1}(u), so (5.15) is (5.16).",
         ),
-        _b_516,
-        _n_516,
+        build=_b_516,
+        num=_n_516,
         lo=1,
         hi=5,
         symbols={n: Natural(1)},
         uses=(f"{KEY}:eq5.15", f"{KEY}:eq5.11"),
     ),
     dclaim(
-        "eq5.17",
-        "(5.17): D_d^r b^n(u) = n!/(n-r)! b[d^<r>, u^<n-r>]",
-        "(5.17)",
-        "r-th derivative",
-        eq(
+        expect=Verdict.PROVED_GENERAL,
+        label="eq5.17",
+        title="(5.17): D_d^r b^n(u) = n!/(n-r)! b[d^<r>, u^<n-r>]",
+        printed="(5.17)",
+        where="r-th derivative",
+        statement=eq(
             sym(r"D^r_{\mathbf{d}}\mathbf{b}^n(\mathbf{u})"),
             fa(n)
             / fa(n - r)
             * sym(r"\mathbf{b}[\mathbf{d}^{\langle r\rangle},\mathbf{u}^{\langle n-r\rangle}]"),
         ),
-        Deduction(
+        proof=Deduction(
             (f"{KEY}:eq5.19", f"{KEY}:eq5.11"),
             "(5.19), and b[d^<r>, u^<n-r>] = de Casteljau at u of the net {b_j^r(d)} = "
             "sum b_j^r(d) B_j^{n-r}(u) by (5.11) for that net.",
         ),
-        _b_517,
-        _n_517,
+        build=_b_517,
+        num=_n_517,
         hi=5,
         uses=(f"{KEY}:eq5.19", f"{KEY}:eq5.11"),
     ),
     dclaim(
-        "eq5.18",
-        "(5.18): D^{r,s}_{d1,d2} b^n(u) = n!/(n-r-s)! b[d1^<r>, d2^<s>, u^<n-r-s>]",
-        "(5.18)",
-        "mixed directional derivatives",
-        eq(
+        expect=Verdict.PROVED_GENERAL,
+        label="eq5.18",
+        title="(5.18): D^{r,s}_{d1,d2} b^n(u) = n!/(n-r-s)! b[d1^<r>, d2^<s>, u^<n-r-s>]",
+        printed="(5.18)",
+        where="mixed directional derivatives",
+        statement=eq(
             sym(r"D^{r,s}_{\mathbf{d}_1,\mathbf{d}_2}\mathbf{b}^n(\mathbf{u})"),
             fa(n)
             / fa(n - r - s_)
@@ -701,99 +733,106 @@ CLAIMS: list[Claim] = [
                 r"\mathbf{u}^{\langle n-r-s\rangle}]"
             ),
         ),
-        Deduction(
+        proof=Deduction(
             (f"{KEY}:eq5.19", f"{KEY}:eq5.17", f"{KEY}:eq5.11"),
             "D_{d1}, D_{d2} are constant-coefficient operators and commute; D^r_{d1} b = n!/(n-r)! "
             "sum b_j^r(d1) B_j^{n-r}(u) (5.19); (5.19) with d2 for the degree n-r net {b_j^r(d1)} and "
             "then (5.11) for the net after s steps with d2 give the blossom with arguments d1^<r>, "
             "d2^<s>, u^<n-r-s> (in this order of de Casteljau steps).",
         ),
-        _b_518,
-        _n_518,
+        build=_b_518,
+        num=_n_518,
         hi=4,
         uses=(f"{KEY}:eq5.19", f"{KEY}:eq5.17"),
     ),
     claim(
-        "eq5.19/step",
-        "Induction step of (5.19): (n-r) n!/(n-r)! = n!/(n-r-1)!",
-        S55,
-        "(5.19)",
-        "factor of one more derivative",
-        eq(fa(n) / fa(n - r) * (n - r), fa(n) / fa(n - r - 1)),
-        EQ519_STEP,
-        expect=Verdict.PROVED_GENERAL,
+        label="eq5.19/step",
+        title="Induction step of (5.19): (n-r) n!/(n-r)! = n!/(n-r-1)!",
+        section=S55,
+        printed="(5.19)",
+        where="factor of one more derivative",
+        kind=Kind.IDENTITY,
+        statement=eq(fa(n) / fa(n - r) * (n - r), fa(n) / fa(n - r - 1)),
         symbols={n: Natural(1), r: IndexRange(0, n - 1)},
+        strategy=EQ519_STEP,
         numeric=lambda S: (
             mpmath.mpf(factorial(S.n)) / factorial(S.n - S.r) * (S.n - S.r),
             mpmath.mpf(factorial(S.n)) / factorial(S.n - S.r - 1),
         ),
+        expect=Verdict.PROVED_GENERAL,
     ),
     dclaim(
-        "eq5.19",
-        "(5.19): D_d^r b^n(u) = n!/(n-r)! sum_{|j|=n-r} b_j^r(d) B_j^{n-r}(u)",
-        "(5.19)",
-        "r-th derivative in Bernstein form",
-        eq(
+        expect=Verdict.PROVED_GENERAL,
+        label="eq5.19",
+        title="(5.19): D_d^r b^n(u) = n!/(n-r)! sum_{|j|=n-r} b_j^r(d) B_j^{n-r}(u)",
+        printed="(5.19)",
+        where="r-th derivative in Bernstein form",
+        statement=eq(
             sym(r"D^r_{\mathbf{d}}\mathbf{b}^n(\mathbf{u})"),
-            fa(n) / fa(n - r)
+            fa(n)
+            / fa(n - r)
             * sum_tri(sym(r"\mathbf{b}^r_{\mathbf{j}}(\mathbf{d})") * tri_bern(n - r, i, j), n - r),
         ),
-        Deduction(
+        proof=Deduction(
             (f"{KEY}:eq5.15", f"{KEY}:eq5.11", f"{KEY}:eq5.19/step"),
             "Induction on r. r = 0 is (5.11). Step: D_d of sum_{|j|=n-r} b_j^r(d) B_j^{n-r}(u) is (5.15) "
             "for the degree n-r net {b_j^r(d)} (proved for independent points, hence for these), whose "
             "one-step points at d are b_j^{r+1}(d) by (5.4); the factor is (n-r) n!/(n-r)! = "
             "n!/(n-r-1)! (eq5.19/step).",
         ),
-        _b_519,
-        _n_519,
+        build=_b_519,
+        num=_n_519,
         hi=5,
         uses=(f"{KEY}:eq5.15", f"{KEY}:eq5.11", f"{KEY}:eq5.19/step"),
     ),
     claim(
-        "eq5.20/swap",
-        "(5.19) and (5.20) with (5.10) inserted are the same double sum "
+        label="eq5.20/swap",
+        title="(5.19) and (5.20) with (5.10) inserted are the same double sum "
         "sum_{|a|=n-r} sum_{|l|=r} b_{a+l} B_l^r(d) B_a^{n-r}(u) in the other order",
-        S55,
-        "(5.20)",
-        "Z izvajanjem de Casteljauovega algoritma v drugem vrstnem redu",
-        eq(L19D, R20D),
-        Argued(SWAP, PerDegree(_b_swap, "both orders expanded", check_all(_n_520))),
-        expect=Verdict.PROVED_GENERAL,
+        section=S55,
+        printed="(5.20)",
+        where="Z izvajanjem de Casteljauovega algoritma v drugem vrstnem redu",
+        kind=Kind.IDENTITY,
+        statement=eq(L19D, R20D),
         symbols={},
+        strategy=Argued(SWAP, PerDegree(_b_swap, "both orders expanded", check_all(_n_520))),
         numeric=None,
+        expect=Verdict.PROVED_GENERAL,
         uses=(f"{KEY}:thm18",),
         note="The exchange of the order of summation (finite Fubini) by the sum algebra: the inner "
         "sums over b_{i+l} compared whole, the two summation multi-indices renamed into each other.",
     ),
     dclaim(
-        "eq5.20",
-        "(5.20): D_d^r b^n(u) = n!/(n-r)! sum_{|j|=r} b_j^{n-r}(u) B_j^r(d)",
-        "(5.20)",
-        "the other order",
-        eq(
+        expect=Verdict.PROVED_GENERAL,
+        label="eq5.20",
+        title="(5.20): D_d^r b^n(u) = n!/(n-r)! sum_{|j|=r} b_j^{n-r}(u) B_j^r(d)",
+        printed="(5.20)",
+        where="the other order",
+        statement=eq(
             sym(r"D^r_{\mathbf{d}}\mathbf{b}^n(\mathbf{u})"),
             fa(n)
             / fa(n - r)
-            * sum_tri(sym(r"\mathbf{b}^{n-r}_{\mathbf{j}}(\mathbf{u})")
-                      * tri_bern(r, i, j, DIR[:2] + (f,)), r),
+            * sum_tri(
+                sym(r"\mathbf{b}^{n-r}_{\mathbf{j}}(\mathbf{u})") * tri_bern(r, i, j, DIR[:2] + (f,)), r
+            ),
         ),
-        Deduction(
+        proof=Deduction(
             (f"{KEY}:eq5.19", f"{KEY}:thm18", f"{KEY}:eq5.20/swap"),
             "Insert (5.10) for b_j^r(d) in (5.19) and for b_j^{n-r}(u) in (5.20) (Izrek 18 holds for "
             "any triple in homogeneous form); the two double sums agree by eq5.20/swap.",
         ),
-        _b_520,
-        _n_520,
+        build=_b_520,
+        num=_n_520,
         hi=5,
         uses=(f"{KEY}:eq5.19", f"{KEY}:thm18", f"{KEY}:eq5.20/swap"),
     ),
     dclaim(
-        "eq5.20/r1",
-        "r = 1 in (5.20): D_d b^n = n (d b^{n-1}_{e1}(u) + e b^{n-1}_{e2}(u) + f b^{n-1}_{e3}(u))",
-        "after (5.20)",
-        "V enačbo (5.20) postavimo r = 1",
-        eq(
+        expect=Verdict.PROVED_GENERAL,
+        label="eq5.20/r1",
+        title="r = 1 in (5.20): D_d b^n = n (d b^{n-1}_{e1}(u) + e b^{n-1}_{e2}(u) + f b^{n-1}_{e3}(u))",
+        printed="after (5.20)",
+        where="V enačbo (5.20) postavimo r = 1",
+        statement=eq(
             DB,
             n
             * sym(
@@ -801,102 +840,115 @@ CLAIMS: list[Claim] = [
                 r"{\mathbf{e}_3})"
             ),
         ),
-        Deduction(
+        proof=Deduction(
             (f"{KEY}:eq5.20",),
             "(5.20) at r = 1 with B^1_{e1}(d) = d, B^1_{e2}(d) = e, B^1_{e3}(d) = f.",
         ),
-        _b_520r1,
-        _n_520r1,
+        build=_b_520r1,
+        num=_n_520r1,
         lo=1,
         symbols={n: Natural(1)},
         uses=(f"{KEY}:eq5.20",),
     ),
     claim(
-        "tri/tangent-plane",
-        "The points b^{n-1}_{e1}(u), b^{n-1}_{e2}(u), b^{n-1}_{e3}(u) span the tangent "
+        label="tri/tangent-plane",
+        title="The points b^{n-1}_{e1}(u), b^{n-1}_{e2}(u), b^{n-1}_{e3}(u) span the tangent "
         "plane at b^n(u): b^n(u) is their combination with u, v, w and every D_d b^n is parallel to "
         "their plane",
-        S55,
-        "after (5.20)",
-        "tangentno ravnino",
-        sym(
+        section=S55,
+        printed="after (5.20)",
+        where="tangentno ravnino",
+        kind=Kind.IDENTITY,
+        statement=sym(
             r"\mathbf{b}^n(\mathbf{u}),\ D_{\mathbf{d}}\mathbf{b}^n\in"
             r"\text{plane of }\mathbf{b}^{n-1}_{\mathbf{e}_m}"
         ),
-        PerDegree(
+        symbols=dict(NAT),
+        strategy=PerDegree(
             _b_tangent,
             "b = u P1 + v P2 + w P3, D_d b = n (d (P1 - P3) + e (P2 - P3)) for d+e+f = 0",
             check_all(_n_tangent),
             lo=1,
         ),
+        numeric=None,
+        expect=Verdict.PROVED_FIXED,
         uses=(f"{KEY}:eq5.20/r1",),
         note="The extraction lists b^{n-1}_{e3}(u) twice; the three points are those of e1, e2, e3.",
     ),
     claim(
-        "tri/tangent-plane/corner",
-        "At the corner b_{0,n,0} the tangent plane is spanned by b_{0,n,0}, "
+        label="tri/tangent-plane/corner",
+        title="At the corner b_{0,n,0} the tangent plane is spanned by b_{0,n,0}, "
         "b_{0,n-1,1}, b_{1,n-1,0} (analogously at b_{n,0,0}, b_{0,0,n})",
-        S55,
-        "after (5.20)",
-        "V posebnem primeru - robni kontrolni točki",
-        sym(
+        section=S55,
+        printed="after (5.20)",
+        where="V posebnem primeru - robni kontrolni točki",
+        kind=Kind.IDENTITY,
+        statement=sym(
             r"\mathbf{b}^{n-1}_{\mathbf{e}_m}(\mathbf{e}_2)\in\{\mathbf{b}_{1,n-1,0},\mathbf{b}_{0,n,0},\mathbf{b}_{0,n-1,1}\}"
         ),
-        PerDegree(_b_corner, "the points of level n-1 at each corner", check_all(_n_corner), lo=1),
+        symbols=dict(NAT),
+        strategy=PerDegree(_b_corner, "the points of level n-1 at each corner", check_all(_n_corner), lo=1),
+        numeric=None,
+        expect=Verdict.PROVED_FIXED,
         uses=(f"{KEY}:tri/tangent-plane", f"{KEY}:thm16"),
     ),
     claim(
-        "eq5.21/edge",
-        "At u = 0 only the terms with i = 0 of a Bernstein sum remain",
-        S55,
-        "(5.21)",
-        "B_{i0}^{n-r}(u) at u = 0",
-        eq(
+        label="eq5.21/edge",
+        title="At u = 0 only the terms with i = 0 of a Bernstein sum remain",
+        section=S55,
+        printed="(5.21)",
+        where="B_{i0}^{n-r}(u) at u = 0",
+        kind=Kind.IDENTITY,
+        statement=eq(
             sum_tri(b[i, j, n - i - j] * tri_bern(n, i, j), n).subs(u, 0),
             sp.Sum(b[0, j, n - j] * tri_bern(n, 0, j), (j, 0, n)),
         ),
-        EDGE,
-        expect=Verdict.PROVED_GENERAL,
         symbols={n: Natural(0)},
+        strategy=EDGE,
         numeric=lambda S: (mpmath.mpf(1), mpmath.mpf(1)),
+        expect=Verdict.PROVED_GENERAL,
         note="Zero base 0^i split off (i = 0 / i >= 1); the points stand for any net, here the "
         "net b^r(d) of (5.21). Numerically covered by eq5.21.",
     ),
     dclaim(
-        "eq5.21",
-        "(5.21): D_d^r b^n(u)|_{u=0} = n!/(n-r)! sum_{|i0|=n-r} b_{i0}^r(d) B_{i0}^{n-r}(u)|_{u=0}, "
+        expect=Verdict.PROVED_GENERAL,
+        label="eq5.21",
+        title="(5.21): D_d^r b^n(u)|_{u=0} = n!/(n-r)! sum_{|i0|=n-r} b_{i0}^r(d) B_{i0}^{n-r}(u)|_{u=0}, "
         "i0 = (0, j, k)",
-        "(5.21)",
-        "derivatives at the edge u = 0",
-        eq(
+        printed="(5.21)",
+        where="derivatives at the edge u = 0",
+        statement=eq(
             sym(r"D^r_{\mathbf{d}}\mathbf{b}^n|_{u=0}"),
             fa(n)
             / fa(n - r)
-            * sp.Sum(sym(r"\mathbf{b}^r_{0,j,n-r-j}(\mathbf{d})") * tri_bern(n - r, 0, j),
-                     (j, 0, n - r)).subs(
-                u, 0
-            ),
+            * sp.Sum(
+                sym(r"\mathbf{b}^r_{0,j,n-r-j}(\mathbf{d})") * tri_bern(n - r, 0, j), (j, 0, n - r)
+            ).subs(u, 0),
         ),
-        Deduction(
+        proof=Deduction(
             (f"{KEY}:eq5.19", f"{KEY}:eq5.21/edge"),
             "(5.19) at u = 0 and eq5.21/edge for the net {b_j^r(d)}.",
         ),
-        _b_521,
-        _n_521,
+        build=_b_521,
+        num=_n_521,
         hi=5,
         uses=(f"{KEY}:eq5.19", f"{KEY}:eq5.21/edge"),
     ),
     claim(
-        "eq5.21/rows",
-        "The derivatives of order <= r at the edge u = 0 depend only on the r+1 rows "
+        label="eq5.21/rows",
+        title="The derivatives of order <= r at the edge u = 0 depend only on the r+1 rows "
         "b_{i,j,k}, i <= r, nearest the edge",
-        S55,
-        "after (5.21)",
-        "odvisen le od r+1 vrstic",
-        sym(r"\partial D^r_{\mathbf{d}}\mathbf{b}^n|_{u=0}/\partial\mathbf{b}_{ijk}=0,\ i>r"),
-        PerDegree(
+        section=S55,
+        printed="after (5.21)",
+        where="odvisen le od r+1 vrstic",
+        kind=Kind.IDENTITY,
+        statement=sym(r"\partial D^r_{\mathbf{d}}\mathbf{b}^n|_{u=0}/\partial\mathbf{b}_{ijk}=0,\ i>r"),
+        symbols=dict(NAT),
+        strategy=PerDegree(
             _b_rows, "coefficient of every b_ijk with i > r in D_d^r b^n at u = 0 is 0", check_all(_n_rows)
         ),
+        numeric=None,
+        expect=Verdict.PROVED_FIXED,
         uses=(f"{KEY}:eq5.21",),
         note="Numeric: changing the rows i > r leaves the derivatives of order <= r at the edge unchanged.",
     ),

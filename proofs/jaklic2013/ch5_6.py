@@ -25,8 +25,8 @@ from casteljau.strategies.triangular import (
 
 from .ch5_1 import _classify
 from .ch5_2 import _convex_num
-from .ch5_common import S56, U3, UNIT, bool_check, check_all, claim, eq, fr, mp, nbary, ninside, nnet, sym
-from .common import KEY, u, v, w
+from .ch5_common import NAT, S56, U3, UNIT, bool_check, check_all, eq, fr, mp, nbary, ninside, nnet, sym
+from .common import KEY, claim, u, v, w
 
 # == 5.6 extension and subdivision ==========================================================
 
@@ -164,55 +164,69 @@ _UV = {(u, v): Triangle()}
 
 CLAIMS: list[Claim] = [
     claim(
-        "eq5.22",
-        "(5.22): c_i = b[v^<i>, e2^<j>, e3^<k>] are the control points of b^n over the "
+        label="eq5.22",
+        title="(5.22): c_i = b[v^<i>, e2^<j>, e3^<k>] are the control points of b^n over the "
         "triangle with â = v1 a + v2 b + v3 c (first index with â)",
-        S56,
-        "(5.22)",
-        "extension",
-        eq(
+        section=S56,
+        printed="(5.22)",
+        where="extension",
+        kind=Kind.IDENTITY,
+        statement=eq(
             sym(r"\mathbf{c}_{\mathbf{i}}"),
             sym(
                 r"\mathbf{b}[\mathbf{v}^{\langle i\rangle},\mathbf{e}_2^{\langle j"
                 r"\rangle},\mathbf{e}_3^{\langle k\rangle}]"
             ),
         ),
-        PerDegree(
+        symbols=dict(NAT),
+        strategy=PerDegree(
             _b_522, "sum c_i B_i(u') = b(u'_1 v + u'_2 e2 + u'_3 e3), v symbolic", check_all(_n_522), hi=4
         ),
+        numeric=None,
+        expect=Verdict.PROVED_FIXED,
         uses=(f"{KEY}:eq5.7",),
         note="The text names the new triangle b, â, c; the formula puts â with the first index, "
         "which is how it is encoded.",
     ),
     claim(
-        "eq5.22/casteljau",
-        "The c_i are intermediate points of de Casteljau for b(v): c_{i,j,k} = b^i_{0,j,k}(v)",
-        S56,
-        "after (5.22)",
-        "vmesne točke de Casteljauovega algoritma za b(v)",
-        eq(sym(r"\mathbf{c}_{ijk}"), sym(r"\mathbf{b}^i_{0,j,k}(\mathbf{v})")),
-        PerDegree(_b_522c, "every multi-index, v symbolic", check_all(_n_522c), hi=5),
+        label="eq5.22/casteljau",
+        title="The c_i are intermediate points of de Casteljau for b(v): c_{i,j,k} = b^i_{0,j,k}(v)",
+        section=S56,
+        printed="after (5.22)",
+        where="vmesne točke de Casteljauovega algoritma za b(v)",
+        kind=Kind.IDENTITY,
+        statement=eq(sym(r"\mathbf{c}_{ijk}"), sym(r"\mathbf{b}^i_{0,j,k}(\mathbf{v})")),
+        symbols=dict(NAT),
+        strategy=PerDegree(_b_522c, "every multi-index, v symbolic", check_all(_n_522c), hi=5),
+        numeric=None,
+        expect=Verdict.PROVED_FIXED,
         uses=(f"{KEY}:eq5.6-corrected",),
     ),
     claim(
-        "eq5.22/edge",
-        "On the common edge u = 0 the control points agree: c_{0,j,k} = b[e2^<j>, e3^<k>] = b_{0,j,k}",
-        S56,
-        "after (5.22)",
-        "skupni rob",
-        eq(sym(r"\mathbf{c}_{0,j,k}"), sym(r"\mathbf{b}_{0,j,k}")),
-        PerDegree(_b_522e, "j + k = n", check_all(_n_522e)),
+        label="eq5.22/edge",
+        title="On the common edge u = 0 the control points agree: c_{0,j,k} = b[e2^<j>, e3^<k>] = b_{0,j,k}",
+        section=S56,
+        printed="after (5.22)",
+        where="skupni rob",
+        kind=Kind.IDENTITY,
+        statement=eq(sym(r"\mathbf{c}_{0,j,k}"), sym(r"\mathbf{b}_{0,j,k}")),
+        symbols=dict(NAT),
+        strategy=PerDegree(_b_522e, "j + k = n", check_all(_n_522e)),
+        numeric=None,
+        expect=Verdict.PROVED_FIXED,
         uses=(f"{KEY}:thm16",),
     ),
     claim(
-        "tri/extension/extrapolation",
-        "For â outside the triangle the extension uses no convex "
+        label="tri/extension/extrapolation",
+        title="For â outside the triangle the extension uses no convex "
         "combinations: some coordinate of v is negative",
-        S56,
-        "after (5.22)",
-        "odsekoma linearne ekstrapolacije",
-        sym(r"\hat{\mathbf{a}}\notin\triangle\Rightarrow\min(v_1,v_2,v_3)<0"),
-        Argued(
+        section=S56,
+        printed="after (5.22)",
+        where="odsekoma linearne ekstrapolacije",
+        kind=Kind.INEQUALITY,
+        statement=sym(r"\hat{\mathbf{a}}\notin\triangle\Rightarrow\min(v_1,v_2,v_3)<0"),
+        symbols={},
+        strategy=Argued(
             Deduction(
                 (f"{KEY}:eq5.1/sign-corrected",),
                 "By eq5.1/sign-corrected a point outside "
@@ -221,49 +235,54 @@ CLAIMS: list[Claim] = [
             ),
             NumericOnly("random exterior points", bool_check(_n_extrap, 40)),
         ),
+        numeric=None,
         expect=Verdict.PROVED_GENERAL,
-        kind=Kind.INEQUALITY,
-        symbols={},
         uses=(f"{KEY}:eq5.1/sign-corrected",),
         note="The accompanying remark 'hence not stable' is not a checkable statement.",
     ),
     claim(
-        "tri/subdivision",
-        "Subdivision at v: the three sub-nets over (v, e2, e3), (e1, v, e3), (e1, e2, v) reproduce the patch",
-        S56,
-        "§5.6",
-        "algoritem delitve",
-        eq(
+        label="tri/subdivision",
+        title="Subdivision at v: the three sub-nets over (v, e2, e3), (e1, v, e3), "
+        "(e1, e2, v) reproduce the patch",
+        section=S56,
+        printed="§5.6",
+        where="algoritem delitve",
+        kind=Kind.IDENTITY,
+        statement=eq(
             sym(r"\sum\mathbf{c}^{(m)}_{\mathbf{i}}B_{\mathbf{i}}^n(\mathbf{u}')"),
             sym(r"\mathbf{b}^n(\ldots)"),
         ),
-        PerDegree(_b_sub, "each sub-triangle, v symbolic", check_all(_n_sub), hi=4),
+        symbols=dict(NAT),
+        strategy=PerDegree(_b_sub, "each sub-triangle, v symbolic", check_all(_n_sub), hi=4),
+        numeric=None,
+        expect=Verdict.PROVED_FIXED,
         uses=(f"{KEY}:eq5.7",),
     ),
     claim(
-        "tri/subdivision/convex",
-        "For â inside the triangle subdivision uses convex combinations (v1, v2, v3 >= 0)",
-        S56,
-        "§5.6",
-        "konveksne kombinacije",
-        sym(r"v_1,v_2,v_3\ge0"),
-        Nonnegative((NU[0], NU[1], 1 - NU[0] - NU[1]), Simplex(NU[0], NU[1])),
-        expect=Verdict.PROVED_GENERAL,
+        label="tri/subdivision/convex",
+        title="For â inside the triangle subdivision uses convex combinations (v1, v2, v3 >= 0)",
+        section=S56,
+        printed="§5.6",
+        where="konveksne kombinacije",
         kind=Kind.INEQUALITY,
+        statement=sym(r"v_1,v_2,v_3\ge0"),
         symbols=_UV,
+        strategy=Nonnegative((NU[0], NU[1], 1 - NU[0] - NU[1]), Simplex(NU[0], NU[1])),
         numeric=_convex_num,
+        expect=Verdict.PROVED_GENERAL,
     ),
     claim(
-        "tri/subdivision/convergence",
-        "With a dense enough sequence of inserted points the control nets converge to the surface",
-        S56,
-        "§5.6",
-        "zaporedje ustreznih kontrolnih mrež konvergira",
-        sym(r"\max|\mathbf{c}_{\mathbf{i}}-\mathbf{b}(\ldots)|\to0"),
-        NumericOnly("convergence is a limit statement; measured on the 1/m grids", _subdiv_conv),
-        expect=Verdict.NUMERIC_ONLY,
+        label="tri/subdivision/convergence",
+        title="With a dense enough sequence of inserted points the control nets converge to the surface",
+        section=S56,
+        printed="§5.6",
+        where="zaporedje ustreznih kontrolnih mrež konvergira",
         kind=Kind.LIMIT,
+        statement=sym(r"\max|\mathbf{c}_{\mathbf{i}}-\mathbf{b}(\ldots)|\to0"),
         symbols={},
+        strategy=NumericOnly("convergence is a limit statement; measured on the 1/m grids", _subdiv_conv),
+        numeric=None,
+        expect=Verdict.NUMERIC_ONLY,
         note="Numeric experiment: the error of the sub-nets over the triangles of the grid of "
         "step 1/m decreases by a factor > 3 at each halving (O(1/m^2)).",
     ),

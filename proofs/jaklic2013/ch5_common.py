@@ -51,7 +51,7 @@ import mpmath
 import sympy as sp
 
 from casteljau import numeric as nm
-from casteljau.model.claim import Claim, Kind, Natural, Triangle, Verdict
+from casteljau.model.claim import Claim, Natural, Triangle
 from casteljau.model.outcome import NumericOutcome
 from casteljau.numeric import triangular as tr
 from casteljau.strategies.core import N
@@ -60,7 +60,7 @@ from casteljau.strategies.per_degree import numeric_pairs
 from casteljau.symbolic.functions import binom
 from casteljau.symbolic.linear import LinearDomain
 
-from .common import KEY, b, i, j, n, src, u, v, w
+from .common import b, i, j, n, u, v, w
 
 S51, S52, S53, S54, S55 = "5.1", "5.2", "5.3", "5.4", "5.5"
 S56, S57, S58, S59, S510 = "5.6", "5.7", "5.8", "5.9", "5.10"
@@ -73,34 +73,6 @@ DIR = (d, e, -d - e)  # a direction, d + e + f = 0
 UNIT = ((1, 0, 0), (0, 1, 0), (0, 0, 1))
 NAT = {n: Natural(0)}
 HOM = (u, v, w)  # independent parameters (homogeneous form); nonzero where a power u^(i-1) occurs
-
-
-def claim(
-    label: str,
-    title: str,
-    section: str,
-    printed: str,
-    where: str,
-    statement: Any,
-    strategy: Any,
-    expect: Verdict = Verdict.PROVED_FIXED,
-    kind: Kind = Kind.IDENTITY,
-    symbols: dict | None = None,
-    numeric: Any = None,
-    **kw: Any,
-) -> Claim:
-    return Claim(
-        id=f"{KEY}:{label}",
-        title=title,
-        source=src(section, printed, where),
-        kind=kind,
-        statement=statement,
-        symbols=symbols if symbols is not None else dict(NAT),
-        strategy=strategy,
-        numeric=numeric,
-        expect=expect,
-        **kw,
-    )
 
 
 def before(claims: list[Claim], label: str) -> int:

@@ -8,11 +8,16 @@ point stands for every coordinate, the identities being linear in the points).
 
 from __future__ import annotations
 
+from functools import partial
+
 import sympy as sp
 
 from casteljau.model.claim import Source
+from casteljau.model.claim import claim as make_claim
 
 KEY = "jaklic2013"
+#: the one claim constructor, bound to this document (every argument by keyword)
+claim = partial(make_claim, doc=KEY)
 n, i, j, k, r, m = sp.symbols("n i j k r m", integer=True)
 t, s, u, v, w = sp.symbols("t s u v w", real=True)
 b = sp.IndexedBase("b")
