@@ -7,15 +7,13 @@ import random
 from fractions import Fraction
 
 import sympy as sp
-from expected import chapter, verdict_tests
+from expected import verdict_tests
 
 from casteljau.model.outcome import FAILED, PROVED, REFUTED
+from casteljau.proofs.jaklic2013 import ch2
 from casteljau.runner.engine import Config
 from casteljau.strategies.affine_sums import FiniteSumIdentity, LinearSolveNZ
 from casteljau.strategies.core import PolyIdentity
-
-#: Poglavje 2: the claims (ch2) over the chapter's notation and encodings (ch2_common)
-ch2 = chapter("ch2_common", "ch2")
 
 CFG = Config(max_n=3, digits=30)
 alpha, b, j, n = ch2.alpha, ch2.b, ch2.j, ch2.n

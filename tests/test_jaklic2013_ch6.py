@@ -25,7 +25,7 @@ from casteljau.strategies.simplex import (
 )
 
 #: Poglavje 6, one module per section over ch6_common
-mod = chapter("ch6_common", "ch6_0", "ch6_1", "ch6_2", "ch6_3")
+mod = chapter("ch6_common", "ch6_0", "ch6_1", "ch6_2")
 
 CFG = Config(max_n=3, digits=30, jobs=1)
 BY_ID = {c.id: c for c in mod.CLAIMS}

@@ -35,7 +35,8 @@ R = (w0 * (1 - u) ** 2 * P0 + 2 * w1 * (1 - u) * u * P1 + w2 * u**2 * P2) / W
 LAM = (w0 * (1 - u) ** 2 / W, 2 * w1 * (1 - u) * u / W, w2 * u**2 / W)
 MU = w1**2 / (w0 * w2)
 WEIGHTS = (w0, w1, w2)
-SYM = {u: Interval(0, 1), w0: Positive(), w1: Positive(), w2: Positive(), P0: Real(), P1: Real(), P2: Real()}
+SYM = {u: Interval(0, 1), w0: Positive(), w1: Positive(), w2: Positive(), P0: Real(), P1: Real(),
+       P2: Real()}
 SYM_OPEN = {**SYM, u: Interval("1/97", "96/97")}
 
 
@@ -50,48 +51,19 @@ def lam_num(S: Any) -> tuple[Any, Any, Any]:
     return nm.barycentric_weights2(S.w0, S.w1, S.w2, S.u)
 
 
-def identity(
-    *,
-    label: str,
-    title: str,
-    section: str,
-    printed: str,
-    where: str,
-    lhs: sp.Expr,
-    rhs: sp.Expr,
-    numeric: Any,
-    symbols: dict | None = None,
-    cont: tuple = (u,),
-    expect: Verdict,
-    corrected_by: str | None = None,
-    corrects: str | None = None,
-    uses: tuple[str, ...] = (),
-    note: str = "",
-    **kw: Any,
-) -> Claim:
+def identity(*, label: str, title: str, section: str, printed: str, where: str, lhs: sp.Expr,
+             rhs: sp.Expr, numeric: Any, symbols: dict | None = None, cont: tuple = (u,),
+             expect: Verdict, corrected_by: str | None = None,
+             corrects: str | None = None, uses: tuple[str, ...] = (), note: str = "",
+             **kw: Any) -> Claim:
     """An identity of rational functions (no indices): proved for all parameter values."""
     latex = sp.latex(sp.Eq(lhs, rhs, evaluate=False))
     for key, word in (("subs", "where"), ("relations", "on")):
         if kw.get(key):
             items = kw[key].items() if key == "subs" else ((r, 0) for r in kw[key])
             latex += rf"\quad\text{{{word} }} " + ",\\ ".join(
-                f"{sp.latex(a)} = {sp.latex(b)}" for a, b in items
-            )
-    return claim(
-        label=label,
-        title=title,
-        section=section,
-        printed=printed,
-        where=where,
-        kind=Kind.IDENTITY,
-        statement=sp.Eq(lhs, rhs, evaluate=False),
-        latex=latex,
-        symbols=symbols or SYM,
-        strategy=PolyIdentity(lhs, rhs, cont, **kw),
-        numeric=numeric,
-        expect=expect,
-        corrected_by=corrected_by,
-        corrects=corrects,
-        uses=uses,
-        note=note,
-    )
+                f"{sp.latex(a)} = {sp.latex(b)}" for a, b in items)
+    return claim(label=label, title=title, section=section, printed=printed, where=where, kind=Kind.IDENTITY,
+                 statement=sp.Eq(lhs, rhs, evaluate=False), latex=latex, symbols=symbols or SYM,
+                 strategy=PolyIdentity(lhs, rhs, cont, **kw), numeric=numeric, expect=expect,
+                 corrected_by=corrected_by, corrects=corrects, uses=uses, note=note)

@@ -49,16 +49,13 @@ def _gms_fig1(outdir: Path) -> fg.Figure:
     xs, ys = zip(*poly, strict=True)
     ax.plot(xs, ys, color="0.35", lw=0.8, marker="o", ms=3.5, label="control polygon")
     xs, ys = zip(*(curve[t] for t in ts), strict=True)
-    ax.plot(xs, ys, color="C0", lw=2.2, solid_capstyle="butt", label=r"rational Bézier, $w_1 = \sqrt{2}/2$")
+    ax.plot(xs, ys, color="C0", lw=2.2, solid_capstyle="butt",
+            label=r"rational Bézier, $w_1 = \sqrt{2}/2$")
     xs, ys = zip(*(arc[a] for a in alphas), strict=True)
     ax.plot(xs, ys, color="k", lw=0.6, ls=(0, (4, 3)), label=r"exact arc $x^2 + y^2 = 1$")
     ax.plot([0], [0], "k.", ms=3)
-    fg.point_labels(
-        ax,
-        [(0, 0)] + poly,
-        ["$O$", "$P_0(r, 0)$", "$P_1(r, r)$", "$P_2(0, r)$"],
-        [(-7, -7), (0, -10), (14, 8), (-4, 9)],
-    )
+    fg.point_labels(ax, [(0, 0)] + poly, ["$O$", "$P_0(r, 0)$", "$P_1(r, r)$", "$P_2(0, r)$"],
+                  [(-7, -7), (0, -10), (14, 8), (-4, 9)])
     ax.set_aspect("equal")
     ax.set_xlim(-0.12, 1.32)
     ax.set_ylim(-0.12, 1.18)
@@ -73,19 +70,11 @@ def _gms_fig1(outdir: Path) -> fg.Figure:
     samples = fg.curve_samples(("quarter circle",), ts, curve)
     samples += fg.curve_samples(("arc",), alphas, arc)
     samples += [(("polygon", k), poly[k]) for k in range(3)]
-    caption = (
-        "The quarter circle C of radius r = 1 as a rational quadratic Bézier curve (gms2006, Fig. 1 "
-        "and section 2): control polygon P0(r, 0), P1(r, r), P2(0, r), weights w0 = w2 = 1, "
-        "w1 = √2/2 (μ = 1/2); the exact circle arc is the thin dashed reference."
-    )
-    return fg.Figure(
-        path=path,
-        label="fig:gms2006-1",
-        caption=caption,
-        doc="gms2006",
-        samples=samples,
-        limits=fg.limits2d(ax),
-    )
+    caption = ("The quarter circle C of radius r = 1 as a rational quadratic Bézier curve (gms2006, Fig. 1 "
+               "and section 2): control polygon P0(r, 0), P1(r, r), P2(0, r), weights w0 = w2 = 1, "
+               "w1 = √2/2 (μ = 1/2); the exact circle arc is the thin dashed reference.")
+    return fg.Figure(path=path, label="fig:gms2006-1", caption=caption, doc="gms2006", samples=samples,
+                  limits=fg.limits2d(ax))
 
 
 def _gms_fig2(outdir: Path) -> fg.Figure:
@@ -108,38 +97,28 @@ def _gms_fig2(outdir: Path) -> fg.Figure:
         xs, ys = zip(*(pts[t] for t in ts), strict=True)
         mu_tex = f"{mu_val:g}" if mu_q.denominator == 1 else rf"{mu_q.numerator}/{mu_q.denominator}"
         ax.plot(xs, ys, color=color, ls=ls, lw=1.5, label=rf"$\mu = {mu_tex}$ ({kind})")
-    fg.point_labels(
-        ax, tri, ["$P_0(0, 0)$", "$P_1(x_1, 0)$", "$P_2(x_2, y_2)$"], [(-4, -10), (0, -10), (0, 9)]
-    )
+    fg.point_labels(ax, tri, ["$P_0(0, 0)$", "$P_1(x_1, 0)$", "$P_2(x_2, y_2)$"],
+                    [(-4, -10), (0, -10), (0, 9)])
     ax.set_aspect("equal")
     ax.set_xlim(-0.25, 2.25)
     ax.set_ylim(-0.25, 1.75)
     ax.set_xlabel("$x$")
     ax.set_ylabel("$y$", rotation=0, labelpad=6)
     ax.legend(loc="upper right", frameon=True, framealpha=0.9)
-    ax.set_title(
-        r"Standard form $w_0 = w_2 = 1$, $w_1 = \sqrt{\mu}$; $x_1 = 2$, $x_2 = 0.6$, $y_2 = 1.5$", pad=4
-    )
+    ax.set_title(r"Standard form $w_0 = w_2 = 1$, $w_1 = \sqrt{\mu}$; $x_1 = 2$, $x_2 = 0.6$, $y_2 = 1.5$",
+                 pad=4)
     fig.subplots_adjust(left=0.10, right=0.97, bottom=0.12, top=0.92)
     path = fg.save(fig, outdir / "gms2006-fig2.pdf")
 
     samples = [(("polygon", k), tri[k]) for k in range(3)]
     for _mu_q, _kind, w1, _mu_val, pts in curves:
         samples += fg.curve_samples(("curve", w1), ts, pts)
-    caption = (
-        "Rational quadratic Bézier curves in standard form (w0 = w2 = 1, w1 = √μ) over one control "
-        "triangle P0(0, 0), P1(x1, 0), P2(x2, y2) with x1 = 2, x2 = 0.6, y2 = 1.5 (gms2006, Fig. 2 "
-        "and Proposition 3): μ = 1/4 < 1 gives an arc of an ellipse, μ = 1 of a parabola, "
-        "μ = 4 > 1 of a hyperbola."
-    )
-    return fg.Figure(
-        path=path,
-        label="fig:gms2006-2",
-        caption=caption,
-        doc="gms2006",
-        samples=samples,
-        limits=fg.limits2d(ax),
-    )
+    caption = ("Rational quadratic Bézier curves in standard form (w0 = w2 = 1, w1 = √μ) over one control "
+               "triangle P0(0, 0), P1(x1, 0), P2(x2, y2) with x1 = 2, x2 = 0.6, y2 = 1.5 (gms2006, Fig. 2 "
+               "and Proposition 3): μ = 1/4 < 1 gives an arc of an ellipse, μ = 1 of a parabola, "
+               "μ = 4 > 1 of a hyperbola.")
+    return fg.Figure(path=path, label="fig:gms2006-2", caption=caption, doc="gms2006", samples=samples,
+                  limits=fg.limits2d(ax))
 
 
 def figures(outdir: Path) -> list[fg.Figure]:

@@ -38,15 +38,9 @@ def _count_check(trial: Any, count: int, method: str) -> Any:
             msg = trial(rng)
             if msg:
                 bad.append(msg)
-        return NumericOutcome(
-            ok=not bad,
-            digits=digits,
-            max_error=mpmath.mpf(len(bad)),
-            points=count,
-            tolerance=tolerance(digits),
-            method=method,
-            worst={"violations": bad[:3]} if bad else None,
-        )
+        return NumericOutcome(ok=not bad, digits=digits, max_error=mpmath.mpf(len(bad)),
+                              points=count, tolerance=tolerance(digits), method=method,
+                              worst={"violations": bad[:3]} if bad else None)
 
     return check
 
@@ -88,62 +82,33 @@ def _convex_trial(rng: random.Random) -> str:
     return "" if cc <= 2 else f"curve meets a line {cc} times"
 
 
-THM11_NOTE = (
-    "The proof is a limit argument (degree elevation, (2.10), convergence (3.33)); here "
-    "the statement is checked on seeded random polygons: the intersections are counted "
-    "exactly (rational arithmetic, Sturm sequences for the curve's roots in [0, 1])."
-)
+THM11_NOTE = ("The proof is a limit argument (degree elevation, (2.10), convergence (3.33)); here "
+              "the statement is checked on seeded random polygons: the intersections are counted "
+              "exactly (rational arithmetic, Sturm sequences for the curve's roots in [0, 1]).")
 
 CLAIMS: list[Claim] = [
-    claim(
-        label="thm11",
-        title="Izrek 11: a Bézier curve meets a plane at most as often as its polygon",
-        section=S311,
-        printed="Izrek 11",
-        where="seka ravnino R v kvečjemu toliko točkah",
-        kind=Kind.INEQUALITY,
-        statement=sp.Symbol(r"\#(\mathcal{B}P\cap\mathcal{R})\le\#(P\cap\mathcal{R})"),
-        symbols={n: Natural(0)},
-        strategy=NumericOnly(
-            THM11_NOTE,
-            _count_check(_thm11_trial, 300, "exact crossing counts at 300 seeded random polygons and planes"),
-        ),
-        numeric=None,
-        expect=Verdict.NUMERIC_ONLY,
-        note=THM11_NOTE,
-    ),
-    claim(
-        label="thm11/elevation-step",
-        title="proof of Izrek 11: E^r P meets a plane at most as often as E^(r-1) P",
-        section=S311,
-        printed="Dokaz Izreka 11",
-        where="kvečjemu toliko presečišč ... kot E^{r-1}P",
-        kind=Kind.INEQUALITY,
-        statement=sp.Symbol(r"\#(\mathcal{E}P\cap\mathcal{R})\le\#(P\cap\mathcal{R})"),
-        symbols={n: Natural(0)},
-        strategy=NumericOnly(
-            "rests on (2.10) (ch. 2)",
-            _count_check(_elev_trial, 300, "exact crossing counts before/after one elevation"),
-        ),
-        numeric=None,
-        expect=Verdict.NUMERIC_ONLY,
-        note=THM11_NOTE,
-    ),
-    claim(
-        label="thm11/corollary",
-        title="Posledica: a convex control polygon gives a convex Bézier curve",
-        section=S311,
-        printed="Posledica",
-        where="Konveksni kontrolni poligon določa konveksno Bézierovo krivuljo",
-        kind=Kind.INEQUALITY,
-        statement=sp.Symbol(r"\#(\mathcal{B}P\cap\ell)\le 2"),
-        symbols={n: Natural(0)},
-        strategy=NumericOnly(
-            "a consequence of Izrek 11 in the plane",
-            _count_check(_convex_trial, 300, "exact crossing counts, convex polygons on the unit circle"),
-        ),
-        numeric=None,
-        expect=Verdict.NUMERIC_ONLY,
-        note=THM11_NOTE,
-    ),
+    claim(label="thm11", title="Izrek 11: a Bézier curve meets a plane at most as often as its polygon",
+          section=S311, printed="Izrek 11", where="seka ravnino R v kvečjemu toliko točkah",
+          kind=Kind.INEQUALITY,
+          statement=sp.Symbol(r"\#(\mathcal{B}P\cap\mathcal{R})\le\#(P\cap\mathcal{R})"),
+          symbols={n: Natural(0)},
+          strategy=NumericOnly(THM11_NOTE, _count_check(_thm11_trial, 300, "exact crossing counts at "
+                                                        "300 seeded random polygons and planes")),
+          expect=Verdict.NUMERIC_ONLY, note=THM11_NOTE),
+    claim(label="thm11/elevation-step",
+          title="proof of Izrek 11: E^r P meets a plane at most as often as "
+                "E^(r-1) P", section=S311, printed="Dokaz Izreka 11",
+          where="kvečjemu toliko presečišč ... kot E^{r-1}P", kind=Kind.INEQUALITY,
+          statement=sp.Symbol(r"\#(\mathcal{E}P\cap\mathcal{R})\le\#(P\cap\mathcal{R})"),
+          symbols={n: Natural(0)},
+          strategy=NumericOnly("rests on (2.10) (ch. 2)", _count_check(
+                       _elev_trial, 300, "exact crossing counts before/after one elevation")),
+          expect=Verdict.NUMERIC_ONLY, note=THM11_NOTE),
+    claim(label="thm11/corollary", title="Posledica: a convex control polygon gives a convex Bézier curve",
+          section=S311, printed="Posledica",
+          where="Konveksni kontrolni poligon določa konveksno Bézierovo krivuljo", kind=Kind.INEQUALITY,
+          statement=sp.Symbol(r"\#(\mathcal{B}P\cap\ell)\le 2"), symbols={n: Natural(0)},
+          strategy=NumericOnly("a consequence of Izrek 11 in the plane", _count_check(
+                       _convex_trial, 300, "exact crossing counts, convex polygons on the unit circle")),
+          expect=Verdict.NUMERIC_ONLY, note=THM11_NOTE),
 ]

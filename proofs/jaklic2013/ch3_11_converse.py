@@ -37,10 +37,8 @@ EX_DIR = (8, -4)  # x'(0) + x'(1)
 EX_HALF = sp.expand(EX_DIR[0] * sp.diff(EX_X, t) + EX_DIR[1] * sp.diff(EX_Y, t))
 EX_LINE = sp.Rational(-3, 2)  # the line y = -3/2
 EX_SIGNS = [(-1) ** k_ * (sp.Integer(p[1]) - EX_LINE) for k_, p in enumerate(EX_POLY)]
-EX_CITED = (
-    "a plane arc whose tangent turns one way (x' x x'' > 0) and stays in an open half "
-    "plane of directions (d . x' > 0, total turn < pi) meets every line at most twice",
-)
+EX_CITED = ("a plane arc whose tangent turns one way (x' x x'' > 0) and stays in an open half "
+            "plane of directions (d . x' > 0, total turn < pi) meets every line at most twice",)
 
 
 def _ex_num_curve(deriv: int) -> Any:
@@ -77,81 +75,45 @@ def _ex_lines_num(S: Any) -> tuple[Any, Any]:
 
 SYM_EX = {t: Interval(0, 1)}
 CLAIMS: list[Claim] = [
-    claim(
-        label="thm11/converse/curvature",
-        title=f"example: x' x x'' > 0 on [0, 1] for the polygon {EX_POLY}",
-        section=S311,
-        printed="Posledica",
-        where="obstajajo konveksne Bézierove krivulje",
-        kind=Kind.INEQUALITY,
-        statement=sp.Gt(EX_CURV, 0),
-        symbols={t: Interval(0, 1), S_: Interval(0, 1)},
-        strategy=AllOf(
-            (
-                Sign(EX_CURV, S_, strict=True, subs={t: S_ / 2}),
-                Sign(EX_CURV, S_, strict=True, subs={t: (1 + S_) / 2}),
-            )
-        ),
-        numeric=_ex_curv_num,
-        expect=Verdict.PROVED_GENERAL,
-        note="Bernstein certificates on the halves [0, 1/2], [1/2, 1] (t = s/2, t = (1+s)/2); on "
-        "[0, 1] at once the certificate is inconclusive.",
-    ),
-    claim(
-        label="thm11/converse/half-plane",
-        title="example: d . x'(t) > 0 on [0, 1], d = (8, -4)",
-        section=S311,
-        printed="Posledica",
-        where="obstajajo konveksne Bézierove krivulje",
-        kind=Kind.INEQUALITY,
-        statement=sp.Gt(EX_HALF, 0),
-        symbols=SYM_EX,
-        strategy=Sign(EX_HALF, t, strict=True),
-        numeric=_ex_half_num,
-        expect=Verdict.PROVED_GENERAL,
-    ),
-    claim(
-        label="thm11/converse/polygon",
-        title="example: the polygon meets the line y = -3/2 four times (the vertices' sides alternate)",
-        section=S311,
-        printed="Posledica",
-        where="z nekonveksnimi kontrolnimi poligoni",
-        kind=Kind.INEQUALITY,
-        statement=sp.And(*[sp.Gt(e, 0) for e in EX_SIGNS]),
-        symbols=SYM_EX,
-        strategy=AllOf(tuple(Sign(e, t, strict=True) for e in EX_SIGNS)),
-        numeric=lambda S: (min(0, *[(-1) ** k_ * (p[1] + 1.5) for k_, p in enumerate(EX_POLY)]), 0),
-        expect=Verdict.PROVED_GENERAL,
-    ),
-    claim(
-        label="thm11/corollary-converse",
-        title="Posledica, converse fails: a convex Bézier curve with a non-convex control polygon exists",
-        section=S311,
-        printed="Posledica",
-        where="Trditev v obratni smeri ne drži",
-        kind=Kind.INEQUALITY,
-        statement=sp.Symbol(r"\exists\,P:\ \mathcal{B}P\text{ convex},\ P\text{ not convex}"),
-        symbols=SYM_EX,
-        strategy=Deduction(
-            (
-                f"{KEY}:thm11/converse/curvature",
+    claim(label="thm11/converse/curvature",
+          title="example: x' x x'' > 0 on [0, 1] for the polygon "
+                f"{EX_POLY}", section=S311, printed="Posledica",
+          where="obstajajo konveksne Bézierove krivulje", kind=Kind.INEQUALITY, statement=sp.Gt(EX_CURV, 0),
+          symbols={t: Interval(0, 1), S_: Interval(0, 1)},
+          strategy=AllOf((Sign(EX_CURV, S_, strict=True, subs={t: S_ / 2}),
+                          Sign(EX_CURV, S_, strict=True, subs={t: (1 + S_) / 2}))), numeric=_ex_curv_num,
+          expect=Verdict.PROVED_GENERAL,
+          note="Bernstein certificates on the halves [0, 1/2], [1/2, 1] (t = s/2, t = (1+s)/2); on "
+               "[0, 1] at once the certificate is inconclusive."),
+    claim(label="thm11/converse/half-plane", title="example: d . x'(t) > 0 on [0, 1], d = (8, -4)",
+          section=S311, printed="Posledica", where="obstajajo konveksne Bézierove krivulje",
+          kind=Kind.INEQUALITY, statement=sp.Gt(EX_HALF, 0), symbols=SYM_EX,
+          strategy=Sign(EX_HALF, t, strict=True), numeric=_ex_half_num, expect=Verdict.PROVED_GENERAL),
+    claim(label="thm11/converse/polygon",
+          title="example: the polygon meets the line y = -3/2 four times "
+                "(the vertices' sides alternate)", section=S311, printed="Posledica",
+          where="z nekonveksnimi kontrolnimi "
+                "poligoni", kind=Kind.INEQUALITY, statement=sp.And(*[sp.Gt(e, 0) for e in EX_SIGNS]),
+          symbols=SYM_EX, strategy=AllOf(tuple(Sign(e, t, strict=True) for e in EX_SIGNS)),
+          numeric=lambda S: (min(0, *[(-1) ** k_ * (p[1] + 1.5) for k_, p in enumerate(EX_POLY)]),
+                             0), expect=Verdict.PROVED_GENERAL),
+    claim(label="thm11/corollary-converse",
+          title="Posledica, converse fails: a convex Bézier "
+                "curve with a non-convex control polygon exists", section=S311, printed="Posledica",
+          where="Trditev v obratni smeri ne drži", kind=Kind.INEQUALITY,
+          statement=sp.Symbol(r"\exists\,P:\ \mathcal{B}P\text{ convex},\ P\text{ not convex}"),
+          symbols=SYM_EX,
+          strategy=Deduction(
+                   (f"{KEY}:thm11/converse/curvature", f"{KEY}:thm11/converse/half-plane",
+                    f"{KEY}:thm11/converse/polygon"),
+                   f"the degree-4 polygon {EX_POLY} meets y = -3/2 four times (not convex); its curve "
+                   "turns one way within a half plane of tangent directions, so it meets every line at "
+                   "most twice (convex)", cited=EX_CITED), numeric=_ex_lines_num,
+          expect=Verdict.PROVED_GENERAL,
+          uses=(f"{KEY}:thm11/converse/curvature",
                 f"{KEY}:thm11/converse/half-plane",
-                f"{KEY}:thm11/converse/polygon",
-            ),
-            f"the degree-4 polygon {EX_POLY} meets y = -3/2 four times (not convex); its curve "
-            "turns one way within a half plane of tangent directions, so it meets every line at "
-            "most twice (convex)",
-            cited=EX_CITED,
-        ),
-        numeric=_ex_lines_num,
-        expect=Verdict.PROVED_GENERAL,
-        uses=(
-            f"{KEY}:thm11/converse/curvature",
-            f"{KEY}:thm11/converse/half-plane",
-            f"{KEY}:thm11/converse/polygon",
-        ),
-        note="The example was found by a seeded search over small integer polygons; the "
-        "step from the two sign certificates to 'at most two intersections' is the cited "
-        "elementary lemma (not proved by the engine).",
-    ),
+                f"{KEY}:thm11/converse/polygon"),
+          note="The example was found by a seeded search over small integer polygons; the "
+               "step from the two sign certificates to 'at most two intersections' is the cited "
+               "elementary lemma (not proved by the engine)."),
 ]

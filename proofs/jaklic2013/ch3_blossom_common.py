@@ -126,7 +126,10 @@ def nderiv(points: list[tuple], rr: int, x: Any) -> tuple:
 
 def args_of(S: Any, count: int) -> list[Any]:
     """``count`` blossom arguments from the sampled t and s (distinct in general)."""
-    return [(S.t * (q + 1) + S.s * (count - q)) / (count + 1) + mpmath.mpf(q) / 7 for q in range(count)]
+    return [(S.t * (q + 1) + S.s * (count - q)) / (count + 1) + mpmath.mpf(q) / 7
+            for q in range(count)]
+
+
 
 
 def eq(lhs: Any, rhs: Any) -> sp.Eq:

@@ -71,12 +71,8 @@ def bez(cs: list[Any], x: Any) -> sp.Expr:
 def hom(cs: list[Any], uu: Any, vv: Any) -> sp.Expr:
     """The barycentric form (3.42): sum_{i+j=m} m!/(i! j!) u^i v^j c_j."""
     m_ = len(cs) - 1
-    return sp.Add(
-        *[
-            sp.factorial(m_) / (sp.factorial(m_ - jj) * sp.factorial(jj)) * uu ** (m_ - jj) * vv**jj * c
-            for jj, c in enumerate(cs)
-        ]
-    )
+    return sp.Add(*[sp.factorial(m_) / (sp.factorial(m_ - jj) * sp.factorial(jj)) * uu ** (m_ - jj)
+                    * vv**jj * c for jj, c in enumerate(cs)])
 
 
 def casteljau_levels(cs: list[Any], steps: list[tuple[Any, Any]]) -> list[list[sp.Expr]]:
@@ -94,6 +90,8 @@ def fwd(cs: list[Any], r_: int) -> list[Any]:
     for _ in range(r_):
         out = [out[k_ + 1] - out[k_] for k_ in range(len(out) - 1)]
     return out
+
+
 
 
 # -- numeric helpers (mpmath, Fractions, casteljau.numeric only) ------------------------------

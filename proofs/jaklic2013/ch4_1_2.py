@@ -7,7 +7,6 @@ import sympy as sp
 from casteljau.model.claim import (
     Claim,
     IndexRange,
-    Kind,
     Natural,
     Points,
     Verdict,
@@ -32,12 +31,8 @@ def _P(di: int, dj: int, rr) -> sp.Expr:
     return sp.Sum(b[i + di + k, j + dj + l] * bern(k, rr, u) * bern(l, rr, v), (k, 0, rr), (l, 0, rr))
 
 
-STEP_L = (
-    (1 - u) * (1 - v) * _P(0, 0, r - 1)
-    + (1 - u) * v * _P(0, 1, r - 1)
-    + u * (1 - v) * _P(1, 0, r - 1)
-    + u * v * _P(1, 1, r - 1)
-)
+STEP_L = (1 - u) * (1 - v) * _P(0, 0, r - 1) + (1 - u) * v * _P(0, 1, r - 1) + u * (1 - v) * _P(
+    1, 0, r - 1) + u * v * _P(1, 1, r - 1)
 STEP_R = _P(0, 0, r)
 D_RIJ = LinearDomain((r, i, j), [r - 1, i, j])
 
@@ -47,16 +42,9 @@ def _casteljau_levels(P: Poly, net: list, x, y) -> list:
     levels = [net]
     while len(levels[-1]) > 1 and len(levels[-1][0]) > 1:
         g = levels[-1]
-        levels.append(
-            [
-                [
-                    (1 - x) * ((1 - y) * g[a][q] + y * g[a][q + 1])
-                    + x * ((1 - y) * g[a + 1][q] + y * g[a + 1][q + 1])
-                    for q in range(len(g[0]) - 1)
-                ]
-                for a in range(len(g) - 1)
-            ]
-        )
+        levels.append([[(1 - x) * ((1 - y) * g[a][q] + y * g[a][q + 1])
+                        + x * ((1 - y) * g[a + 1][q] + y * g[a + 1][q + 1])
+                        for q in range(len(g[0]) - 1)] for a in range(len(g) - 1)])
     return levels
 
 
@@ -69,18 +57,11 @@ def _step_check(rr: int, ii: int) -> tuple[bool, dict | None]:
     x, y = P.var("u"), P.var("v")
 
     def form(di, dj, deg):
-        return sum(
-            (
-                net[ii + di + a][jj + dj + q] * P.bern(a, deg, x) * P.bern(q, deg, y)
-                for a in range(deg + 1)
-                for q in range(deg + 1)
-            ),
-            P.const(0),
-        )
+        return sum((net[ii + di + a][jj + dj + q] * P.bern(a, deg, x) * P.bern(q, deg, y)
+                    for a in range(deg + 1) for q in range(deg + 1)), P.const(0))
 
     lhs = (1 - x) * ((1 - y) * form(0, 0, rr - 1) + y * form(0, 1, rr - 1)) + x * (
-        (1 - y) * form(1, 0, rr - 1) + y * form(1, 1, rr - 1)
-    )
+        (1 - y) * form(1, 0, rr - 1) + y * form(1, 1, rr - 1))
     ok = lhs == form(0, 0, rr)
     return ok, None if ok else {"r": rr, "i": ii, "j": jj}
 
@@ -94,14 +75,8 @@ def _intermediate_check(a: int, cc: int) -> tuple[bool, dict | None]:
     for rr, grid in enumerate(_casteljau_levels(P, net, x, y)):
         for ii in range(len(grid)):
             for jj in range(len(grid[0])):
-                want = sum(
-                    (
-                        net[ii + p][jj + q] * P.bern(p, rr, x) * P.bern(q, rr, y)
-                        for p in range(rr + 1)
-                        for q in range(rr + 1)
-                    ),
-                    P.const(0),
-                )
+                want = sum((net[ii + p][jj + q] * P.bern(p, rr, x) * P.bern(q, rr, y)
+                            for p in range(rr + 1) for q in range(rr + 1)), P.const(0))
                 if grid[ii][jj] != want:
                     return False, {"n": a, "r": rr, "i": ii, "j": jj}
     return True, None
@@ -140,70 +115,37 @@ def _num_unequal(S):
     return nt.tensor_casteljau(net, S.u, S.v), _sum2(net, S.u, S.v)
 
 
-NRIJ = {
-    b: Points(3),
-    n: Natural(0),
-    r: IndexRange(0, n),
-    i: IndexRange(0, n - r),
-    j: IndexRange(0, n - r),
-    **UV,
-}
-CASTELJAU_ARG = (
-    "induction on r: the base r = 0 (eq4.4/base) and the step (eq4.4/step: the "
-    "bilinear combination (4.4) of the formula for r - 1 at (i, j), (i, j+1), "
-    "(i+1, j), (i+1, j+1) is the formula for r)"
-)
+NRIJ = {b: Points(3), n: Natural(0), r: IndexRange(0, n), i: IndexRange(0, n - r),
+        j: IndexRange(0, n - r), **UV}
+CASTELJAU_ARG = ("induction on r: the base r = 0 (eq4.4/base) and the step (eq4.4/step: the "
+                 "bilinear combination (4.4) of the formula for r - 1 at (i, j), (i, j+1), "
+                 "(i+1, j), (i+1, j+1) is the formula for r)")
 
 CLAIMS: list[Claim] = [
-    claim(
-        label="eq4.4/base",
-        title="(4.4) base r = 0: sum_{k,l=0}^0 b_{i+k,j+l} B_k^0 B_l^0 = b_{i,j}",
-        section=SEC2,
-        printed="(4.4)",
-        where="kjer je b^{0,0}_{i,j} = b_{i,j}",
-        kind=Kind.IDENTITY,
-        statement=sp.Eq(_P(0, 0, 0), b[i, j]),
-        symbols={b: Points(3), n: Natural(0), i: IndexRange(0, n), j: IndexRange(0, n), **UV},
-        strategy=SumIdentity(_P(0, 0, 0), b[i, j], (u, v), params=(i, j)),
-        numeric=lambda S: (_sum2([[_rnet(S, 0, 0)[0][0]]], S.u, S.v), _vec(_rnet(S, 0, 0)[0][0])),
-        expect=Verdict.PROVED_GENERAL,
-    ),
-    claim(
-        label="eq4.4/step",
-        title="(4.4) induction step: [1-u, u] [b^{r-1,r-1}] [1-v, v]^T of the formula "
-        "for r-1 is sum_{k,l=0}^r b_{i+k,j+l} B_k^r(u) B_l^r(v)",
-        section=SEC2,
-        printed="(4.4)",
-        where="Za r = 1, ..., n ter i, j = 0, ..., n - r izracunaj",
-        kind=Kind.IDENTITY,
-        statement=sp.Eq(STEP_L, STEP_R),
-        symbols={
-            b: Points(3),
-            n: Natural(1),
-            r: IndexRange(1, n),
-            i: IndexRange(0, n - r),
-            j: IndexRange(0, n - r),
-            **UV,
-        },
-        strategy=Argued(
-            SumIdentity(STEP_L, STEP_R, (u, v), params=(r, i, j), param_domain=D_RIJ),
-            PairCheck(_step_check, "", cap=6, lo=(1, 0)),
-        ),
-        numeric=lambda S: (
-            _lin(
-                ((1 - S.u) * (1 - S.v), _sum2(_sub(S, 0, 0, S.r - 1), S.u, S.v)),
-                ((1 - S.u) * S.v, _sum2(_sub(S, 0, 1, S.r - 1), S.u, S.v)),
-                (S.u * (1 - S.v), _sum2(_sub(S, 1, 0, S.r - 1), S.u, S.v)),
-                (S.u * S.v, _sum2(_sub(S, 1, 1, S.r - 1), S.u, S.v)),
-            ),
-            _sum2(_sub(S, 0, 0, S.r), S.u, S.v),
-        ),
-        expect=Verdict.PROVED_GENERAL,
-        uses=(_id("eq4.4/base"),),
-        note="The four blocks of each product B_k^r B_l^r (Izrek 3 in u and in v) are merged "
-        "by the block algebra of symbolic/sums.py. Exact check: r = 1..6 and the "
-        "windows (i, j) = (q, ceil(q/2)), q = 0..6.",
-    ),
+    claim(label="eq4.4/base", title="(4.4) base r = 0: sum_{k,l=0}^0 b_{i+k,j+l} B_k^0 B_l^0 = b_{i,j}",
+          section=SEC2, printed="(4.4)", where="kjer je b^{0,0}_{i,j} = b_{i,j}",
+          statement=sp.Eq(_P(0, 0, 0), b[i, j]),
+          symbols={b: Points(3), n: Natural(0), i: IndexRange(0, n), j: IndexRange(0, n), **UV},
+          strategy=SumIdentity(_P(0, 0, 0), b[i, j], (u, v), params=(i, j)),
+          numeric=lambda S: (_sum2([[_rnet(S, 0, 0)[0][0]]], S.u, S.v), _vec(_rnet(S, 0, 0)[0][0])),
+          expect=Verdict.PROVED_GENERAL),
+    claim(label="eq4.4/step",
+          title="(4.4) induction step: [1-u, u] [b^{r-1,r-1}] [1-v, v]^T of the formula "
+                "for r-1 is sum_{k,l=0}^r b_{i+k,j+l} B_k^r(u) B_l^r(v)", section=SEC2, printed="(4.4)",
+          where="Za r = 1, ..., n ter i, j = 0, ..., n - r izracunaj", statement=sp.Eq(STEP_L, STEP_R),
+          symbols={b: Points(3), n: Natural(1), r: IndexRange(1, n), i: IndexRange(0, n - r),
+                   j: IndexRange(0, n - r), **UV},
+          strategy=Argued(SumIdentity(STEP_L, STEP_R, (u, v), params=(r, i, j), param_domain=D_RIJ),
+                             PairCheck(_step_check, "", cap=6, lo=(1, 0))),
+          numeric=lambda S: (_lin(((1 - S.u) * (1 - S.v), _sum2(_sub(S, 0, 0, S.r - 1), S.u, S.v)),
+                                  ((1 - S.u) * S.v, _sum2(_sub(S, 0, 1, S.r - 1), S.u, S.v)),
+                                  (S.u * (1 - S.v), _sum2(_sub(S, 1, 0, S.r - 1), S.u, S.v)),
+                                  (S.u * S.v, _sum2(_sub(S, 1, 1, S.r - 1), S.u, S.v))),
+                             _sum2(_sub(S, 0, 0, S.r), S.u, S.v)), expect=Verdict.PROVED_GENERAL,
+          uses=(_id("eq4.4/base"),),
+          note="The four blocks of each product B_k^r B_l^r (Izrek 3 in u and in v) are merged "
+               "by the block algebra of symbolic/sums.py. Exact check: r = 1..6 and the "
+               "windows (i, j) = (q, ceil(q/2)), q = 0..6."),
 ]
 
 
@@ -213,63 +155,35 @@ def _sub(S, di: int, dj: int, rr: int) -> list:
 
 
 CLAIMS += [
-    claim(
-        label="eq4.4/intermediate",
-        title="(4.4): b^{r,r}_{i,j}(u,v) = sum_{k,l=0}^r b_{i+k,j+l} B_k^r(u) B_l^r(v)",
-        section=SEC2,
-        printed="(4.4)",
-        where="intermediate points of the de Casteljau scheme",
-        kind=Kind.IDENTITY,
-        statement=sp.Eq(sp.Symbol(r"\mathbf{b}^{r,r}_{i,j}(u,v)"), STEP_R),
-        symbols=NRIJ,
-        strategy=Argued(
-            Deduction((_id("eq4.4/base"), _id("eq4.4/step")), CASTELJAU_ARG),
-            PairCheck(_intermediate_check, ""),
-        ),
-        numeric=_num_intermediate,
-        expect=Verdict.PROVED_GENERAL,
-        uses=(_id("eq4.4/base"), _id("eq4.4/step")),
-        note="The tensor-product analogue of Izrek 5 (3.8); exact check by the recursion (4.4) "
-        "on flint polynomials for n <= 8, every r, i, j.",
-    ),
-    claim(
-        label="eq4.4",
-        title="(4.4): b^{n,n}_{0,0}(u,v) is the point b^{n,n}(u,v) of (4.7)",
-        section=SEC2,
-        printed="(4.4)",
-        where="b^{n,n}_{0,0} je tocka ... na Bezierovi ploskvi b^{n,n}; 'sta ekvivalentni'",
-        kind=Kind.IDENTITY,
-        statement=sp.Eq(sp.Symbol(r"\mathbf{b}^{n,n}_{0,0}(u,v)"), S_MN.subs(m, n)),
-        symbols={b: Points(3), n: Natural(0), **UV},
-        strategy=Argued(
-            Deduction((_id("eq4.4/intermediate"),), "eq4.4/intermediate at r = n, i = j = 0"),
-            PairCheck(_intermediate_check, ""),
-        ),
-        numeric=_num_casteljau,
-        expect=Verdict.PROVED_GENERAL,
-        uses=(_id("eq4.4/intermediate"),),
-    ),
-    claim(
-        label="eq4.4/unequal",
-        title="the direct de Casteljau algorithm for degree (m, n), m != n: square "
-        "steps on the subnet, then the curve algorithm, gives (4.7)",
-        section=SEC2,
-        printed="4.1.2",
-        where="se najprej izvede algoritem na 'kvadratni kontrolni podmrezi', nato ... za krivulje",
-        kind=Kind.IDENTITY,
-        statement=sp.Eq(sp.Symbol(r"\mathrm{dC}_{m,n}(u,v)"), S_MN),
-        symbols=MN,
-        strategy=PairCheck(
-            _unequal_check,
-            "no general proof: after min(m, n) square steps the curve "
-            "scheme gives sum_i b^{n,n}_{i,0} B_i^{m-n}(u), and the coefficient of "
-            "b_{k,l} is the convolution sum_{i+p=k} B_i^{m-n} B_p^n = B_k^m, a (3.10)-"
-            "type identity (Vandermonde): the sum algebra compares such an inner sum only whole "
-            "(renaming, reflection), and SumIdentity does not prove it",
-        ),
-        numeric=_num_unequal,
-        expect=Verdict.PROVED_FIXED,
-        uses=(_id("eq4.4/intermediate"),),
-        note="PROVED_FIXED: exact for every m, n <= 8 (both m > n and n > m).",
-    ),
+    claim(label="eq4.4/intermediate",
+          title="(4.4): b^{r,r}_{i,j}(u,v) = sum_{k,l=0}^r b_{i+k,j+l} B_k^r(u) "
+                "B_l^r(v)", section=SEC2, printed="(4.4)",
+          where="intermediate points of the de Casteljau scheme",
+          statement=sp.Eq(sp.Symbol(r"\mathbf{b}^{r,r}_{i,j}(u,v)"), STEP_R), symbols=NRIJ,
+          strategy=Argued(Deduction((_id("eq4.4/base"), _id("eq4.4/step")), CASTELJAU_ARG),
+                          PairCheck(_intermediate_check, "")), numeric=_num_intermediate,
+          expect=Verdict.PROVED_GENERAL, uses=(_id("eq4.4/base"), _id("eq4.4/step")),
+          note="The tensor-product analogue of Izrek 5 (3.8); exact check by the recursion (4.4) "
+               "on flint polynomials for n <= 8, every r, i, j."),
+    claim(label="eq4.4", title="(4.4): b^{n,n}_{0,0}(u,v) is the point b^{n,n}(u,v) of (4.7)", section=SEC2,
+          printed="(4.4)",
+          where="b^{n,n}_{0,0} je tocka ... na Bezierovi ploskvi b^{n,n}; 'sta ekvivalentni'",
+          statement=sp.Eq(sp.Symbol(r"\mathbf{b}^{n,n}_{0,0}(u,v)"), S_MN.subs(m, n)),
+          symbols={b: Points(3), n: Natural(0), **UV},
+          strategy=Argued(Deduction((_id("eq4.4/intermediate"),), "eq4.4/intermediate at r = n, i = j = 0"),
+                          PairCheck(_intermediate_check, "")), numeric=_num_casteljau,
+          expect=Verdict.PROVED_GENERAL, uses=(_id("eq4.4/intermediate"),)),
+    claim(label="eq4.4/unequal",
+          title="the direct de Casteljau algorithm for degree (m, n), m != n: square "
+                "steps on the subnet, then the curve algorithm, gives (4.7)", section=SEC2, printed="4.1.2",
+          where="se najprej izvede algoritem na 'kvadratni kontrolni podmrezi', nato ... za krivulje",
+          statement=sp.Eq(sp.Symbol(r"\mathrm{dC}_{m,n}(u,v)"), S_MN), symbols=MN,
+          strategy=PairCheck(_unequal_check, "no general proof: after min(m, n) square steps the curve "
+                             "scheme gives sum_i b^{n,n}_{i,0} B_i^{m-n}(u), and the coefficient of "
+                             "b_{k,l} is the convolution sum_{i+p=k} B_i^{m-n} B_p^n = B_k^m, a (3.10)-"
+                             "type identity (Vandermonde): the sum algebra compares such an inner sum only "
+                             "whole "
+                             "(renaming, reflection), and SumIdentity does not prove it"),
+          numeric=_num_unequal, expect=Verdict.PROVED_FIXED, uses=(_id("eq4.4/intermediate"),),
+          note="PROVED_FIXED: exact for every m, n <= 8 (both m > n and n > m)."),
 ]

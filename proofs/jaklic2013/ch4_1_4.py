@@ -48,9 +48,8 @@ def _not_projective() -> tuple[bool, str, dict | None]:
     net = [[Fraction(0), Fraction(0)], [Fraction(1), Fraction(1)]]
 
     def surf(g):
-        return sum(
-            g[p][q] * (half if p else 1 - half) * (half if q else 1 - half) for p in (0, 1) for q in (0, 1)
-        )
+        return sum(g[p][q] * (half if p else 1 - half) * (half if q else 1 - half)
+                   for p in (0, 1) for q in (0, 1))
 
     def proj(x):
         return x / (1 + x)
@@ -85,13 +84,12 @@ def _boundary(lhs_sub: dict, rhs: sp.Expr, cont: tuple) -> SumIdentity:
     return SumIdentity(S_MN, rhs, cont, params=(m, n), subs=lhs_sub)
 
 
-BOUNDARY = (
-    ({v: sp.Integer(0)}, sp.Sum(b[i, 0] * bern(i, m, u), (i, 0, m)), (u,)),
-    ({v: sp.Integer(1)}, sp.Sum(b[i, n] * bern(i, m, u), (i, 0, m)), (u,)),
-    ({u: sp.Integer(0)}, sp.Sum(b[0, j] * bern(j, n, v), (j, 0, n)), (v,)),
-    ({u: sp.Integer(1)}, sp.Sum(b[m, j] * bern(j, n, v), (j, 0, n)), (v,)),
-)
-CORNERS = (({u: 0, v: 0}, b[0, 0]), ({u: 1, v: 0}, b[m, 0]), ({u: 0, v: 1}, b[0, n]), ({u: 1, v: 1}, b[m, n]))
+BOUNDARY = (({v: sp.Integer(0)}, sp.Sum(b[i, 0] * bern(i, m, u), (i, 0, m)), (u,)),
+            ({v: sp.Integer(1)}, sp.Sum(b[i, n] * bern(i, m, u), (i, 0, m)), (u,)),
+            ({u: sp.Integer(0)}, sp.Sum(b[0, j] * bern(j, n, v), (j, 0, n)), (v,)),
+            ({u: sp.Integer(1)}, sp.Sum(b[m, j] * bern(j, n, v), (j, 0, n)), (v,)))
+CORNERS = (({u: 0, v: 0}, b[0, 0]), ({u: 1, v: 0}, b[m, 0]), ({u: 0, v: 1}, b[0, n]),
+           ({u: 1, v: 1}, b[m, n]))
 
 
 def _corner_pairs() -> PairCheck:
@@ -121,22 +119,16 @@ def _boundary_pairs() -> PairCheck:
 def _num_boundary(S):
     net = _rnet(S, S.m, S.n)
     bc = nt.boundary_curves(net)
-    lhs = _sum2(net, S.u, 0) + _sum2(net, S.u, 1) + _sum2(net, 0, S.v) + _sum2(net, 1, S.v)
-    rhs = (
-        nm.bezier(bc["v=0"], S.u)
-        + nm.bezier(bc["v=1"], S.u)
-        + nm.bezier(bc["u=0"], S.v)
-        + nm.bezier(bc["u=1"], S.v)
-    )
+    lhs = (_sum2(net, S.u, 0) + _sum2(net, S.u, 1) + _sum2(net, 0, S.v) + _sum2(net, 1, S.v))
+    rhs = (nm.bezier(bc["v=0"], S.u) + nm.bezier(bc["v=1"], S.u) + nm.bezier(bc["u=0"], S.v)
+           + nm.bezier(bc["u=1"], S.v))
     return lhs, rhs
 
 
 def _num_corners(S):
     net = _rnet(S, S.m, S.n)
-    return (
-        _sum2(net, 0, 0) + _sum2(net, 1, 0) + _sum2(net, 0, 1) + _sum2(net, 1, 1),
-        _vec(net[0][0]) + _vec(net[S.m][0]) + _vec(net[0][S.n]) + _vec(net[S.m][S.n]),
-    )
+    return (_sum2(net, 0, 0) + _sum2(net, 1, 0) + _sum2(net, 0, 1) + _sum2(net, 1, 1),
+            _vec(net[0][0]) + _vec(net[S.m][0]) + _vec(net[0][S.n]) + _vec(net[S.m][S.n]))
 
 
 def _num_weights(S) -> list:
@@ -144,213 +136,110 @@ def _num_weights(S) -> list:
 
 
 def _num_affine_net(S) -> list:
-    return [[tuple(S.alpha1 * nm.to_mpf(x) + S.alpha0 for x in p) for p in row] for row in _rnet(S, S.m, S.n)]
+    return [[tuple(S.alpha1 * nm.to_mpf(x) + S.alpha0 for x in p) for p in row]
+            for row in _rnet(S, S.m, S.n)]
 
 
 CLAIMS: list[Claim] = [
-    claim(
-        label="tensor/affine-invariance/linearity",
-        title="linearity of the double sum: sum sum (alpha1 b_ij + "
-        "alpha0) B_i^m B_j^n = alpha1 sum sum b_ij B_i^m B_j^n + alpha0 sum sum B_i^m B_j^n",
-        section=SEC4,
-        printed="4.1.4",
-        where="Invariantnost za afine preslikave",
-        kind=Kind.IDENTITY,
-        statement=sp.Eq(S_AFF_R, S_AFF_LIN),
-        symbols={**IPTS, A0: Real(), A1: Real()},
-        strategy=Argued(
-            SumIdentity(S_AFF_R, S_AFF_LIN, (u, v, A0, A1), params=(m, n)),
-            _sum_pairs(S_AFF_R, S_AFF_LIN, (u, v, A0, A1)),
-        ),
-        numeric=lambda S: (
-            _sum2(_num_affine_net(S), S.u, S.v),
-            tuple(
-                S.alpha1 * x + S.alpha0 * mpmath.fsum(_num_weights(S))
-                for x in _sum2(_rnet(S, S.m, S.n), S.u, S.v)
-            ),
-        ),
-        expect=Verdict.PROVED_GENERAL,
-        note="The step of tensor/affine-invariance that the text leaves implicit (proved here "
-        "by the sum algebra; formerly cited as not machine-checked).",
-    ),
-    claim(
-        label="tensor/affine-invariance",
-        title="affine invariance: Phi(b^{m,n}(u,v)) = sum sum Phi(b_ij) B_i^m "
-        "B_j^n for Phi(x) = alpha1 x + alpha0",
-        section=SEC4,
-        printed="4.1.4",
-        where="Invariantnost za afine preslikave",
-        kind=Kind.IDENTITY,
-        statement=sp.Eq(S_AFF_L, S_AFF_R),
-        symbols={**IPTS, A0: Real(), A1: Real()},
-        strategy=Argued(
-            Deduction(
-                (_id("tensor/affine-invariance/linearity"), _id("eq4.9")),
-                "sum sum (alpha1 b_ij + alpha0) B B = alpha1 sum sum b_ij B B + alpha0 "
-                "sum sum B B (tensor/affine-invariance/linearity), and sum sum B B = 1 "
-                "(eq4.9)",
-            ),
-            _sum_pairs(S_AFF_L, S_AFF_R, (u, v, A0, A1)),
-        ),
-        numeric=lambda S: (
-            tuple(S.alpha1 * x + S.alpha0 for x in _sum2(_rnet(S, S.m, S.n), S.u, S.v)),
-            _sum2(_num_affine_net(S), S.u, S.v),
-        ),
-        expect=Verdict.PROVED_GENERAL,
-        uses=(_id("tensor/affine-invariance/linearity"), _id("eq4.9")),
-        note="Phi acts coordinatewise (x -> alpha1 x + alpha0 on each coordinate symbol); by "
-        "linearity in the points a full affine map acts the same way. The text argues "
-        "through the de Casteljau algorithm (compositions of bilinear interpolations).",
-    ),
-    claim(
-        label="tensor/not-projective",
-        title="tensor Bézier surfaces are not projectively invariant (explicit counterexample)",
-        section=SEC4,
-        printed="4.1.4",
-        where="Tenzorske Bezierove ploskve pa niso projektivno invariantne",
-        kind=Kind.CLASSIFICATION,
-        statement=sp.Ne(sp.Symbol(r"P(\mathbf{x}(u,v))"), sp.Symbol(r"\sum P(\mathbf{b}_{ij})B_i^1B_j^1")),
-        symbols=UV,
-        strategy=ExactFacts(_not_projective, "exact rational arithmetic on an explicit net"),
-        numeric=_num_not_projective,
-        expect=Verdict.PROVED_GENERAL,
-        note="P(x) = x/(1+x), bilinear net with x(u,v) = u, at u = v = 1/2: 1/3 versus 1/4.",
-    ),
-    claim(
-        label="eq4.9/nonneg",
-        title="for 0 <= u, v <= 1 the terms B_i^m(u) B_j^n(v) are >= 0",
-        section=SEC4,
-        printed="4.1.4",
-        where="Lastnost konveksne ovojnice: ... so cleni B_i^m(u)B_j^n(v) nenegativni",
-        kind=Kind.INEQUALITY,
-        statement=sp.Ge(bern(i, m, u) * bern(j, n, v), 0),
-        symbols=IPTS,
-        strategy=Argued(
-            Deduction(
-                (_id("thm4/nonneg"),),
-                "each factor is >= 0 on [0, 1] (thm4/nonneg), "
-                "and a product of nonnegative reals is nonnegative",
-            ),
-            PairCheck(_nonneg_check, ""),
-        ),
-        numeric=lambda S: (min(min(_num_weights(S)), 0), mpmath.mpf(0)),
-        expect=Verdict.PROVED_GENERAL,
-        uses=(_id("thm4/nonneg"),),
-        note="Exact check: every term at u = p/7, v = q/5 for m, n <= 8.",
-    ),
-    claim(
-        label="eq4.9/nested",
-        title="the double sum of (4.9) nested: sum_j sum_i B_i^m(u) B_j^n(v) = sum_j "
-        "(sum_i B_i^m(u)) B_j^n(v)",
-        section=SEC4,
-        printed="(4.9)",
-        where="Lastnost konveksne ovojnice",
-        kind=Kind.IDENTITY,
-        statement=sp.Eq(SUM_BB, SUM_BB_NESTED),
-        symbols={m: Natural(0), n: Natural(0), **UV},
-        strategy=Argued(
-            SumIdentity(SUM_BB, SUM_BB_NESTED, (u, v), params=(m, n)),
-            _sum_pairs(SUM_BB, SUM_BB_NESTED, (u, v)),
-        ),
-        numeric=lambda S: (
-            mpmath.fsum(_num_weights(S)),
-            mpmath.fsum(
-                mpmath.fsum(_bs(S.m, p, S.u) for p in range(S.m + 1)) * _bs(S.n, q, S.v)
-                for q in range(S.n + 1)
-            ),
-        ),
-        expect=Verdict.PROVED_GENERAL,
-        note="The distributivity step of eq4.9 (B_j^n(v) does not depend on i; proved here "
-        "by the sum algebra, formerly cited as not machine-checked).",
-    ),
-    claim(
-        label="eq4.9",
-        title="(4.9) sum_j sum_i B_i^m(u) B_j^n(v) = 1",
-        section=SEC4,
-        printed="(4.9)",
-        where="Lastnost konveksne ovojnice",
-        kind=Kind.IDENTITY,
-        statement=sp.Eq(SUM_BB, 1),
-        symbols={m: Natural(0), n: Natural(0), **UV},
-        strategy=Argued(
-            Deduction(
-                (_id("eq4.9/nested"), _id("thm4")),
-                "sum_j sum_i B_i^m(u) B_j^n(v) = sum_j (sum_i B_i^m(u)) B_j^n(v) "
-                "(eq4.9/nested), and the inner sum is 1 (Izrek 4 at degree m, thm4), "
-                "then sum_j B_j^n(v) = 1 (Izrek 4 at degree n)",
-            ),
-            _sum_pairs(SUM_BB, sp.S.One, (u, v)),
-        ),
-        numeric=lambda S: (mpmath.fsum(_num_weights(S)), mpmath.mpf(1)),
-        expect=Verdict.PROVED_GENERAL,
-        uses=(_id("eq4.9/nested"), _id("thm4")),
-    ),
-    claim(
-        label="tensor/convex-hull",
-        title="convex hull property: b^{m,n}(u,v) is a convex combination of the b_ij for 0 <= u, v <= 1",
-        section=SEC4,
-        printed="4.1.4",
-        where="Lastnost konveksne ovojnice",
-        kind=Kind.INEQUALITY,
-        statement=sp.Symbol(r"\mathbf{b}^{m,n}(u,v)\in\operatorname{conv}\{\mathbf{b}_{ij}\}"),
-        symbols={m: Natural(0), n: Natural(0), **UV},
-        strategy=Deduction(
-            (_id("eq4.9/nonneg"), _id("eq4.9")), "weights >= 0 (eq4.9/nonneg) summing to 1 (eq4.9)"
-        ),
-        numeric=lambda S: (min(min(_num_weights(S)), 0) + mpmath.fsum(_num_weights(S)), mpmath.mpf(1)),
-        expect=Verdict.PROVED_GENERAL,
-        uses=(_id("eq4.9/nonneg"), _id("eq4.9")),
-    ),
-    claim(
-        label="tensor/boundary-curves",
-        title="the boundary curves are the Bézier curves of the boundary polygons: "
-        "b(u,0), b(u,1), b(0,v), b(1,v)",
-        section=SEC4,
-        printed="4.1.4",
-        where="Robne krivulje",
-        kind=Kind.IDENTITY,
-        statement=sp.And(*[sp.Eq(S_MN.subs(sub), rhs) for sub, rhs, _ in BOUNDARY]),
-        symbols=IPTS,
-        strategy=Argued(
-            AllOf(tuple(_boundary(sub, rhs, cont) for sub, rhs, cont in BOUNDARY)), _boundary_pairs()
-        ),
-        numeric=_num_boundary,
-        expect=Verdict.PROVED_GENERAL,
-    ),
-    claim(
-        label="tensor/corners",
-        title="the surface interpolates the corner points b_00, b_m0, b_0n, b_mn",
-        section=SEC4,
-        printed="4.1.4",
-        where="tenzorska ploskev interpolira 'kotne' tocke kontrolne mreze",
-        kind=Kind.IDENTITY,
-        statement=sp.And(*[sp.Eq(S_MN.subs(sub), rhs) for sub, rhs in CORNERS]),
-        symbols={b: Points(3), m: Natural(0), n: Natural(0)},
-        strategy=Argued(
-            AllOf(
-                tuple(
-                    SumIdentity(S_MN, rhs, (), params=(m, n), subs={x: sp.Integer(y) for x, y in sub.items()})
-                    for sub, rhs in CORNERS
-                )
-            ),
-            _corner_pairs(),
-        ),
-        numeric=_num_corners,
-        expect=Verdict.PROVED_GENERAL,
-        uses=(_id("tensor/boundary-curves"),),
-    ),
+    claim(label="tensor/affine-invariance/linearity",
+          title="linearity of the double sum: sum sum (alpha1 b_ij + "
+                "alpha0) B_i^m B_j^n = alpha1 sum sum b_ij B_i^m B_j^n + alpha0 sum sum B_i^m B_j^n",
+          section=SEC4, printed="4.1.4", where="Invariantnost za afine preslikave",
+          statement=sp.Eq(S_AFF_R, S_AFF_LIN), symbols={**IPTS, A0: Real(), A1: Real()},
+          strategy=Argued(SumIdentity(S_AFF_R, S_AFF_LIN, (u, v, A0, A1), params=(m, n)),
+                          _sum_pairs(S_AFF_R, S_AFF_LIN, (u, v, A0, A1))),
+          numeric=lambda S: (_sum2(_num_affine_net(S), S.u, S.v),
+                             tuple(S.alpha1 * x + S.alpha0 * mpmath.fsum(_num_weights(S))
+                                   for x in _sum2(_rnet(S, S.m, S.n), S.u, S.v))),
+          expect=Verdict.PROVED_GENERAL,
+          note="The step of tensor/affine-invariance that the text leaves implicit (proved here "
+               "by the sum algebra; formerly cited as not machine-checked)."),
+    claim(label="tensor/affine-invariance",
+          title="affine invariance: Phi(b^{m,n}(u,v)) = sum sum Phi(b_ij) B_i^m "
+                "B_j^n for Phi(x) = alpha1 x + alpha0", section=SEC4, printed="4.1.4",
+          where="Invariantnost za afine preslikave", statement=sp.Eq(S_AFF_L, S_AFF_R),
+          symbols={**IPTS, A0: Real(), A1: Real()},
+          strategy=Argued(Deduction((_id("tensor/affine-invariance/linearity"), _id("eq4.9")),
+                                    "sum sum (alpha1 b_ij + alpha0) B B = alpha1 sum sum b_ij B B + alpha0 "
+                                    "sum sum B B (tensor/affine-invariance/linearity), and sum sum B B = 1 "
+                                    "(eq4.9)"),
+                          _sum_pairs(S_AFF_L, S_AFF_R, (u, v, A0, A1))),
+          numeric=lambda S: (tuple(S.alpha1 * x + S.alpha0 for x in _sum2(_rnet(S, S.m, S.n), S.u, S.v)),
+                             _sum2(_num_affine_net(S), S.u, S.v)), expect=Verdict.PROVED_GENERAL,
+          uses=(_id("tensor/affine-invariance/linearity"), _id("eq4.9")),
+          note="Phi acts coordinatewise (x -> alpha1 x + alpha0 on each coordinate symbol); by "
+               "linearity in the points a full affine map acts the same way. The text argues "
+               "through the de Casteljau algorithm (compositions of bilinear interpolations)."),
+    claim(label="tensor/not-projective",
+          title="tensor Bézier surfaces are not projectively invariant (explicit "
+                "counterexample)", section=SEC4, printed="4.1.4",
+          where="Tenzorske Bezierove ploskve pa niso projektivno invariantne", kind=Kind.CLASSIFICATION,
+          statement=sp.Ne(sp.Symbol(r"P(\mathbf{x}(u,v))"), sp.Symbol(r"\sum P(\mathbf{b}_{ij})B_i^1B_j^1")),
+          symbols=UV, strategy=ExactFacts(_not_projective, "exact rational arithmetic on an explicit net"),
+          numeric=_num_not_projective, expect=Verdict.PROVED_GENERAL,
+          note="P(x) = x/(1+x), bilinear net with x(u,v) = u, at u = v = 1/2: 1/3 versus 1/4."),
+    claim(label="eq4.9/nonneg", title="for 0 <= u, v <= 1 the terms B_i^m(u) B_j^n(v) are >= 0", section=SEC4,
+          printed="4.1.4", where="Lastnost konveksne ovojnice: ... so cleni B_i^m(u)B_j^n(v) nenegativni",
+          kind=Kind.INEQUALITY, statement=sp.Ge(bern(i, m, u) * bern(j, n, v), 0), symbols=IPTS,
+          strategy=Argued(Deduction((_id("thm4/nonneg"),), "each factor is >= 0 on [0, 1] (thm4/nonneg), "
+                                    "and a product of nonnegative reals is nonnegative"),
+                          PairCheck(_nonneg_check, "")),
+          numeric=lambda S: (min(min(_num_weights(S)), 0), mpmath.mpf(0)), expect=Verdict.PROVED_GENERAL,
+          uses=(_id("thm4/nonneg"),), note="Exact check: every term at u = p/7, v = q/5 for m, n <= 8."),
+    claim(label="eq4.9/nested",
+          title="the double sum of (4.9) nested: sum_j sum_i B_i^m(u) B_j^n(v) = sum_j "
+                "(sum_i B_i^m(u)) B_j^n(v)", section=SEC4, printed="(4.9)",
+          where="Lastnost konveksne ovojnice", statement=sp.Eq(SUM_BB, SUM_BB_NESTED),
+          symbols={m: Natural(0), n: Natural(0), **UV},
+          strategy=Argued(SumIdentity(SUM_BB, SUM_BB_NESTED, (u, v), params=(m, n)),
+                          _sum_pairs(SUM_BB, SUM_BB_NESTED, (u, v))),
+          numeric=lambda S: (mpmath.fsum(_num_weights(S)), mpmath.fsum(
+                      mpmath.fsum(_bs(S.m, p, S.u) for p in range(S.m + 1)) * _bs(S.n, q, S.v)
+                      for q in range(S.n + 1))), expect=Verdict.PROVED_GENERAL,
+          note="The distributivity step of eq4.9 (B_j^n(v) does not depend on i; proved here "
+               "by the sum algebra, formerly cited as not machine-checked)."),
+    claim(label="eq4.9", title="(4.9) sum_j sum_i B_i^m(u) B_j^n(v) = 1", section=SEC4, printed="(4.9)",
+          where="Lastnost konveksne ovojnice", statement=sp.Eq(SUM_BB, 1),
+          symbols={m: Natural(0), n: Natural(0),
+                   **UV},
+          strategy=Argued(Deduction((_id("eq4.9/nested"), _id("thm4")),
+                                    "sum_j sum_i B_i^m(u) B_j^n(v) = sum_j (sum_i B_i^m(u)) B_j^n(v) "
+                                    "(eq4.9/nested), and the inner sum is 1 (Izrek 4 at degree m, thm4), "
+                                    "then sum_j B_j^n(v) = 1 (Izrek 4 at degree n)"),
+                          _sum_pairs(SUM_BB, sp.S.One, (u, v))),
+          numeric=lambda S: (mpmath.fsum(_num_weights(S)), mpmath.mpf(1)), expect=Verdict.PROVED_GENERAL,
+          uses=(_id("eq4.9/nested"), _id("thm4"))),
+    claim(label="tensor/convex-hull",
+          title="convex hull property: b^{m,n}(u,v) is a convex combination of the b_ij "
+                "for 0 <= u, v <= 1", section=SEC4, printed="4.1.4", where="Lastnost konveksne ovojnice",
+          kind=Kind.INEQUALITY,
+          statement=sp.Symbol(r"\mathbf{b}^{m,n}(u,v)\in\operatorname{conv}\{\mathbf{b}_{ij}\}"),
+          symbols={m: Natural(0), n: Natural(0), **UV},
+          strategy=Deduction((_id("eq4.9/nonneg"), _id("eq4.9")), "weights >= 0 (eq4.9/nonneg) "
+                             "summing to 1 (eq4.9)"),
+          numeric=lambda S: (min(min(_num_weights(S)), 0) + mpmath.fsum(_num_weights(S)), mpmath.mpf(1)),
+          expect=Verdict.PROVED_GENERAL, uses=(_id("eq4.9/nonneg"), _id("eq4.9"))),
+    claim(label="tensor/boundary-curves",
+          title="the boundary curves are the Bézier curves of the boundary polygons: "
+                "b(u,0), b(u,1), b(0,v), b(1,v)", section=SEC4, printed="4.1.4", where="Robne krivulje",
+          statement=sp.And(*[sp.Eq(S_MN.subs(sub), rhs) for sub, rhs, _ in BOUNDARY]), symbols=IPTS,
+          strategy=Argued(AllOf(tuple(_boundary(sub, rhs, cont) for sub, rhs, cont in BOUNDARY)),
+                             _boundary_pairs()), numeric=_num_boundary, expect=Verdict.PROVED_GENERAL),
+    claim(label="tensor/corners", title="the surface interpolates the corner points b_00, b_m0, b_0n, b_mn",
+          section=SEC4, printed="4.1.4", where="tenzorska ploskev interpolira 'kotne' tocke kontrolne mreze",
+          statement=sp.And(*[sp.Eq(S_MN.subs(sub), rhs) for sub, rhs in CORNERS]),
+          symbols={b: Points(3), m: Natural(0), n: Natural(0)},
+          strategy=Argued(AllOf(tuple(SumIdentity(S_MN, rhs, (), params=(m, n), subs={
+                       x: sp.Integer(y) for x, y in sub.items()}) for sub, rhs in CORNERS)),
+                             _corner_pairs()), numeric=_num_corners, expect=Verdict.PROVED_GENERAL,
+          uses=(_id("tensor/boundary-curves"),)),
 ]
 
 
 # claims whose argument the kernel cannot check yet: the verdict the kernel gives (an
 # earlier prover's proof stays in the record as untrusted evidence)
-CLAIMS = awaiting_kernel(
-    CLAIMS,
-    {
-        "tensor/not-projective": (
-            Verdict.NUMERIC_ONLY,
-            "a counterexample net computed exactly outside the kernel (rational numbers); it hands "
-            "the kernel no statement yet.",
-        ),
-    },
-)
+CLAIMS = awaiting_kernel(CLAIMS, {
+    "tensor/not-projective": (Verdict.NUMERIC_ONLY,
+        "a counterexample net computed exactly outside the kernel (rational numbers); it hands "
+        "the kernel no statement yet."),
+})

@@ -38,10 +38,10 @@ from .common import b, claim, i, j, m, n, r, u, v
 # =============================================================================================
 SEC7 = "4.1.7"
 DU0, DU1_ = sp.symbols(r"\Delta{u}_{I-1} \Delta{u}_I", positive=True)
-EQ417 = sp.Eq(
-    (1 / DU0) ** r * sp.Sum(sp.IndexedBase(r"\Delta^{r,0}\mathbf{b}")[m - r, j] * bern(j, n, v), (j, 0, n)),
-    (1 / DU1_) ** r * sp.Sum(sp.IndexedBase(r"\Delta^{r,0}\mathbf{b}")[m, j] * bern(j, n, v), (j, 0, n)),
-)
+EQ417 = sp.Eq((1 / DU0) ** r * sp.Sum(sp.IndexedBase(r"\Delta^{r,0}\mathbf{b}")[m - r, j]
+                                      * bern(j, n, v), (j, 0, n)),
+              (1 / DU1_) ** r * sp.Sum(sp.IndexedBase(r"\Delta^{r,0}\mathbf{b}")[m, j]
+                                       * bern(j, n, v), (j, 0, n)))
 
 
 def _patches(a: int, cc: int) -> tuple[Poly, list, Any, Any]:
@@ -51,7 +51,7 @@ def _patches(a: int, cc: int) -> tuple[Poly, list, Any, Any]:
     P = Poly(("u", "v", "uI", "a0", "a1"), {"b": (2 * a + 1, cc + 1)})
     net = P.net("b")
     x, y, uI, g0, g1 = (P.var(nm_) for nm_ in ("u", "v", "uI", "a0", "a1"))
-    X = P.surface(net[: a + 1], g0 * (x - uI) + 1, y)
+    X = P.surface(net[:a + 1], g0 * (x - uI) + 1, y)
     Y = P.surface(net[a:], g1 * (x - uI), y)
     return P, net, X, Y
 
@@ -86,13 +86,8 @@ def _thm15(rmax: int | None = None) -> Callable:
         P, net, X, Y = _patches(a, cc)
         uI, g0, g1 = P.var("uI"), P.var("a0"), P.var("a1")
         tv = sp.Symbol("tv")
-        T = sp.Matrix(
-            cc + 1,
-            cc + 1,
-            lambda e, q: sp.Poly(sp.expand(comb(cc, q) * tv**q * (1 - tv) ** (cc - q)), tv).coeff_monomial(
-                tv**e
-            ),
-        )
+        T = sp.Matrix(cc + 1, cc + 1, lambda e, q: sp.Poly(
+            sp.expand(comb(cc, q) * tv**q * (1 - tv) ** (cc - q)), tv).coeff_monomial(tv**e))
         det = T.det()
         if det == 0:
             return False, {"m": a, "n": cc, "note": "Bernstein-to-monomial matrix singular"}
@@ -105,9 +100,8 @@ def _thm15(rmax: int | None = None) -> Callable:
         for kk in range(top + 1):
             scale = factorial(a) // factorial(a - kk)
             diff = P.subs(P.diff(X, "u", kk) - P.diff(Y, "u", kk), {"u": uI})
-            rows = [
-                g0**kk * delta_u(net, kk, a - kk, q) - g1**kk * delta_u(net, kk, a, q) for q in range(cc + 1)
-            ]
+            rows = [g0**kk * delta_u(net, kk, a - kk, q) - g1**kk * delta_u(net, kk, a, q)
+                    for q in range(cc + 1)]
             coeffs = [_vcoeff(P, diff, e) for e in range(cc + 1)]
             for e in range(cc + 1):
                 comb_ = sum((scale * q_(T[e, q]) * rows[q] for q in range(cc + 1)), P.const(0))
@@ -124,13 +118,8 @@ def _thm15(rmax: int | None = None) -> Callable:
 
 def _bernstein_independent(deg: int) -> tuple[bool, dict | None]:
     tv = sp.Symbol("tv")
-    T = sp.Matrix(
-        deg + 1,
-        deg + 1,
-        lambda e, q: sp.Poly(sp.expand(comb(deg, q) * tv**q * (1 - tv) ** (deg - q)), tv).coeff_monomial(
-            tv**e
-        ),
-    )
+    T = sp.Matrix(deg + 1, deg + 1, lambda e, q: sp.Poly(
+        sp.expand(comb(deg, q) * tv**q * (1 - tv) ** (deg - q)), tv).coeff_monomial(tv**e))
     det = T.det()
     return det != 0, None if det != 0 else {"n": deg}
 
@@ -138,10 +127,10 @@ def _bernstein_independent(deg: int) -> tuple[bool, dict | None]:
 def _num_independent(S):
     """|det [B_j^n(x_k)]| > 0 at x_k = (k+1)/(n+2) (the collocation matrix is nonsingular)."""
     nn = S.n
-    M = mpmath.matrix(
-        [[_bs(nn, q, mpmath.mpf(kk + 1) / (nn + 2)) for q in range(nn + 1)] for kk in range(nn + 1)]
-    )
-    return mpmath.mpf(1) if abs(mpmath.det(M)) > mpmath.mpf(10) ** -20 else mpmath.mpf(0), mpmath.mpf(1)
+    M = mpmath.matrix([[_bs(nn, q, mpmath.mpf(kk + 1) / (nn + 2)) for q in range(nn + 1)]
+                       for kk in range(nn + 1)])
+    return mpmath.mpf(1) if abs(mpmath.det(M)) > mpmath.mpf(10) ** -20 else mpmath.mpf(0), \
+        mpmath.mpf(1)
 
 
 def _num_r1_printed(S):
@@ -164,9 +153,8 @@ def _r1_printed() -> tuple[bool, str, dict | None]:
     rows = [[sp.Integer(q) + off for q in (0, 1)] for off in (0, 1, 3)]
 
     def patch(rws, sloc):
-        return sum(
-            rws[p][q] * bern(p, 1, sloc).unfold() * bern(q, 1, V).unfold() for p in (0, 1) for q in (0, 1)
-        )
+        return sum(rws[p][q] * bern(p, 1, sloc).unfold() * bern(q, 1, V).unfold()
+                   for p in (0, 1) for q in (0, 1))
 
     uI = h0
     x = patch(rows[:2], (U - (uI - h0)) / h0)
@@ -176,46 +164,26 @@ def _r1_printed() -> tuple[bool, str, dict | None]:
     lhs = [(rows[1][q] - rows[0][q]) / (rows[2][q] - rows[1][q]) for q in (0, 1)]
     printed = h1 / h2
     ok = c0 and c1 and all(x_ == printed for x_ in lhs)
-    text = (
-        f"C^0: {c0}, C^1: {c1}; |b_m - b_(m-1)| : |b_(m+1) - b_m| = {lhs[0]} (both j), printed "
-        f"Δu_I : Δu_(I+1) = {printed}, Δu_(I-1) : Δu_I = {h0 / h1}"
-    )
-    return (
-        ok,
-        text,
-        None
-        if ok
-        else {
-            "Δu_(I-1)": "1",
-            "Δu_I": "2",
-            "Δu_(I+1)": "3",
-            "m": 1,
-            "n": 1,
-            "b_(0,j)": "j",
-            "b_(1,j)": "1 + j",
-            "b_(2,j)": "3 + j",
-            "lhs": str(lhs[0]),
-            "rhs": str(printed),
-        },
-    )
+    text = (f"C^0: {c0}, C^1: {c1}; |b_m - b_(m-1)| : |b_(m+1) - b_m| = {lhs[0]} (both j), printed "
+            f"Δu_I : Δu_(I+1) = {printed}, Δu_(I-1) : Δu_I = {h0 / h1}")
+    return ok, text, None if ok else {"Δu_(I-1)": "1", "Δu_I": "2", "Δu_(I+1)": "3", "m": 1,
+                                      "n": 1, "b_(0,j)": "j", "b_(1,j)": "1 + j",
+                                      "b_(2,j)": "3 + j", "lhs": str(lhs[0]),
+                                      "rhs": str(printed)}
 
 
 def _num_417(S):
     """Both sides of (4.16) on random patches, against m!/(m-r)! times (4.17)'s sides."""
     h0, h1 = S.h0, S.h1
     net = _rnet(S, 2 * S.m, S.n)
-    X, Y = net[: S.m + 1], net[S.m :]
+    X, Y = net[:S.m + 1], net[S.m:]
     dx = tuple(mpmath.diff(lambda x, d=d: _sum2(X, (x + h0) / h0, S.v)[d], 0, S.r) for d in range(3))
     dy = tuple(mpmath.diff(lambda x, d=d: _sum2(Y, x / h1, S.v)[d], 0, S.r) for d in range(3))
     scale = mpmath.factorial(S.m) / mpmath.factorial(S.m - S.r)
-    ex = tuple(
-        scale * (1 / h0) ** S.r * x
-        for x in nm.bezier([nt.tensor_difference(X, S.r, 0, S.m - S.r, q) for q in range(S.n + 1)], S.v)
-    )
-    ey = tuple(
-        scale * (1 / h1) ** S.r * x
-        for x in nm.bezier([nt.tensor_difference(Y, S.r, 0, 0, q) for q in range(S.n + 1)], S.v)
-    )
+    ex = tuple(scale * (1 / h0) ** S.r * x for x in nm.bezier(
+        [nt.tensor_difference(X, S.r, 0, S.m - S.r, q) for q in range(S.n + 1)], S.v))
+    ey = tuple(scale * (1 / h1) ** S.r * x for x in nm.bezier(
+        [nt.tensor_difference(Y, S.r, 0, 0, q) for q in range(S.n + 1)], S.v))
     return dx + dy, ex + ey
 
 
@@ -234,15 +202,8 @@ def _num_thm15(S):
     return tuple(out_l), tuple(out_r)
 
 
-SM = {
-    b: Points(3),
-    m: Natural(0),
-    n: Natural(0),
-    r: IndexRange(0, m),
-    v: Interval(0, 1),
-    sp.Symbol("h0"): Positive(),
-    sp.Symbol("h1"): Positive(),
-}
+SM = {b: Points(3), m: Natural(0), n: Natural(0), r: IndexRange(0, m), v: Interval(0, 1),
+      sp.Symbol("h0"): Positive(), sp.Symbol("h1"): Positive()}
 
 # the chain rule for the affine change of parameter s = ga (u - gu) + gc of a patch: x is the left
 # patch with ga = 1/Δu_{I-1}, gc = 1 (s = (u - u_{I-1})/Δu_{I-1}), y the right one with ga = 1/Δu_I,
@@ -250,18 +211,10 @@ SM = {
 GA, GU, GC = sp.symbols("ga gu gc", real=True)
 ARG = GA * (u - GU) + GC
 CH_D = sp.IndexedBase(r"\mathbf{d}")  # an arbitrary net; in the step it is Delta^{r-1,0} b
-CHAIN_SL = (
-    GA ** (r - 1)
-    * F(m)
-    / F(m - r + 1)
-    * sp.Sum(CH_D[i, j] * bern(i, m - r + 1, ARG) * bern(j, n, v), (i, 0, m - r + 1), (j, 0, n))
-)
-CHAIN_SR = (
-    GA**r
-    * F(m)
-    / F(m - r)
-    * sp.Sum((CH_D[i + 1, j] - CH_D[i, j]) * bern(i, m - r, ARG) * bern(j, n, v), (i, 0, m - r), (j, 0, n))
-)
+CHAIN_SL = GA ** (r - 1) * F(m) / F(m - r + 1) * sp.Sum(CH_D[i, j] * bern(i, m - r + 1, ARG)
+                                                       * bern(j, n, v), (i, 0, m - r + 1), (j, 0, n))
+CHAIN_SR = GA**r * F(m) / F(m - r) * sp.Sum((CH_D[i + 1, j] - CH_D[i, j]) * bern(i, m - r, ARG)
+                                            * bern(j, n, v), (i, 0, m - r), (j, 0, n))
 CHAIN_R = GA**r * EQ413_R.subs(u, ARG)
 CH_SYMS = {GA: Positive(), GU: Interval(0, 1), GC: Interval(0, 1)}
 
@@ -277,21 +230,19 @@ def _chain_pairs(step: bool) -> PairCheck:
         arg = g * (x - g0) + g1
         if step:
             for rr in range(1, a + 1):
-                left = (
-                    g ** (rr - 1)
-                    * (factorial(a) // factorial(a - rr + 1))
-                    * P.surface([row for row in net[: a - rr + 2]], arg, y)
-                )
+                left = g ** (rr - 1) * (factorial(a) // factorial(a - rr + 1)) * P.surface(
+                    [row for row in net[:a - rr + 2]], arg, y)
                 diffs = [[net[p + 1][q] - net[p][q] for q in range(cc + 1)] for p in range(a - rr + 1)]
                 right = g**rr * (factorial(a) // factorial(a - rr)) * P.surface(diffs, arg, y)
                 if P.diff(left, "u") != right:
                     return False, {"m": a, "n": cc, "r": rr}
             return True, None
-        net = net[: a + 1]
+        net = net[:a + 1]
         X = P.surface(net, arg, y)
         for rr in range(a + 1):
             diffs = [[delta_u(net, rr, p, q) for q in range(cc + 1)] for p in range(a - rr + 1)]
-            if P.diff(X, "u", rr) != g**rr * (factorial(a) // factorial(a - rr)) * P.surface(diffs, arg, y):
+            if P.diff(X, "u", rr) != g**rr * (factorial(a) // factorial(a - rr)) * P.surface(
+                    diffs, arg, y):
                 return False, {"m": a, "n": cc, "r": rr}
         return True, None
 
@@ -300,217 +251,125 @@ def _chain_pairs(step: bool) -> PairCheck:
 
 def _num_chain_step(S):
     D = _rnet(S, S.m - S.r + 1, S.n, "D")
-    diffs = [
-        [
-            tuple(nm.to_mpf(p) - nm.to_mpf(q) for p, q in zip(D[a + 1][c2], D[a][c2], strict=True))
-            for c2 in range(S.n + 1)
-        ]
-        for a in range(S.m - S.r + 1)
-    ]
+    diffs = [[tuple(nm.to_mpf(p) - nm.to_mpf(q) for p, q in zip(D[a + 1][c2], D[a][c2], strict=True))
+              for c2 in range(S.n + 1)] for a in range(S.m - S.r + 1)]
     fm = mpmath.factorial(S.m)
-    lhs = tuple(
-        S.ga ** (S.r - 1)
-        * fm
-        / mpmath.factorial(S.m - S.r + 1)
-        * mpmath.diff(lambda x, d=d: _sum2(D, S.ga * (x - S.gu) + S.gc, S.v)[d], S.u)
-        for d in range(3)
-    )
-    rhs = tuple(
-        S.ga**S.r * fm / mpmath.factorial(S.m - S.r) * x
-        for x in _sum2(diffs, S.ga * (S.u - S.gu) + S.gc, S.v)
-    )
+    lhs = tuple(S.ga ** (S.r - 1) * fm / mpmath.factorial(S.m - S.r + 1) * mpmath.diff(
+        lambda x, d=d: _sum2(D, S.ga * (x - S.gu) + S.gc, S.v)[d], S.u) for d in range(3))
+    rhs = tuple(S.ga**S.r * fm / mpmath.factorial(S.m - S.r) * x
+                for x in _sum2(diffs, S.ga * (S.u - S.gu) + S.gc, S.v))
     return lhs, rhs
 
 
 def _num_chain(S):
     net = _rnet(S, S.m, S.n)
-    lhs = tuple(
-        mpmath.diff(lambda x, d=d: _sum2(net, S.ga * (x - S.gu) + S.gc, S.v)[d], S.u, S.r) for d in range(3)
-    )
-    diffs = [[nt.tensor_difference(net, S.r, 0, p, q) for q in range(S.n + 1)] for p in range(S.m - S.r + 1)]
+    lhs = tuple(mpmath.diff(lambda x, d=d: _sum2(net, S.ga * (x - S.gu) + S.gc, S.v)[d], S.u, S.r)
+                for d in range(3))
+    diffs = [[nt.tensor_difference(net, S.r, 0, p, q) for q in range(S.n + 1)]
+             for p in range(S.m - S.r + 1)]
     scale = S.ga**S.r * mpmath.factorial(S.m) / mpmath.factorial(S.m - S.r)
     return lhs, tuple(scale * x for x in _sum2(diffs, S.ga * (S.u - S.gu) + S.gc, S.v))
 
 
 CLAIMS: list[Claim] = [
-    claim(
-        label="eq4.17/chain-step",
-        title="the chain rule for s = a (u - u_I) + c, step r-1 -> r: d/du of "
-        "a^{r-1} m!/(m-r+1)! sum sum d_ij B_i^{m-r+1}(s) B_j^n(v) is a^r m!/(m-r)! sum sum "
-        "(d_{i+1,j} - d_ij) B_i^{m-r}(s) B_j^n(v)",
-        section=SEC7,
-        printed="(4.17)",
-        where="s pomocjo verizhnega pravila",
-        kind=Kind.IDENTITY,
-        statement=sp.Eq(sp.Derivative(CHAIN_SL, u), CHAIN_SR),
-        symbols={**MNR1, **CH_SYMS},
-        strategy=Argued(
-            SumIdentity(
-                sp.Derivative(CHAIN_SL, u),
-                CHAIN_SR,
-                (u, v, GA, GU, GC),
-                params=(m, n, r),
-                param_domain=D_MNR1,
-            ),
-            _chain_pairs(step=True),
-        ),
-        numeric=_num_chain_step,
-        expect=Verdict.PROVED_GENERAL,
-        note=DIFF_NOTE + " The net d is an arbitrary indexed family (Delta^{r-1,0} b in the induction).",
-    ),
-    claim(
-        label="eq4.17/chain",
-        title="d^r/du^r b^{m,n}(a (u - u_I) + c, v) = a^r m!/(m-r)! sum sum "
-        "Delta^{r,0} b_ij B_i^{m-r}(a (u - u_I) + c) B_j^n(v)",
-        section=SEC7,
-        printed="(4.17)",
-        where="s pomocjo verizhnega pravila ... v globalne koordinate",
-        kind=Kind.IDENTITY,
-        statement=sp.Eq(sp.Derivative(S_MN.subs(u, ARG), (u, r)), CHAIN_R),
-        symbols={**MNR, **CH_SYMS},
-        strategy=Argued(
-            Deduction(
-                (_id("eq4.13/base"), _id("eq4.17/chain-step")),
-                "induction on r: base eq4.13/base (an identity in u, so also at u = "
-                "a (u - u_I) + c), step eq4.17/chain-step with the net "
-                "d = Delta^{r-1,0} b and Delta^{r,0} b_ij = d_{i+1,j} - d_ij (4.13)",
-            ),
-            _chain_pairs(step=False),
-        ),
-        numeric=_num_chain,
-        expect=Verdict.PROVED_GENERAL,
-        uses=(_id("eq4.13/base"), _id("eq4.17/chain-step")),
-    ),
-    claim(
-        label="eq4.17",
-        title="(4.16) <=> (4.17): by the chain rule both sides of (4.16) are m!/(m-r)! "
-        "times the sides of (4.17)",
-        section=SEC7,
-        printed="(4.17)",
-        where="s pomocjo verizhnega pravila ... v globalne koordinate",
-        kind=Kind.EQUIVALENCE,
-        statement=EQ417,
-        symbols=SM,
-        strategy=Argued(
-            Deduction(
-                (_id("eq4.17/chain"), _id("eq4.15/u1-step"), _id("eq4.15/step")),
-                "x(u, v) = X(a0 (u - u_I) + 1, v) with a0 = 1/Δu_{I-1} and y(u, v) = "
-                "Y(a1 (u - u_I), v) with a1 = 1/Δu_I, Y the net b_{m+i,j}; by "
-                "eq4.17/chain at u = u_I (where the parameter is c = 1, resp. 0) and "
-                "the end values eq4.15/u1-step, eq4.15/step, d^r x(u_I, v) = m!/(m-r)! "
-                "a0^r sum_j Delta^{r,0} b_{m-r,j} B_j^n(v) and d^r y(u_I, v) = "
-                "m!/(m-r)! a1^r sum_j Delta^{r,0} b_{m,j} B_j^n(v); m!/(m-r)! != 0",
-            ),
-            PairCheck(_eq417_check, "", cap=6),
-        ),
-        numeric=_num_417,
-        expect=Verdict.PROVED_GENERAL,
-        uses=(_id("eq4.17/chain"), _id("eq4.15/u1-step"), _id("eq4.15/step")),
-        note="x and y are the patches in the global parameter (local s = (u - u_{I-1})/Δu_{I-1}, "
-        "t = (u - u_I)/Δu_I). Formerly PROVED_FIXED (chain rule only by exact "
-        "differentiation); the chain rule is now proved by induction (eq4.17/chain). "
-        "Exact check: m, n <= 6, every r <= m, with a0, a1 polynomial variables.",
-    ),
-    claim(
-        label="eq4.17/coefficients",
-        title="the B_j^n(v) are linearly independent, so (4.17) holds iff "
-        "(1/Δu_{I-1})^r Delta^{r,0} b_{m-r,j} = (1/Δu_I)^r Delta^{r,0} b_{m,j} for every j",
-        section=SEC7,
-        printed="(4.17)",
-        where="Ker so B_j^n(v) linearno neodvisni, lahko primerjamo koeficiente",
-        kind=Kind.IDENTITY,
-        statement=sp.Ne(sp.Symbol(r"\det[\text{coefficient of }v^e\text{ in }B_j^n(v)]"), 0),
-        symbols={n: Natural(0)},
-        strategy=FixedCheck(
-            _bernstein_independent,
-            "no general proof attempted (the matrix is "
-            "triangular with diagonal binom(n, j), not machine-checked for symbolic n)",
-        ),
-        numeric=_num_independent,
-        expect=Verdict.PROVED_FIXED,
-        note="PROVED_FIXED: the Bernstein-to-monomial matrix has nonzero determinant for "
-        "every n <= max_n (exact). The numeric check is vacuous (no evaluator content).",
-    ),
-    claim(
-        label="thm15",
-        title="Izrek 15: adjacent tensor patches are C^r across the common edge iff every "
-        "row b_{0,j}, ..., b_{2m,j} is the polygon of a piecewise C^r Bézier curve (3.61)",
-        section=SEC7,
-        printed="Izrek 15",
-        where="natanko takrat, ko so vse vrstice ... kontrolni poligoni odsekoma Bezierovih krivulj tipa C^r",
-        kind=Kind.EQUIVALENCE,
-        statement=sp.Equivalent(
-            sp.Symbol(
-                r"\partial_u^k\mathbf{x}(u_I,v)=\partial_u^k\mathbf{y}(u_I,v),"
-                r"\ k\le r"
-            ),
-            sp.Symbol(
-                r"(1/\Delta u_{I-1})^k\Delta^k\mathbf{b}_{m-k,j}="
-                r"(1/\Delta u_I)^k\Delta^k\mathbf{b}_{m,j},\ k\le r,\ \forall j"
-            ),
-        ),
-        symbols=SM,
-        strategy=PairCheck(
-            _thm15(), "no general proof attempted: exact linear algebra for fixed degrees", cap=6
-        ),
-        numeric=_num_thm15,
-        expect=Verdict.PROVED_FIXED,
-        uses=(_id("eq4.17"), _id("eq4.17/coefficients"), _id("thm14")),
-        note="Both directions, PROVED_FIXED for m, n <= 6 and every r <= m: for each order "
-        "k the coefficients (of v^e) of d^k x - d^k y at u_I are T_k times the row "
-        "conditions of (3.61), T_k = m!/(m-k)! times the Bernstein-to-monomial matrix, "
-        "constant and invertible; so the surface conditions vanish iff the row "
-        "conditions do, for all Δu_{I-1}, Δu_I > 0 and all control points (symbols). "
-        "Numeric: the two halves of a subdivided patch satisfy the row conditions.",
-    ),
-    claim(
-        label="thm15/r1",
-        title="r = 1 (AS PRINTED): b_{m-1,j}, b_{m,j}, b_{m+1,j} collinear in the ratio Δu_I : Δu_{I+1}",
-        section=SEC7,
-        printed="Izrek 15",
-        where="V primeru r = 1 ... v razmerju (ratio) Δu_I : Δu_{I+1}",
-        kind=Kind.IDENTITY,
-        statement=sp.Eq(
-            sp.Symbol(r"\mathrm{ratio}(\mathbf{b}_{m-1,j},\mathbf{b}_{m,j},\mathbf{b}_{m+1,j})"),
-            sp.Symbol(r"\Delta u_I/\Delta u_{I+1}"),
-        ),
-        symbols={},
-        strategy=ExactFacts(
-            _r1_printed, "exact differentiation of an explicit C^1 pair of patches", general=False
-        ),
-        numeric=_num_r1_printed,
-        expect=Verdict.REFUTED,
-        corrected_by=_id("thm15/r1-corrected"),
-        note="Index slip: with x on [u_{I-1}, u_I], y on [u_I, u_{I+1}] and Δu_I = u_{I+1} - "
-        "u_I (the text's own notation in (4.17)), C^1 gives the ratio Δu_{I-1} : Δu_I (as "
-        "(3.62) gives Δu_0 : Δu_1 for curves); Δu_{I+1} is not a parameter of the two "
-        "patches at all. Counterexample: Δu = 1, 2, 3, a C^1 pair with ratio 1 : 2.",
-    ),
-    claim(
-        label="thm15/r1-corrected",
-        title="r = 1 corrected: C^1 iff Δu_I (b_{m,j} - b_{m-1,j}) = Δu_{I-1} "
-        "(b_{m+1,j} - b_{m,j}) for all j (collinear, ratio Δu_{I-1} : Δu_I, the same for all j)",
-        section=SEC7,
-        printed="Izrek 15",
-        where="corrects thm15/r1",
-        kind=Kind.EQUIVALENCE,
-        statement=sp.Equivalent(
-            sp.Symbol(r"C^1"),
-            sp.Symbol(
-                r"\Delta u_I(\mathbf{b}_{m,j}-\mathbf{b}_{m-1,j})=\Delta u_{I-1}"
-                r"(\mathbf{b}_{m+1,j}-\mathbf{b}_{m,j})"
-            ),
-        ),
-        symbols={**SM, m: Natural(1)},
-        strategy=PairCheck(
-            _thm15(1), "no general proof attempted: exact linear algebra for fixed degrees", cap=6, lo=(1, 0)
-        ),
-        numeric=lambda S: _num_thm15_r1(S),
-        expect=Verdict.PROVED_FIXED,
-        corrects=_id("thm15/r1"),
-        uses=(_id("thm15"),),
-        note="The r = 1 case of thm15 (k = 0, 1), multiplied by Δu_{I-1} Δu_I > 0.",
-    ),
+    claim(label="eq4.17/chain-step",
+          title="the chain rule for s = a (u - u_I) + c, step r-1 -> r: d/du of "
+                "a^{r-1} m!/(m-r+1)! sum sum d_ij B_i^{m-r+1}(s) B_j^n(v) is a^r m!/(m-r)! sum sum "
+                "(d_{i+1,j} - d_ij) B_i^{m-r}(s) B_j^n(v)", section=SEC7, printed="(4.17)",
+          where="s pomocjo verizhnega pravila", statement=sp.Eq(sp.Derivative(CHAIN_SL, u), CHAIN_SR),
+          symbols={**MNR1, **CH_SYMS},
+          strategy=Argued(SumIdentity(sp.Derivative(CHAIN_SL, u), CHAIN_SR, (u, v, GA, GU, GC),
+                                      params=(m, n, r), param_domain=D_MNR1),
+                          _chain_pairs(step=True)), numeric=_num_chain_step, expect=Verdict.PROVED_GENERAL,
+          note=DIFF_NOTE + " The net d is an arbitrary indexed family (Delta^{r-1,0} b in the "
+               "induction)."),
+    claim(label="eq4.17/chain",
+          title="d^r/du^r b^{m,n}(a (u - u_I) + c, v) = a^r m!/(m-r)! sum sum "
+                "Delta^{r,0} b_ij B_i^{m-r}(a (u - u_I) + c) B_j^n(v)", section=SEC7, printed="(4.17)",
+          where="s pomocjo verizhnega pravila ... v globalne koordinate",
+          statement=sp.Eq(sp.Derivative(S_MN.subs(u, ARG), (u, r)), CHAIN_R), symbols={**MNR, **CH_SYMS},
+          strategy=Argued(Deduction((_id("eq4.13/base"), _id("eq4.17/chain-step")),
+                                    "induction on r: base eq4.13/base (an identity in u, so also at u = "
+                                    "a (u - u_I) + c), step eq4.17/chain-step with the net "
+                                    "d = Delta^{r-1,0} b and Delta^{r,0} b_ij = d_{i+1,j} - d_ij (4.13)"),
+                          _chain_pairs(step=False)), numeric=_num_chain, expect=Verdict.PROVED_GENERAL,
+          uses=(_id("eq4.13/base"), _id("eq4.17/chain-step"))),
+    claim(label="eq4.17",
+          title="(4.16) <=> (4.17): by the chain rule both sides of (4.16) are m!/(m-r)! "
+                "times the sides of (4.17)", section=SEC7, printed="(4.17)",
+          where="s pomocjo verizhnega pravila ... v globalne "
+                "koordinate", kind=Kind.EQUIVALENCE, statement=EQ417, symbols=SM,
+          strategy=Argued(Deduction((_id("eq4.17/chain"), _id("eq4.15/u1-step"), _id("eq4.15/step")),
+                                    "x(u, v) = X(a0 (u - u_I) + 1, v) with a0 = 1/Δu_{I-1} and y(u, v) = "
+                                    "Y(a1 (u - u_I), v) with a1 = 1/Δu_I, Y the net b_{m+i,j}; by "
+                                    "eq4.17/chain at u = u_I (where the parameter is c = 1, resp. 0) and "
+                                    "the end values eq4.15/u1-step, eq4.15/step, d^r x(u_I, v) = m!/(m-r)! "
+                                    "a0^r sum_j Delta^{r,0} b_{m-r,j} B_j^n(v) and d^r y(u_I, v) = "
+                                    "m!/(m-r)! a1^r sum_j Delta^{r,0} b_{m,j} B_j^n(v); m!/(m-r)! != 0"),
+                          PairCheck(_eq417_check, "", cap=6)), numeric=_num_417,
+          expect=Verdict.PROVED_GENERAL,
+          uses=(_id("eq4.17/chain"), _id("eq4.15/u1-step"), _id("eq4.15/step")),
+          note="x and y are the patches in the global parameter (local s = (u - u_{I-1})/Δu_{I-1}, "
+               "t = (u - u_I)/Δu_I). Formerly PROVED_FIXED (chain rule only by exact "
+               "differentiation); the chain rule is now proved by induction (eq4.17/chain). "
+               "Exact check: m, n <= 6, every r <= m, with a0, a1 polynomial variables."),
+    claim(label="eq4.17/coefficients",
+          title="the B_j^n(v) are linearly independent, so (4.17) holds iff "
+                "(1/Δu_{I-1})^r Delta^{r,0} b_{m-r,j} = (1/Δu_I)^r Delta^{r,0} b_{m,j} for every j",
+          section=SEC7, printed="(4.17)",
+          where="Ker so B_j^n(v) linearno neodvisni, lahko primerjamo koeficiente",
+          statement=sp.Ne(sp.Symbol(r"\det[\text{coefficient of }v^e\text{ in }B_j^n(v)]"), 0),
+          symbols={n: Natural(0)},
+          strategy=FixedCheck(_bernstein_independent, "no general proof attempted (the matrix is "
+                              "triangular with diagonal binom(n, j), not machine-checked for symbolic n)"),
+          numeric=_num_independent, expect=Verdict.PROVED_FIXED,
+          note="PROVED_FIXED: the Bernstein-to-monomial matrix has nonzero determinant for "
+               "every n <= max_n (exact). The numeric check is vacuous (no evaluator content)."),
+    claim(label="thm15",
+          title="Izrek 15: adjacent tensor patches are C^r across the common edge iff every "
+                "row b_{0,j}, ..., b_{2m,j} is the polygon of a piecewise C^r Bézier curve (3.61)",
+          section=SEC7, printed="Izrek 15",
+          where="natanko takrat, ko so vse vrstice ... kontrolni poligoni odsekoma "
+                "Bezierovih krivulj tipa C^r", kind=Kind.EQUIVALENCE,
+          statement=sp.Equivalent(sp.Symbol(r"\partial_u^k\mathbf{x}(u_I,v)=\partial_u^k\mathbf{y}(u_I,v),"
+                                            r"\ k\le r"),
+                                  sp.Symbol(r"(1/\Delta u_{I-1})^k\Delta^k\mathbf{b}_{m-k,j}="
+                                            r"(1/\Delta u_I)^k\Delta^k\mathbf{b}_{m,j},\ k\le r,\ \forall "
+                                            r"j")),
+          symbols=SM,
+          strategy=PairCheck(_thm15(), "no general proof attempted: exact linear algebra for fixed "
+                             "degrees", cap=6), numeric=_num_thm15, expect=Verdict.PROVED_FIXED,
+          uses=(_id("eq4.17"), _id("eq4.17/coefficients"), _id("thm14")),
+          note="Both directions, PROVED_FIXED for m, n <= 6 and every r <= m: for each order "
+               "k the coefficients (of v^e) of d^k x - d^k y at u_I are T_k times the row "
+               "conditions of (3.61), T_k = m!/(m-k)! times the Bernstein-to-monomial matrix, "
+               "constant and invertible; so the surface conditions vanish iff the row "
+               "conditions do, for all Δu_{I-1}, Δu_I > 0 and all control points (symbols). "
+               "Numeric: the two halves of a subdivided patch satisfy the row conditions."),
+    claim(label="thm15/r1",
+          title="r = 1 (AS PRINTED): b_{m-1,j}, b_{m,j}, b_{m+1,j} collinear in the ratio "
+                "Δu_I : Δu_{I+1}", section=SEC7, printed="Izrek 15",
+          where="V primeru r = 1 ... v razmerju (ratio) Δu_I : Δu_{I+1}",
+          statement=sp.Eq(sp.Symbol(r"\mathrm{ratio}(\mathbf{b}_{m-1,j},\mathbf{b}_{m,j},\mathbf{b}_{m+1,j})"),
+                          sp.Symbol(r"\Delta u_I/\Delta u_{I+1}")), symbols={},
+          strategy=ExactFacts(_r1_printed, "exact differentiation of an explicit C^1 pair of patches",
+                              general=False), numeric=_num_r1_printed, expect=Verdict.REFUTED,
+          corrected_by=_id("thm15/r1-corrected"),
+          note="Index slip: with x on [u_{I-1}, u_I], y on [u_I, u_{I+1}] and Δu_I = u_{I+1} - "
+               "u_I (the text's own notation in (4.17)), C^1 gives the ratio Δu_{I-1} : Δu_I (as "
+               "(3.62) gives Δu_0 : Δu_1 for curves); Δu_{I+1} is not a parameter of the two "
+               "patches at all. Counterexample: Δu = 1, 2, 3, a C^1 pair with ratio 1 : 2."),
+    claim(label="thm15/r1-corrected",
+          title="r = 1 corrected: C^1 iff Δu_I (b_{m,j} - b_{m-1,j}) = Δu_{I-1} "
+                "(b_{m+1,j} - b_{m,j}) for all j (collinear, ratio Δu_{I-1} : Δu_I, the same for all j)",
+          section=SEC7, printed="Izrek 15", where="corrects thm15/r1", kind=Kind.EQUIVALENCE,
+          statement=sp.Equivalent(sp.Symbol(r"C^1"), sp.Symbol(
+                        r"\Delta u_I(\mathbf{b}_{m,j}-\mathbf{b}_{m-1,j})=\Delta u_{I-1}"
+                        r"(\mathbf{b}_{m+1,j}-\mathbf{b}_{m,j})")), symbols={**SM, m: Natural(1)},
+          strategy=PairCheck(_thm15(1), "no general proof attempted: exact linear algebra for fixed "
+                             "degrees", cap=6, lo=(1, 0)), numeric=lambda S: _num_thm15_r1(S),
+          expect=Verdict.PROVED_FIXED, corrects=_id("thm15/r1"), uses=(_id("thm15"),),
+          note="The r = 1 case of thm15 (k = 0, 1), multiplied by Δu_{I-1} Δu_I > 0."),
 ]
 
 
@@ -528,13 +387,8 @@ def _num_thm15_r1(S):
 
 # claims whose argument the kernel cannot check yet: the verdict the kernel gives (an
 # earlier prover's proof stays in the record as untrusted evidence)
-CLAIMS = awaiting_kernel(
-    CLAIMS,
-    {
-        "eq4.17/coefficients": (
-            Verdict.NUMERIC_ONLY,
-            "a determinant is nonzero (the Bernstein-to-monomial matrix); the kernel has no "
-            "determinant certificate.",
-        ),
-    },
-)
+CLAIMS = awaiting_kernel(CLAIMS, {
+    "eq4.17/coefficients": (Verdict.NUMERIC_ONLY,
+        "a determinant is nonzero (the Bernstein-to-monomial matrix); the kernel has no "
+        "determinant certificate."),
+})

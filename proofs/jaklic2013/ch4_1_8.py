@@ -10,7 +10,6 @@ import sympy as sp
 from casteljau import numeric as nm
 from casteljau.model.claim import (
     Claim,
-    Kind,
     Verdict,
 )
 from casteljau.numeric import tensor as nt
@@ -49,22 +48,21 @@ def _subdiv_check(which: str) -> Callable:
         X = P.surface(net, x, y)
         if which == "u":
             left, right = _subdiv_u_nets(P, net, c_)
-            ok = P.surface(left, s_, y) == P.subs(X, {"u": c_ * s_}) and P.surface(right, s_, y) == P.subs(
-                X, {"u": c_ + s_ * (1 - c_)}
-            )
+            ok = (P.surface(left, s_, y) == P.subs(X, {"u": c_ * s_})
+                  and P.surface(right, s_, y) == P.subs(X, {"u": c_ + s_ * (1 - c_)}))
         elif which == "v":
             lo, hi = _subdiv_u_nets(P, _transpose(net), d_)
             lo, hi = _transpose(lo), _transpose(hi)
-            ok = P.surface(lo, x, t_) == P.subs(X, {"v": d_ * t_}) and P.surface(hi, x, t_) == P.subs(
-                X, {"v": d_ + t_ * (1 - d_)}
-            )
+            ok = (P.surface(lo, x, t_) == P.subs(X, {"v": d_ * t_})
+                  and P.surface(hi, x, t_) == P.subs(X, {"v": d_ + t_ * (1 - d_)}))
         else:
             ok = True
-            for half, umap in zip(_subdiv_u_nets(P, net, c_), (c_ * s_, c_ + s_ * (1 - c_)), strict=True):
-                for quarter, vmap in zip(
-                    _subdiv_u_nets(P, _transpose(half), d_), (d_ * t_, d_ + t_ * (1 - d_)), strict=True
-                ):
-                    ok = ok and P.surface(_transpose(quarter), s_, t_) == P.subs(X, {"u": umap, "v": vmap})
+            for half, umap in zip(_subdiv_u_nets(P, net, c_), (c_ * s_, c_ + s_ * (1 - c_)),
+                                  strict=True):
+                for quarter, vmap in zip(_subdiv_u_nets(P, _transpose(half), d_),
+                                         (d_ * t_, d_ + t_ * (1 - d_)), strict=True):
+                    ok = ok and P.surface(_transpose(quarter), s_, t_) == P.subs(
+                        X, {"u": umap, "v": vmap})
         return ok, None if ok else {"m": a, "n": cc_}
 
     return check
@@ -99,102 +97,62 @@ def _num_subdiv(S, which: str):
     s0, t0 = mpmath.mpf(1) / 3, mpmath.mpf(5) / 7
     if which == "u":
         left, right = nt.tensor_subdivide_u(net, cu)
-        return (
-            nm.rel_diff and _sum2(left, s0, t0) + _sum2(right, s0, t0),
-            _sum2(net, cu * s0, t0) + _sum2(net, cu + s0 * (1 - cu), t0),
-        )
+        return (nm.rel_diff and _sum2(left, s0, t0) + _sum2(right, s0, t0),
+                _sum2(net, cu * s0, t0) + _sum2(net, cu + s0 * (1 - cu), t0))
     if which == "v":
         lo, hi = nt.tensor_subdivide_v(net, cv)
-        return (
-            _sum2(lo, s0, t0) + _sum2(hi, s0, t0),
-            _sum2(net, s0, cv * t0) + _sum2(net, s0, cv + t0 * (1 - cv)),
-        )
+        return (_sum2(lo, s0, t0) + _sum2(hi, s0, t0),
+                _sum2(net, s0, cv * t0) + _sum2(net, s0, cv + t0 * (1 - cv)))
     out_l, out_r = (), ()
     for half, um in zip(nt.tensor_subdivide_u(net, cu), (cu * s0, cu + s0 * (1 - cu)), strict=True):
-        for quarter, vm in zip(nt.tensor_subdivide_v(half, cv), (cv * t0, cv + t0 * (1 - cv)), strict=True):
+        for quarter, vm in zip(nt.tensor_subdivide_v(half, cv), (cv * t0, cv + t0 * (1 - cv)),
+                               strict=True):
             out_l += _sum2(quarter, s0, t0)
             out_r += _sum2(net, um, vm)
     return out_l, out_r
 
 
-SUB_NOTE = (
-    "PROVED_FIXED for m, n <= 5 with the split parameter a symbol: the nets from the "
-    "curve subdivision of every polygon (3.26) give b(c s, v) and b(c + s(1-c), v) "
-    "exactly."
-)
+SUB_NOTE = ("PROVED_FIXED for m, n <= 5 with the split parameter a symbol: the nets from the "
+            "curve subdivision of every polygon (3.26) give b(c s, v) and b(c + s(1-c), v) "
+            "exactly.")
 CLAIMS: list[Claim] = [
-    claim(
-        label="tensor/subdivision/u",
-        title="subdivision along u = u^: subdividing every polygon b_{0,j}..b_{m,j} "
-        "at u^ gives the nets of the two subpatches",
-        section=SEC8,
-        printed="4.1.8",
-        where="vse vrstice kontrolne mreze vzamemo za kontrolne poligone ... razdelimo pri u = u^",
-        kind=Kind.IDENTITY,
-        statement=sp.Symbol(
-            r"\mathbf{b}_L(s,v)=\mathbf{b}(\hat u s,v),\ \mathbf{b}_R(s,v)="
-            r"\mathbf{b}(\hat u+s(1-\hat u),v)"
-        ),
-        symbols=IPTS,
-        strategy=PairCheck(_subdiv_check("u"), "no general proof attempted", cap=5),
-        numeric=lambda S: _num_subdiv(S, "u"),
-        expect=Verdict.PROVED_FIXED,
-        note=SUB_NOTE + " The text also says the rows are 'n-th degree' C^n curves; in the "
-        "(m, n) notation the rows in u have degree m (and the two halves of one "
-        "polynomial meet C^k for every k).",
-    ),
-    claim(
-        label="tensor/subdivision/v",
-        title="subdivision along v = v^ 'poteka podobno'",
-        section=SEC8,
-        printed="4.1.8",
-        where="Delitev vzdolz izoparametricne krivulje v = v^ poteka podobno",
-        kind=Kind.IDENTITY,
-        statement=sp.Symbol(
-            r"\mathbf{b}_L(u,t)=\mathbf{b}(u,\hat v t),\ \mathbf{b}_R(u,t)="
-            r"\mathbf{b}(u,\hat v+t(1-\hat v))"
-        ),
-        symbols=IPTS,
-        strategy=PairCheck(_subdiv_check("v"), "no general proof attempted", cap=5),
-        numeric=lambda S: _num_subdiv(S, "v"),
-        expect=Verdict.PROVED_FIXED,
-        note=SUB_NOTE,
-    ),
-    claim(
-        label="tensor/subdivision/four",
-        title="subdividing along u = u^ and then v = v^ gives the four subpatches",
-        section=SEC8,
-        printed="4.1.8",
-        where="ploskev razdelimo v stiri podploskve",
-        kind=Kind.IDENTITY,
-        statement=sp.Symbol(r"\mathbf{b}_{ab}(s,t)=\mathbf{b}(u_a(s),v_b(t))"),
-        symbols=IPTS,
-        strategy=PairCheck(_subdiv_check("four"), "no general proof attempted", cap=4),
-        numeric=lambda S: _num_subdiv(S, "four"),
-        expect=Verdict.PROVED_FIXED,
-        note="PROVED_FIXED for m, n <= 4.",
-    ),
-    claim(
-        label="tensor/subdivision/smooth",
-        title="the two subpatches of a subdivision at u = u^ meet with every "
-        "order k <= m: their rows satisfy the C^k conditions (3.61) with Δu_{I-1} = u^, "
-        "Δu_I = 1 - u^",
-        section=SEC8,
-        printed="4.1.8",
-        where="sta C^n na skupnem robu, torej morajo vse vrstice ... razreda C^n",
-        kind=Kind.IDENTITY,
-        statement=sp.Eq(
-            (1 - uh) ** k * sp.IndexedBase(r"\Delta^{k,0}\mathbf{b}^L")[m - k, j],
-            uh**k * sp.IndexedBase(r"\Delta^{k,0}\mathbf{b}^R")[0, j],
-        ),
-        symbols=IPTS,
-        strategy=PairCheck(_subdiv_smooth_check, "no general proof attempted", cap=5),
-        numeric=_num_subdiv_smooth,
-        expect=Verdict.PROVED_FIXED,
-        uses=(_id("tensor/subdivision/u"), _id("thm15")),
-        note="PROVED_FIXED for m, n <= 5 with u^ a symbol: (1 - u^)^k Δ^k b^L_{m-k,j} = "
-        "u^^k Δ^k b^R_{0,j} for all k <= m, j (the conditions of Izrek 15 multiplied by "
-        "(u^ (1 - u^))^k). The text says 'C^n' and rows of 'degree n': in the (m, n) "
-        "notation the rows in u have degree m, so C^m (every k <= m) is what is checked.",
-    ),
+    claim(label="tensor/subdivision/u",
+          title="subdivision along u = u^: subdividing every polygon b_{0,j}..b_{m,j} "
+                "at u^ gives the nets of the two subpatches", section=SEC8, printed="4.1.8",
+          where="vse vrstice kontrolne mreze vzamemo za kontrolne poligone ... razdelimo pri u = u^",
+          statement=sp.Symbol(r"\mathbf{b}_L(s,v)=\mathbf{b}(\hat u s,v),\ \mathbf{b}_R(s,v)="
+                              r"\mathbf{b}(\hat u+s(1-\hat u),v)"), symbols=IPTS,
+          strategy=PairCheck(_subdiv_check("u"), "no general proof attempted", cap=5),
+          numeric=lambda S: _num_subdiv(S, "u"), expect=Verdict.PROVED_FIXED,
+          note=SUB_NOTE + " The text also says the rows are 'n-th degree' C^n curves; in the "
+               "(m, n) notation the rows in u have degree m (and the two halves of one "
+               "polynomial meet C^k for every k)."),
+    claim(label="tensor/subdivision/v", title="subdivision along v = v^ 'poteka podobno'", section=SEC8,
+          printed="4.1.8", where="Delitev vzdolz izoparametricne krivulje v = v^ poteka podobno",
+          statement=sp.Symbol(r"\mathbf{b}_L(u,t)=\mathbf{b}(u,\hat v t),\ \mathbf{b}_R(u,t)="
+                              r"\mathbf{b}(u,\hat v+t(1-\hat v))"), symbols=IPTS,
+          strategy=PairCheck(_subdiv_check("v"), "no general proof attempted", cap=5),
+          numeric=lambda S: _num_subdiv(S, "v"), expect=Verdict.PROVED_FIXED, note=SUB_NOTE),
+    claim(label="tensor/subdivision/four",
+          title="subdividing along u = u^ and then v = v^ gives the four subpatches", section=SEC8,
+          printed="4.1.8", where="ploskev razdelimo v stiri podploskve",
+          statement=sp.Symbol(r"\mathbf{b}_{ab}(s,t)=\mathbf{b}(u_a(s),v_b(t))"), symbols=IPTS,
+          strategy=PairCheck(_subdiv_check("four"), "no general proof attempted", cap=4),
+          numeric=lambda S: _num_subdiv(S, "four"), expect=Verdict.PROVED_FIXED,
+          note="PROVED_FIXED for m, n <= 4."),
+    claim(label="tensor/subdivision/smooth",
+          title="the two subpatches of a subdivision at u = u^ meet with every "
+                "order k <= m: their rows satisfy the C^k conditions (3.61) with Δu_{I-1} = u^, "
+                "Δu_I = 1 - u^", section=SEC8, printed="4.1.8",
+          where="sta C^n na skupnem robu, torej morajo vse vrstice ... "
+                "razreda C^n",
+          statement=sp.Eq((1 - uh) ** k * sp.IndexedBase(r"\Delta^{k,0}\mathbf{b}^L")[m - k, j],
+                          uh**k * sp.IndexedBase(r"\Delta^{k,0}\mathbf{b}^R")[0, j]), symbols=IPTS,
+          strategy=PairCheck(_subdiv_smooth_check, "no general proof attempted", cap=5),
+          numeric=_num_subdiv_smooth, expect=Verdict.PROVED_FIXED,
+          uses=(_id("tensor/subdivision/u"), _id("thm15")),
+          note="PROVED_FIXED for m, n <= 5 with u^ a symbol: (1 - u^)^k Δ^k b^L_{m-k,j} = "
+               "u^^k Δ^k b^R_{0,j} for all k <= m, j (the conditions of Izrek 15 multiplied by "
+               "(u^ (1 - u^))^k). The text says 'C^n' and rows of 'degree n': in the (m, n) "
+               "notation the rows in u have degree m, so C^m (every k <= m) is what is checked."),
 ]

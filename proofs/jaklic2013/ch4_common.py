@@ -68,6 +68,8 @@ def _id(label: str) -> str:
     return f"{KEY}:{label}"
 
 
+
+
 # -- numeric helpers (mpmath and casteljau.numeric only) --------------------------------------
 def _rng(S, tag: str) -> random.Random:
     key = sorted((kk, str(vv)) for kk, vv in S.exact.items() if not isinstance(vv, tuple))
@@ -77,18 +79,14 @@ def _rng(S, tag: str) -> random.Random:
 def _rnet(S, mm: int, nn: int, tag: str = "b", dim: int = 3) -> list[list[tuple]]:
     """A seeded random net of degree (mm, nn) (exact Fractions) for the sample S."""
     rng = _rng(S, tag)
-    return [
-        [
-            tuple(Fraction(rng.randint(-400, 400), rng.randint(1, 97)) for _ in range(dim))
-            for _ in range(nn + 1)
-        ]
-        for _ in range(mm + 1)
-    ]
+    return [[tuple(Fraction(rng.randint(-400, 400), rng.randint(1, 97)) for _ in range(dim))
+             for _ in range(nn + 1)] for _ in range(mm + 1)]
 
 
 def _rweights(S, mm: int, nn: int, tag: str = "w") -> list[list[Fraction]]:
     rng = _rng(S, tag)
-    return [[Fraction(rng.randint(1, 400), rng.randint(1, 97)) for _ in range(nn + 1)] for _ in range(mm + 1)]
+    return [[Fraction(rng.randint(1, 400), rng.randint(1, 97)) for _ in range(nn + 1)]
+            for _ in range(mm + 1)]
 
 
 def _bs(deg: int, kk: int, x) -> mpmath.mpf:
@@ -98,14 +96,9 @@ def _bs(deg: int, kk: int, x) -> mpmath.mpf:
 def _sum2(net, x, y) -> tuple:
     """sum_i sum_j net[i][j] B_i^m(x) B_j^n(y), written out here (not the module's function)."""
     mm, nn = len(net) - 1, len(net[0]) - 1
-    return tuple(
-        mpmath.fsum(
-            _bs(mm, a, x) * _bs(nn, q, y) * nm.to_mpf(net[a][q][d])
-            for a in range(mm + 1)
-            for q in range(nn + 1)
-        )
-        for d in range(len(net[0][0]))
-    )
+    return tuple(mpmath.fsum(_bs(mm, a, x) * _bs(nn, q, y) * nm.to_mpf(net[a][q][d])
+                             for a in range(mm + 1) for q in range(nn + 1))
+                 for d in range(len(net[0][0])))
 
 
 def _vec(p) -> tuple:
@@ -119,9 +112,8 @@ def _lin(*terms) -> tuple:
 
 
 # -- exact helpers ----------------------------------------------------------------------------
-def _sum_pairs(
-    lhs: sp.Expr, rhs: sp.Expr, cont: tuple, cap: int = 8, lo=(0, 0), extra: dict | None = None
-) -> PairCheck:
+def _sum_pairs(lhs: sp.Expr, rhs: sp.Expr, cont: tuple, cap: int = 8, lo=(0, 0),
+               extra: dict | None = None) -> PairCheck:
     """Exact check of a statement in m, n (SymPy sums) on flint, for every m, n <= cap."""
 
     def check(a: int, cc: int) -> tuple[bool, dict | None]:

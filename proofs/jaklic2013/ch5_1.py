@@ -218,206 +218,119 @@ def _affmap_num(S: Any) -> tuple:
 
 
 CLAIMS: list[Claim] = [
-    claim(
-        label="eq5.1",
-        title="(5.1): p = u a + v b + w c, u + v + w = 1 has a unique solution for "
-        "non-collinear a, b, c (the determinant is 2 pl(a, b, c) != 0)",
-        section=S51,
-        printed="(5.1)",
-        where="barycentric coordinates",
-        kind=Kind.IDENTITY,
-        statement=eq(
-            sym(
-                r"\det\begin{pmatrix}\mathbf{a}&\mathbf{b}&\mathbf{c}"
-                r"\\1&1&1\end{pmatrix}"
-            ),
-            2 * sym(r"\mathrm{pl}(a,b,c)"),
-        ),
-        latex=r"\det\begin{pmatrix}a_x&b_x&c_x\\a_y&b_y&c_y\\1&1&1\end{pmatrix} = "
-        r"2\,\mathrm{pl}(\mathbf{a},\mathbf{b},\mathbf{c}) \neq 0",
-        symbols=REAL_PTS,
-        strategy=EQ51,
-        numeric=_num51,
-        expect=Verdict.PROVED_GENERAL,
-        note="Existence and uniqueness of (u, v, w) is the invertibility of this 3x3 system; its "
-        "determinant is twice the signed area, nonzero exactly for non-collinear points.",
-    ),
-    claim(
-        label="eq5.1/sign",
-        title="AS PRINTED: points inside the triangle have positive coordinates, the "
-        "other points have some negative coordinate",
-        section=S51,
-        printed="definition after (5.1)",
-        where="Točke znotraj trikotnika ... pozitivne ..., ostale ... negativno",
-        kind=Kind.EQUIVALENCE,
-        statement=sym(r"\mathbf{p}\ \text{inside} \Rightarrow u,v,w>0;\ \text{otherwise some} < 0"),
-        symbols={},
-        strategy=Witness(
-            _sign_witness,
-            "p = a (a vertex): coordinates (1, 0, 0)",
-            bool_check(_sign_trial(True), 6),
-            universal=True,
-        ),
-        numeric=None,
-        expect=Verdict.REFUTED,
-        corrected_by=f"{KEY}:eq5.1/sign-corrected",
-        note="False on the boundary under either reading of 'inside': a vertex has coordinates "
-        "(1, 0, 0) -- not all positive (closed triangle) and none negative (open triangle).",
-    ),
-    claim(
-        label="eq5.1/sign-corrected",
-        title="Open triangle <=> u, v, w > 0; closed triangle <=> u, v, w >= 0; "
-        "outside the closed triangle <=> some coordinate < 0",
-        section=S51,
-        printed="definition after (5.1)",
-        where="corrected",
-        kind=Kind.EQUIVALENCE,
-        statement=sym(
-            r"\mathbf{p}\in\triangle^\circ\iff u,v,w>0,\ \mathbf{p}\in\triangle\iff "
-            r"u,v,w\ge0"
-        ),
-        symbols={},
-        strategy=Argued(
-            Deduction(
-                (f"{KEY}:eq5.1",),
-                "The closed triangle is {u a + v b + w c : u, v, w >= 0, u + v + w = 1} and its "
-                "interior the same set with > 0; by the uniqueness of (5.1) (eq5.1) the "
-                "coordinates of p are these coefficients, so the three equivalences hold.",
-            ),
-            NumericOnly("half-plane test", bool_check(_sign_trial(False), 60)),
-        ),
-        numeric=None,
-        expect=Verdict.PROVED_GENERAL,
-        corrects=f"{KEY}:eq5.1/sign",
-        uses=(f"{KEY}:eq5.1",),
-        note="Numeric check: a half-plane test independent of (5.2) at vertices, edge points, "
-        "interior and exterior points.",
-    ),
-    claim(
-        label="eq5.2",
-        title="(5.2): u = pl(p,b,c)/pl(a,b,c), v = pl(a,p,c)/pl(a,b,c), w = pl(a,b,p)/pl(a,b,c)",
-        section=S51,
-        printed="(5.2)",
-        where="Cramer's rule",
-        kind=Kind.IDENTITY,
-        statement=eq(sym(r"u\mathbf{a}+v\mathbf{b}+w\mathbf{c}"), sym(r"\mathbf{p}")),
-        latex=r"u = \frac{\mathrm{pl}(\mathbf{p},\mathbf{b},\mathbf{c})}{\mathrm{pl}(\mathbf{a},"
-        r"\mathbf{b},\mathbf{c})},\ v = \frac{\mathrm{pl}(\mathbf{a},\mathbf{p},\mathbf{c})}"
-        r"{\mathrm{pl}(\mathbf{a},\mathbf{b},\mathbf{c})},\ w = \frac{\mathrm{pl}(\mathbf{a},"
-        r"\mathbf{b},\mathbf{p})}{\mathrm{pl}(\mathbf{a},\mathbf{b},\mathbf{c})}",
-        symbols=REAL_PTS,
-        strategy=AllOf(
-            (
-                PolyIdentity(
-                    BARY[0] * ax + BARY[1] * bx + BARY[2] * cx, px, (*PLANE, px, py), nonzero=NONDEGENERATE
-                ),
-                PolyIdentity(
-                    BARY[0] * ay + BARY[1] * by + BARY[2] * cy, py, (*PLANE, px, py), nonzero=NONDEGENERATE
-                ),
-                PolyIdentity(BARY[0] + BARY[1] + BARY[2], sp.S.One, (*PLANE, px, py), nonzero=NONDEGENERATE),
-            )
-        ),
-        numeric=_num52,
-        expect=Verdict.PROVED_GENERAL,
-        uses=(f"{KEY}:eq5.1",),
-        note="Proved: these u, v, w satisfy u a + v b + w c = p (both coordinates) and "
-        "u + v + w = 1 identically; by eq5.1 they are the coordinates.",
-    ),
-    claim(
-        label="bary/affine/step1",
-        title="Affine invariance, line 1 -> 2: A p + z = A(u a + v b + w c) + (u+v+w) z",
-        section=S51,
-        printed="proof of affine invariance",
-        where="line 2 (uses u + v + w = 1)",
-        kind=Kind.IDENTITY,
-        statement=eq(
-            sym(r"A\mathbf{p}+\mathbf{z}"), sym(r"A(u\mathbf{a}+v\mathbf{b}+w\mathbf{c})+(u+v+w)\mathbf{z}")
-        ),
-        symbols={},
-        strategy=_affine_parts(AFF_L1, AFF_L2, AFF_CONT, ONE),
-        numeric=_aff_num(0, 1, True),
-        expect=Verdict.PROVED_GENERAL,
-        note="p = u a + v b + w c with u + v + w = 1 (substituted w = 1 - u - v); A 3x3, z in R^3.",
-    ),
-    claim(
-        label="bary/affine/step2",
-        title="Affine invariance, line 2 -> 3: distribute",
-        section=S51,
-        printed="proof of affine invariance",
-        where="line 3",
-        kind=Kind.IDENTITY,
-        statement=eq(
-            sym(r"A(u\mathbf{a}+v\mathbf{b}+w\mathbf{c})+(u+v+w)\mathbf{z}"),
-            sym(r"uA\mathbf{a}+vA\mathbf{b}+wA\mathbf{c}+u\mathbf{z}+v\mathbf{z}+w\mathbf{z}"),
-        ),
-        symbols={},
-        strategy=_affine_parts(AFF_L2, AFF_L3, AFF_CONT),
-        numeric=_aff_num(1, 2, False),
-        expect=Verdict.PROVED_GENERAL,
-    ),
-    claim(
-        label="bary/affine/step3",
-        title="Affine invariance, line 3 -> 4: = u Phi(a) + v Phi(b) + w Phi(c)",
-        section=S51,
-        printed="proof of affine invariance",
-        where="line 4",
-        kind=Kind.IDENTITY,
-        statement=eq(
-            sym(r"uA\mathbf{a}+vA\mathbf{b}+wA\mathbf{c}+u\mathbf{z}+v\mathbf{z}+w\mathbf{z}"),
-            sym(r"u\Phi\mathbf{a}+v\Phi\mathbf{b}+w\Phi\mathbf{c}"),
-        ),
-        symbols={},
-        strategy=_affine_parts(AFF_L3, AFF_L4, AFF_CONT),
-        numeric=_aff_num(2, 3, False),
-        expect=Verdict.PROVED_GENERAL,
-    ),
-    claim(
-        label="bary/affine",
-        title="Barycentric coordinates are affinely invariant: Phi(p) = u Phi(a) + v Phi(b) + "
-        "w Phi(c) for u + v + w = 1",
-        section=S51,
-        printed="affine invariance",
-        where="conclusion",
-        kind=Kind.IDENTITY,
-        statement=eq(sym(r"\Phi(\mathbf{p})"), sym(r"u\Phi\mathbf{a}+v\Phi\mathbf{b}+w\Phi\mathbf{c}")),
-        symbols={},
-        strategy=_affine_parts(AFF_L1, AFF_L4, AFF_CONT, ONE),
-        numeric=_aff_num(0, 3, True),
-        expect=Verdict.PROVED_GENERAL,
-        uses=(f"{KEY}:bary/affine/step1", f"{KEY}:bary/affine/step2", f"{KEY}:bary/affine/step3"),
-    ),
-    claim(
-        label="eq5.3",
-        title="(5.3): p(u) = u p1 + v p2 + w p3, u + v + w = 1, lies in the plane of p1, p2, p3",
-        section=S51,
-        printed="(5.3)",
-        where="linear interpolation",
-        kind=Kind.IDENTITY,
-        statement=eq(
-            sym(r"\det[\mathbf{p}-\mathbf{p}_1,\mathbf{p}_2-\mathbf{p}_1,\mathbf{p}_3-\mathbf{p}_1]"), 0
-        ),
-        symbols={},
-        strategy=PolyIdentity(DET53, sp.S.Zero, (*P1, *P2, *P3, u, v)),
-        numeric=_plane_num,
-        expect=Verdict.PROVED_GENERAL,
-    ),
-    claim(
-        label="eq5.3/affine-map",
-        title="Linear interpolation (5.3) composed with (5.2) is an affine map of the "
-        "domain triangle: p(lambda x + (1-lambda) y) = lambda p(x) + (1-lambda) p(y)",
-        section=S51,
-        printed="after (5.3)",
-        where="je linearna interpolacija afina preslikava",
-        kind=Kind.IDENTITY,
-        statement=eq(
-            sym(r"\mathbf{p}(\lambda x+(1-\lambda)y)"), sym(r"\lambda\mathbf{p}(x)+(1-\lambda)\mathbf{p}(y)")
-        ),
-        symbols={},
-        strategy=AFFMAP,
-        numeric=_affmap_num,
-        expect=Verdict.PROVED_GENERAL,
-        uses=(f"{KEY}:eq5.2",),
-    ),
+    claim(label="eq5.1",
+          title="(5.1): p = u a + v b + w c, u + v + w = 1 has a unique solution for "
+                "non-collinear a, b, c (the determinant is 2 pl(a, b, c) != 0)", section=S51, printed="(5.1)",
+          where="barycentric coordinates",
+          statement=eq(
+                        sym(
+                            r"\det\begin{pmatrix}\mathbf{a}&\mathbf{b}&\mathbf{c}"
+                            r"\\1&1&1\end{pmatrix}"
+                        ),
+                        2 * sym(r"\mathrm{pl}(a,b,c)"),
+                    ),
+          latex=r"\det\begin{pmatrix}a_x&b_x&c_x\\a_y&b_y&c_y\\1&1&1\end{pmatrix} = "
+                r"2\,\mathrm{pl}(\mathbf{a},\mathbf{b},\mathbf{c}) \neq 0", symbols=REAL_PTS, strategy=EQ51,
+          numeric=_num51, expect=Verdict.PROVED_GENERAL,
+          note="Existence and uniqueness of (u, v, w) is the invertibility of this 3x3 system; its "
+               "determinant is twice the signed area, nonzero exactly for non-collinear points."),
+    claim(label="eq5.1/sign",
+          title="AS PRINTED: points inside the triangle have positive coordinates, the "
+                "other points have some negative coordinate", section=S51, printed="definition after (5.1)",
+          where="Točke znotraj trikotnika ... pozitivne ..., ostale ... negativno", kind=Kind.EQUIVALENCE,
+          statement=sym(r"\mathbf{p}\ \text{inside} \Rightarrow u,v,w>0;\ \text{otherwise some} < 0"),
+          symbols={},
+          strategy=Witness(
+                       _sign_witness,
+                       "p = a (a vertex): coordinates (1, 0, 0)",
+                       bool_check(_sign_trial(True), 6),
+                       universal=True,
+                   ), expect=Verdict.REFUTED, corrected_by=f"{KEY}:eq5.1/sign-corrected",
+          note="False on the boundary under either reading of 'inside': a vertex has coordinates "
+               "(1, 0, 0) -- not all positive (closed triangle) and none negative (open triangle)."),
+    claim(label="eq5.1/sign-corrected",
+          title="Open triangle <=> u, v, w > 0; closed triangle <=> u, v, w >= 0; "
+                "outside the closed triangle <=> some coordinate < 0", section=S51,
+          printed="definition after (5.1)", where="corrected", kind=Kind.EQUIVALENCE,
+          statement=sym(
+                        r"\mathbf{p}\in\triangle^\circ\iff u,v,w>0,\ \mathbf{p}\in\triangle\iff "
+                        r"u,v,w\ge0"
+                    ), symbols={},
+          strategy=Argued(
+                       Deduction(
+                           (f"{KEY}:eq5.1",),
+                           "The closed triangle is {u a + v b + w c : u, v, w >= 0, u + v + w = 1} and its "
+                           "interior the same set with > 0; by the uniqueness of (5.1) (eq5.1) the "
+                           "coordinates of p are these coefficients, so the three equivalences hold.",
+                       ),
+                       NumericOnly("half-plane test", bool_check(_sign_trial(False), 60)),
+                   ), expect=Verdict.PROVED_GENERAL, corrects=f"{KEY}:eq5.1/sign", uses=(f"{KEY}:eq5.1",),
+          note="Numeric check: a half-plane test independent of (5.2) at vertices, edge points, "
+               "interior and exterior points."),
+    claim(label="eq5.2",
+          title="(5.2): u = pl(p,b,c)/pl(a,b,c), v = pl(a,p,c)/pl(a,b,c), w = pl(a,b,p)/pl(a,b,c)",
+          section=S51, printed="(5.2)", where="Cramer's rule",
+          statement=eq(sym(r"u\mathbf{a}+v\mathbf{b}+w\mathbf{c}"), sym(r"\mathbf{p}")),
+          latex=r"u = \frac{\mathrm{pl}(\mathbf{p},\mathbf{b},\mathbf{c})}{\mathrm{pl}(\mathbf{a},"
+                r"\mathbf{b},\mathbf{c})},\ v = \frac{\mathrm{pl}(\mathbf{a},\mathbf{p},\mathbf{c})}"
+                r"{\mathrm{pl}(\mathbf{a},\mathbf{b},\mathbf{c})},\ w = \frac{\mathrm{pl}(\mathbf{a},"
+                r"\mathbf{b},\mathbf{p})}{\mathrm{pl}(\mathbf{a},\mathbf{b},\mathbf{c})}", symbols=REAL_PTS,
+          strategy=AllOf(
+                       (
+                           PolyIdentity(BARY[0] * ax + BARY[1] * bx + BARY[2] * cx, px, (*PLANE, px, py),
+                                        nonzero=NONDEGENERATE),
+                           PolyIdentity(BARY[0] * ay + BARY[1] * by + BARY[2] * cy, py, (*PLANE, px, py),
+                                        nonzero=NONDEGENERATE),
+                           PolyIdentity(BARY[0] + BARY[1] + BARY[2], sp.S.One, (*PLANE, px, py),
+                                        nonzero=NONDEGENERATE),
+                       )
+                   ), numeric=_num52, expect=Verdict.PROVED_GENERAL, uses=(f"{KEY}:eq5.1",),
+          note="Proved: these u, v, w satisfy u a + v b + w c = p (both coordinates) and "
+               "u + v + w = 1 identically; by eq5.1 they are the coordinates."),
+    claim(label="bary/affine/step1",
+          title="Affine invariance, line 1 -> 2: A p + z = A(u a + v b + w c) + (u+v+w) z", section=S51,
+          printed="proof of affine invariance", where="line 2 (uses u + v + w = 1)",
+          statement=eq(sym(r"A\mathbf{p}+\mathbf{z}"),
+                       sym(r"A(u\mathbf{a}+v\mathbf{b}+w\mathbf{c})+(u+v+w)\mathbf{z}")),
+          symbols={}, strategy=_affine_parts(AFF_L1, AFF_L2, AFF_CONT, ONE), numeric=_aff_num(0, 1, True),
+          expect=Verdict.PROVED_GENERAL,
+          note="p = u a + v b + w c with u + v + w = 1 (substituted w = 1 - u - v); A 3x3, z in R^3."),
+    claim(label="bary/affine/step2", title="Affine invariance, line 2 -> 3: distribute", section=S51,
+          printed="proof of affine invariance", where="line 3",
+          statement=eq(
+                        sym(r"A(u\mathbf{a}+v\mathbf{b}+w\mathbf{c})+(u+v+w)\mathbf{z}"),
+                        sym(r"uA\mathbf{a}+vA\mathbf{b}+wA\mathbf{c}+u\mathbf{z}+v\mathbf{z}+w\mathbf{z}"),
+                    ), symbols={}, strategy=_affine_parts(AFF_L2, AFF_L3, AFF_CONT),
+          numeric=_aff_num(1, 2, False), expect=Verdict.PROVED_GENERAL),
+    claim(label="bary/affine/step3", title="Affine invariance, line 3 -> 4: = u Phi(a) + v Phi(b) + w Phi(c)",
+          section=S51, printed="proof of affine invariance", where="line 4",
+          statement=eq(
+                        sym(r"uA\mathbf{a}+vA\mathbf{b}+wA\mathbf{c}+u\mathbf{z}+v\mathbf{z}+w\mathbf{z}"),
+                        sym(r"u\Phi\mathbf{a}+v\Phi\mathbf{b}+w\Phi\mathbf{c}"),
+                    ), symbols={}, strategy=_affine_parts(AFF_L3, AFF_L4, AFF_CONT),
+          numeric=_aff_num(2, 3, False), expect=Verdict.PROVED_GENERAL),
+    claim(label="bary/affine",
+          title="Barycentric coordinates are affinely invariant: Phi(p) = u Phi(a) + v Phi(b) + "
+                "w Phi(c) for u + v + w = 1", section=S51, printed="affine invariance", where="conclusion",
+          statement=eq(sym(r"\Phi(\mathbf{p})"), sym(r"u\Phi\mathbf{a}+v\Phi\mathbf{b}+w\Phi\mathbf{c}")),
+          symbols={}, strategy=_affine_parts(AFF_L1, AFF_L4, AFF_CONT, ONE), numeric=_aff_num(0, 3, True),
+          expect=Verdict.PROVED_GENERAL,
+          uses=(f"{KEY}:bary/affine/step1", f"{KEY}:bary/affine/step2", f"{KEY}:bary/affine/step3")),
+    claim(label="eq5.3",
+          title="(5.3): p(u) = u p1 + v p2 + w p3, u + v + w = 1, lies in the plane of p1, p2, p3",
+          section=S51, printed="(5.3)", where="linear interpolation",
+          statement=eq(sym(r"\det[\mathbf{p}-\mathbf{p}_1,\mathbf{p}_2-\mathbf{p}_1,"
+                           r"\mathbf{p}_3-\mathbf{p}_1]"), 0),
+          symbols={}, strategy=PolyIdentity(DET53, sp.S.Zero, (*P1, *P2, *P3, u, v)), numeric=_plane_num,
+          expect=Verdict.PROVED_GENERAL),
+    claim(label="eq5.3/affine-map",
+          title="Linear interpolation (5.3) composed with (5.2) is an affine map of the "
+                "domain triangle: p(lambda x + (1-lambda) y) = lambda p(x) + (1-lambda) p(y)", section=S51,
+          printed="after (5.3)", where="je linearna interpolacija afina preslikava",
+          statement=eq(sym(r"\mathbf{p}(\lambda x+(1-\lambda)y)"),
+                       sym(r"\lambda\mathbf{p}(x)+(1-\lambda)\mathbf{p}(y)")),
+          symbols={}, strategy=AFFMAP, numeric=_affmap_num, expect=Verdict.PROVED_GENERAL,
+          uses=(f"{KEY}:eq5.2",)),
 ]
 
 
@@ -439,33 +352,20 @@ def _fig51_num(digits: int, seed: int) -> NumericOutcome:
 
 CLAIMS.insert(
     before(CLAIMS, "eq5.2"),
-    claim(
-        label="fig5.1",
-        title="Slika 5.1: p = (0.3, 0.2, 0.5) and r = (-0.3, 0.5, 0.8) are barycentric coordinates "
-        "(sum 1); p is inside, r outside",
-        section=S51,
-        printed="Slika 5.1",
-        where="caption",
-        kind=Kind.CLASSIFICATION,
-        statement=sym(r"(0.3,0.2,0.5),\ (-0.3,0.5,0.8)"),
-        symbols={},
-        strategy=Witness(_fig51, "the two printed triples", _fig51_num),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-        uses=(f"{KEY}:eq5.1/sign-corrected",),
-        note="Only the printed coordinates are checked (the figure's points are not in the text).",
-    ),
+    claim(label="fig5.1",
+          title="Slika 5.1: p = (0.3, 0.2, 0.5) and r = (-0.3, 0.5, 0.8) are barycentric coordinates "
+                "(sum 1); p is inside, r outside", section=S51, printed="Slika 5.1", where="caption",
+          kind=Kind.CLASSIFICATION, statement=sym(r"(0.3,0.2,0.5),\ (-0.3,0.5,0.8)"), symbols={},
+          strategy=Witness(_fig51, "the two printed triples", _fig51_num), expect=Verdict.PROVED_FIXED,
+          uses=(f"{KEY}:eq5.1/sign-corrected",),
+          note="Only the printed coordinates are checked (the figure's points are not in the text)."),
 )
 
 
 # claims whose argument the kernel cannot check yet: the verdict the kernel gives (an
 # earlier prover's proof stays in the record as untrusted evidence)
-CLAIMS = awaiting_kernel(
-    CLAIMS,
-    {
-        "fig5.1": (
-            Verdict.NUMERIC_ONLY,
-            "one concrete configuration (sums and signs of explicit rationals) decided outside the kernel.",
-        ),
-    },
-)
+CLAIMS = awaiting_kernel(CLAIMS, {
+    "fig5.1": (Verdict.NUMERIC_ONLY,
+        "one concrete configuration (sums and signs of explicit rationals) decided outside the "
+        "kernel."),
+})

@@ -440,285 +440,177 @@ def _n_530c(rng: random.Random) -> list:
 
 RB = sym(r"\mathbf{b}^n(\mathbf{u})")
 CLAIMS: list[Claim] = [
-    claim(
-        label="eq5.27",
-        title="(5.27): the rational patch is the projection of the polynomial patch with control "
-        "points (w_i b_i, w_i) of E^4 to w = 1",
-        section=S510,
-        printed="(5.27)",
-        where="rational triangular patch",
-        kind=Kind.IDENTITY,
-        statement=eq(
-            RB,
-            sym(
-                r"\frac{\sum w_{\mathbf{i}}\mathbf{b}_{\mathbf{i}}B^n_{\mathbf{i}}}"
-                r"{\sum w_{\mathbf{i}}B^n_{\mathbf{i}}}"
-            ),
-        ),
-        symbols=dict(NAT),
-        strategy=PerDegree(
-            _b_527,
-            "de Casteljau of the lifted net, projected",
-            check_all(_n_527),
-            hi=4,
-            positive=tuple(),
-            domains=TRI_UV,
-        ),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-        uses=(f"{KEY}:eq5.11",),
-    ),
-    claim(
-        label="eq5.27/convex",
-        title="With positive weights the rational patch has the convex hull property "
-        "(its weights w_i B_i / sum w B are >= 0 and sum to 1 on the triangle)",
-        section=S510,
-        printed="after (5.27)",
-        where="lastnost konveksne ovojnice",
-        kind=Kind.INEQUALITY,
-        statement=sym(r"\frac{w_{\mathbf{i}}B^n_{\mathbf{i}}}{\sum w B}\ge0,\ \sum=1"),
-        symbols=_UV,
-        strategy=AllOf(
-            (
-                PerDegree(_b_527c, "the weights sum to 1", check_all(lambda rng: [])),
-                Nonnegative(
-                    tuple(sp.expand(sB(key, U1)) for deg in range(1, 5) for key in keys(deg)), Simplex(u, v)
-                ),
-            )
-        ),
-        numeric=_n_527c,
-        expect=Verdict.PROVED_FIXED,
-        note="Sum = 1 exactly for n <= max_n; B_i^n >= 0 on the triangle by Bernstein certificates "
-        "for n = 1..4, times positive weights.",
-    ),
-    claim(
-        label="eq5.27/affine",
-        title="With positive weights the rational patch is affinely invariant",
-        section=S510,
-        printed="after (5.27)",
-        where="invariantnosti za afine preslikave",
-        kind=Kind.IDENTITY,
-        statement=eq(sym(r"\Phi(\mathbf{b}^n(\mathbf{u}))"), sym(r"(\Phi\mathbf{b})^n(\mathbf{u})")),
-        symbols=dict(NAT),
-        strategy=PerDegree(_b_527a, "points in R^2, A, z symbolic", check_all(_n_527a), hi=3, domains=TRI_UV),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-    ),
-    claim(
-        label="eq5.28",
-        title="(5.28): the rational de Casteljau algorithm gives the point (5.27)",
-        section=S510,
-        printed="(5.28)",
-        where="rational de Casteljau",
-        kind=Kind.IDENTITY,
-        statement=eq(sym(r"\mathbf{b}^n_{\mathbf{0}}(\mathbf{u})"), RB),
-        symbols=dict(NAT),
-        strategy=PerDegree(
-            _b_528, "symbolic points and positive weights", check_all(_n_528), hi=3, domains=TRI_UV
-        ),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-        uses=(f"{KEY}:eq5.27",),
-    ),
-    claim(
-        label="eq5.28/levels",
-        title="The intermediate points of (5.28) are projections of the 4D de Casteljau "
-        "points: w_i^r b_i^r and w_i^r are the polynomial schemes of (w b) and w",
-        section=S510,
-        printed="after (5.28)",
-        where="s pomočjo projekcij vmesnih točk",
-        kind=Kind.IDENTITY,
-        statement=eq(sym(r"w^r_{\mathbf{i}}\mathbf{b}^r_{\mathbf{i}}"), sym(r"(w\mathbf{b})^r_{\mathbf{i}}")),
-        symbols=dict(NAT),
-        strategy=PerDegree(_b_528l, "every level", check_all(_n_528l), hi=3),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-    ),
-    claim(
-        label="tri/weight-points",
-        title="Weight points q_i, |i| = n - 1: affine combinations of b_{i+e1}, b_{i+e2}, "
-        "b_{i+e3} (weights summing to 1)",
-        section=S510,
-        printed="§5.10",
-        where="utežne točke q_i",
-        kind=Kind.DEFINITION,
-        statement=eq(
-            sym(r"\mathbf{q}_{\mathbf{i}}"),
-            sym(
-                r"\frac{\sum_m w_{\mathbf{i}+\mathbf{e}_m}\mathbf{b}_{\mathbf{i}+\mathbf{e}_m}}"
-                r"{\sum_m w_{\mathbf{i}+\mathbf{e}_m}}"
-            ),
-        ),
-        symbols=dict(NAT),
-        strategy=PerDegree(_b_wp, "weights sum to 1", check_all(_n_wp)),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-    ),
-    claim(
-        label="tri/n2/p-on-segments",
-        title="AS PRINTED (n = 2): p = (w011 b011 + w101 b101 + w110 b110)/(w011 + w101 + "
-        "w110) lies on the segments q001-b110, q010-b101, q100-b011",
-        section=S510,
-        printed="n = 2 example",
-        where="leži na presečišču daljic",
-        kind=Kind.CLASSIFICATION,
-        statement=sym(
-            r"\mathbf{p}\in\overline{\mathbf{q}_{001}\mathbf{b}_{110}}\cap"
-            r"\overline{\mathbf{q}_{010}\mathbf{b}_{101}}\cap\overline{\mathbf{q}_{100}\mathbf{b}_{011}}"
-        ),
-        symbols={},
-        strategy=Witness(
-            _segments_witness,
-            "a concrete net in E^3 with positive weights",
-            bool_check(_n_segments, 10),
-            universal=True,
-        ),
-        numeric=None,
-        expect=Verdict.REFUTED,
-        corrected_by=f"{KEY}:tri/n2/p-on-segments-corrected",
-        note="With the weight points q_i of the text (three-point combinations, q_001 involves "
-        "b_002) the segment q_001 b_110 leaves the plane of b_011, b_101, b_110 unless it "
-        "ends at b_110, so p is not on it. The concurrency holds for the edge weight points "
-        "of the inner triangle (Ceva).",
-    ),
-    claim(
-        label="tri/n2/p-on-segments-corrected",
-        title="p lies on each segment from b_110 (b_101, b_011) to the weight "
-        "point of the opposite edge of the inner triangle, e.g. (w101 b101 + w011 b011)/(w101 + w011)",
-        section=S510,
-        printed="n = 2 example",
-        where="corrected (Ceva)",
-        kind=Kind.IDENTITY,
-        statement=eq(
-            P_N2,
-            sym(
-                r"\lambda\mathbf{b}_{110}+(1-\lambda)\frac{w_{101}\mathbf{b}_{101}+w_{011}\mathbf{b}_{011}}"
-                r"{w_{101}+w_{011}}"
-            ),
-        ),
-        symbols={},
-        strategy=AllOf(tuple(PolyIdentity(P_N2, _ceva(opp), (*Wp.values(), *Bp.values())) for opp in _IN)),
-        numeric=_n_ceva,
-        expect=Verdict.PROVED_GENERAL,
-        corrects=f"{KEY}:tri/n2/p-on-segments",
-        note="lambda = w110/(w011 + w101 + w110) in (0, 1) for positive weights: p is on the open "
-        "segment; likewise for the other two vertices.",
-    ),
-    claim(
-        label="tri/n2/arbitrary-q",
-        title="For arbitrarily chosen weight points no weights exist (n = 2): a concrete "
-        "configuration whose weight-point equations have only the zero solution",
-        section=S510,
-        printed="n = 2 example",
-        where="s poljubno določenimi utežnimi točkami ne moremo najti ustrezne množice uteži",
-        kind=Kind.CLASSIFICATION,
-        statement=sym(r"\nexists w_{\mathbf{i}}>0:\ \mathbf{q}_{\mathbf{i}}\ \text{as chosen}"),
-        symbols={},
-        strategy=Witness(
-            _arbitrary_q,
-            "planar net, q_100 and q_010 the centroids of their triangles, q_001 with "
-            "barycentric coordinates (1/2, 1/4, 1/4)",
-            bool_check(_n_arbitrary_q, 20),
-        ),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-        note="Exact: the 6 x 6 system sum_m w_{i+em} (b_{i+em} - q_i) = 0 has rank 6, so only w = 0 "
-        "(the ratios w110:w101 = 1, w110:w011 = 1, w101:w011 = 2 contradict each other). "
-        "Numeric: random q's in their triangles give a nonsingular system.",
-    ),
-    claim(
-        label="eq5.29",
-        title="(5.29): D_d b^n = (D_d p - D_d w * b^n)/w with p = w b^n",
-        section=S510,
-        printed="(5.29)",
-        where="derivative of a rational patch",
-        kind=Kind.IDENTITY,
-        statement=eq(
-            sym(r"D_{\mathbf{d}}\mathbf{b}^n"),
-            sym(r"\frac{1}{w}[D_{\mathbf{d}}\mathbf{p}-D_{\mathbf{d}}w\cdot\mathbf{b}^n]"),
-        ),
-        symbols=dict(NAT),
-        strategy=Argued(
-            QUOT, PerDegree(_b_529, "concrete rational patches", check_all(_n_529), hi=2, domains=TRI_UV)
-        ),
-        numeric=None,
-        expect=Verdict.PROVED_GENERAL,
-    ),
-    claim(
-        label="eq5.30",
-        title="AS PRINTED: (5.30) D^r b = (D^r p - sum_{j=1}^r D^j w D^{r-j} b)/w (no binomial coefficients)",
-        section=S510,
-        printed="(5.30)",
-        where="higher derivatives",
-        kind=Kind.IDENTITY,
-        statement=eq(
-            sym(r"D^r_{\mathbf{d}}\mathbf{b}^n"),
-            sym(r"\frac{1}{w}[D^r\mathbf{p}-\sum_{j=1}^rD^jw\,D^{r-j}\mathbf{b}^n]"),
-        ),
-        symbols=dict(NAT),
-        strategy=PerDegree(
-            _b_530,
-            "r = 1, 2 for concrete rational patches",
-            check_all(_n_530),
-            hi=2,
-            positive=tuple(wnet(2).values()) + tuple(wnet(1).values()),
-        ),
-        numeric=None,
-        expect=Verdict.REFUTED,
-        corrected_by=f"{KEY}:eq5.30-corrected",
-        note="Leibniz's rule has binomial coefficients: for r = 2 the term D w D b must be counted "
-        "twice. n = 1 (linear weights): D^2 w = D^2 p = 0, the printed right side is "
-        "-D w D b / w, the true value -2 D w D b / w.",
-    ),
-    claim(
-        label="eq5.30-corrected",
-        title="(5.30) corrected: D^r b = (D^r p - sum_{j=1}^r C(r, j) D^j w D^{r-j} b)/w",
-        section=S510,
-        printed="(5.30)",
-        where="with binomial coefficients",
-        kind=Kind.IDENTITY,
-        statement=eq(
-            sym(r"D^r_{\mathbf{d}}\mathbf{b}^n"),
-            sym(
-                r"\frac{1}{w}[D^r\mathbf{p}-\sum_{j=1}^r\binom{r}{j}D^jw\,D^{r-j}"
-                r"\mathbf{b}^n]"
-            ),
-        ),
-        symbols=dict(NAT),
-        strategy=PerDegree(
-            _b_530c,
-            "abstract functions w(t), b(t) along the line (every patch degree): exact "
-            "Leibniz expansion for each r",
-            check_all(_n_530c),
-            lo=0,
-            hi=6,
-        ),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-        corrects=f"{KEY}:eq5.30",
-        note="Fixed r = 0..max_n (capped at 6) for every n (only the product rule is used); "
-        "numerically against mpmath derivatives of actual rational patches.",
-    ),
+    claim(label="eq5.27",
+          title="(5.27): the rational patch is the projection of the polynomial patch with control "
+                "points (w_i b_i, w_i) of E^4 to w = 1", section=S510, printed="(5.27)",
+          where="rational triangular patch",
+          statement=eq(
+                        RB,
+                        sym(
+                            r"\frac{\sum w_{\mathbf{i}}\mathbf{b}_{\mathbf{i}}B^n_{\mathbf{i}}}"
+                            r"{\sum w_{\mathbf{i}}B^n_{\mathbf{i}}}"
+                        ),
+                    ), symbols=dict(NAT),
+          strategy=PerDegree(
+                       _b_527, "de Casteljau of the lifted net, projected", check_all(_n_527), hi=4,
+                             positive=tuple(),
+                       domains=TRI_UV
+                   ), expect=Verdict.PROVED_FIXED, uses=(f"{KEY}:eq5.11",)),
+    claim(label="eq5.27/convex",
+          title="With positive weights the rational patch has the convex hull property "
+                "(its weights w_i B_i / sum w B are >= 0 and sum to 1 on the triangle)", section=S510,
+          printed="after (5.27)", where="lastnost konveksne ovojnice", kind=Kind.INEQUALITY,
+          statement=sym(r"\frac{w_{\mathbf{i}}B^n_{\mathbf{i}}}{\sum w B}\ge0,\ \sum=1"), symbols=_UV,
+          strategy=AllOf(
+                       (
+                           PerDegree(_b_527c, "the weights sum to 1", check_all(lambda rng: [])),
+                           Nonnegative(
+                               tuple(sp.expand(sB(key, U1)) for deg in range(1, 5) for key in keys(deg)),
+                                       Simplex(u, v)
+                           ),
+                       )
+                   ), numeric=_n_527c, expect=Verdict.PROVED_FIXED,
+          note="Sum = 1 exactly for n <= max_n; B_i^n >= 0 on the triangle by Bernstein certificates "
+               "for n = 1..4, times positive weights."),
+    claim(label="eq5.27/affine", title="With positive weights the rational patch is affinely invariant",
+          section=S510, printed="after (5.27)", where="invariantnosti za afine preslikave",
+          statement=eq(sym(r"\Phi(\mathbf{b}^n(\mathbf{u}))"), sym(r"(\Phi\mathbf{b})^n(\mathbf{u})")),
+          symbols=dict(NAT),
+          strategy=PerDegree(_b_527a, "points in R^2, A, z symbolic", check_all(_n_527a), hi=3,
+                             domains=TRI_UV),
+          expect=Verdict.PROVED_FIXED),
+    claim(label="eq5.28", title="(5.28): the rational de Casteljau algorithm gives the point (5.27)",
+          section=S510, printed="(5.28)", where="rational de Casteljau",
+          statement=eq(sym(r"\mathbf{b}^n_{\mathbf{0}}(\mathbf{u})"), RB), symbols=dict(NAT),
+          strategy=PerDegree(_b_528, "symbolic points and positive weights", check_all(_n_528), hi=3,
+                             domains=TRI_UV), expect=Verdict.PROVED_FIXED, uses=(f"{KEY}:eq5.27",)),
+    claim(label="eq5.28/levels",
+          title="The intermediate points of (5.28) are projections of the 4D de Casteljau "
+                "points: w_i^r b_i^r and w_i^r are the polynomial schemes of (w b) and w", section=S510,
+          printed="after (5.28)", where="s pomočjo projekcij vmesnih točk",
+          statement=eq(sym(r"w^r_{\mathbf{i}}\mathbf{b}^r_{\mathbf{i}}"),
+                       sym(r"(w\mathbf{b})^r_{\mathbf{i}}")),
+          symbols=dict(NAT), strategy=PerDegree(_b_528l, "every level", check_all(_n_528l), hi=3),
+          expect=Verdict.PROVED_FIXED),
+    claim(label="tri/weight-points",
+          title="Weight points q_i, |i| = n - 1: affine combinations of b_{i+e1}, b_{i+e2}, "
+                "b_{i+e3} (weights summing to 1)", section=S510, printed="§5.10", where="utežne točke q_i",
+          kind=Kind.DEFINITION,
+          statement=eq(
+                        sym(r"\mathbf{q}_{\mathbf{i}}"),
+                        sym(
+                            r"\frac{\sum_m w_{\mathbf{i}+\mathbf{e}_m}\mathbf{b}_{\mathbf{i}+\mathbf{e}_m}}"
+                            r"{\sum_m w_{\mathbf{i}+\mathbf{e}_m}}"
+                        ),
+                    ), symbols=dict(NAT), strategy=PerDegree(_b_wp, "weights sum to 1", check_all(_n_wp)),
+          expect=Verdict.PROVED_FIXED),
+    claim(label="tri/n2/p-on-segments",
+          title="AS PRINTED (n = 2): p = (w011 b011 + w101 b101 + w110 b110)/(w011 + w101 + "
+                "w110) lies on the segments q001-b110, q010-b101, q100-b011", section=S510,
+          printed="n = 2 example", where="leži na presečišču daljic", kind=Kind.CLASSIFICATION,
+          statement=sym(
+                        r"\mathbf{p}\in\overline{\mathbf{q}_{001}\mathbf{b}_{110}}\cap"
+                        r"\overline{\mathbf{q}_{010}\mathbf{b}_{101}}\cap\overline{\mathbf{q}_{100}\mathbf{b}_{011}}"
+                    ), symbols={},
+          strategy=Witness(
+                       _segments_witness,
+                       "a concrete net in E^3 with positive weights",
+                       bool_check(_n_segments, 10),
+                       universal=True,
+                   ), expect=Verdict.REFUTED, corrected_by=f"{KEY}:tri/n2/p-on-segments-corrected",
+          note="With the weight points q_i of the text (three-point combinations, q_001 involves "
+               "b_002) the segment q_001 b_110 leaves the plane of b_011, b_101, b_110 unless it "
+               "ends at b_110, so p is not on it. The concurrency holds for the edge weight points "
+               "of the inner triangle (Ceva)."),
+    claim(label="tri/n2/p-on-segments-corrected",
+          title="p lies on each segment from b_110 (b_101, b_011) to the weight "
+                "point of the opposite edge of the inner triangle, e.g. (w101 b101 + w011 b011)/(w101 + "
+                "w011)",
+          section=S510, printed="n = 2 example", where="corrected (Ceva)", kind=Kind.IDENTITY,
+          statement=eq(
+                        P_N2,
+                        sym(
+                            r"\lambda\mathbf{b}_{110}+(1-\lambda)\frac{w_{101}\mathbf{b}_{101}+w_{011}\mathbf{b}_{011}}"
+                            r"{w_{101}+w_{011}}"
+                        ),
+                    ), symbols={},
+          strategy=AllOf(tuple(PolyIdentity(P_N2, _ceva(opp), (*Wp.values(), *Bp.values())) for opp in _IN)),
+          numeric=_n_ceva, expect=Verdict.PROVED_GENERAL, corrects=f"{KEY}:tri/n2/p-on-segments",
+          note="lambda = w110/(w011 + w101 + w110) in (0, 1) for positive weights: p is on the open "
+               "segment; likewise for the other two vertices."),
+    claim(label="tri/n2/arbitrary-q",
+          title="For arbitrarily chosen weight points no weights exist (n = 2): a concrete "
+                "configuration whose weight-point equations have only the zero solution", section=S510,
+          printed="n = 2 example",
+          where="s poljubno določenimi utežnimi točkami ne moremo najti ustrezne množice uteži",
+          kind=Kind.CLASSIFICATION,
+          statement=sym(r"\nexists w_{\mathbf{i}}>0:\ \mathbf{q}_{\mathbf{i}}\ \text{as chosen}"), symbols={},
+          strategy=Witness(
+                       _arbitrary_q,
+                       "planar net, q_100 and q_010 the centroids of their triangles, q_001 with "
+                       "barycentric coordinates (1/2, 1/4, 1/4)",
+                       bool_check(_n_arbitrary_q, 20),
+                   ), expect=Verdict.PROVED_FIXED,
+          note="Exact: the 6 x 6 system sum_m w_{i+em} (b_{i+em} - q_i) = 0 has rank 6, so only w = 0 "
+               "(the ratios w110:w101 = 1, w110:w011 = 1, w101:w011 = 2 contradict each other). "
+               "Numeric: random q's in their triangles give a nonsingular system."),
+    claim(label="eq5.29", title="(5.29): D_d b^n = (D_d p - D_d w * b^n)/w with p = w b^n", section=S510,
+          printed="(5.29)", where="derivative of a rational patch",
+          statement=eq(
+                        sym(r"D_{\mathbf{d}}\mathbf{b}^n"),
+                        sym(r"\frac{1}{w}[D_{\mathbf{d}}\mathbf{p}-D_{\mathbf{d}}w\cdot\mathbf{b}^n]"),
+                    ), symbols=dict(NAT),
+          strategy=Argued(QUOT, PerDegree(_b_529, "concrete rational patches", check_all(_n_529), hi=2,
+                                          domains=TRI_UV)), expect=Verdict.PROVED_GENERAL),
+    claim(label="eq5.30",
+          title="AS PRINTED: (5.30) D^r b = (D^r p - sum_{j=1}^r D^j w D^{r-j} b)/w (no binomial "
+                "coefficients)",
+          section=S510, printed="(5.30)", where="higher derivatives",
+          statement=eq(
+                        sym(r"D^r_{\mathbf{d}}\mathbf{b}^n"),
+                        sym(r"\frac{1}{w}[D^r\mathbf{p}-\sum_{j=1}^rD^jw\,D^{r-j}\mathbf{b}^n]"),
+                    ), symbols=dict(NAT),
+          strategy=PerDegree(
+                       _b_530,
+                       "r = 1, 2 for concrete rational patches",
+                       check_all(_n_530),
+                       hi=2,
+                       positive=tuple(wnet(2).values()) + tuple(wnet(1).values()),
+                   ), expect=Verdict.REFUTED, corrected_by=f"{KEY}:eq5.30-corrected",
+          note="Leibniz's rule has binomial coefficients: for r = 2 the term D w D b must be counted "
+               "twice. n = 1 (linear weights): D^2 w = D^2 p = 0, the printed right side is "
+               "-D w D b / w, the true value -2 D w D b / w."),
+    claim(label="eq5.30-corrected",
+          title="(5.30) corrected: D^r b = (D^r p - sum_{j=1}^r C(r, j) D^j w D^{r-j} b)/w", section=S510,
+          printed="(5.30)", where="with binomial coefficients",
+          statement=eq(
+                        sym(r"D^r_{\mathbf{d}}\mathbf{b}^n"),
+                        sym(
+                            r"\frac{1}{w}[D^r\mathbf{p}-\sum_{j=1}^r\binom{r}{j}D^jw\,D^{r-j}"
+                            r"\mathbf{b}^n]"
+                        ),
+                    ), symbols=dict(NAT),
+          strategy=PerDegree(
+                       _b_530c,
+                       "abstract functions w(t), b(t) along the line (every patch degree): exact "
+                       "Leibniz expansion for each r",
+                       check_all(_n_530c),
+                       lo=0,
+                       hi=6,
+                   ), expect=Verdict.PROVED_FIXED, corrects=f"{KEY}:eq5.30",
+          note="Fixed r = 0..max_n (capped at 6) for every n (only the product rule is used); "
+               "numerically against mpmath derivatives of actual rational patches."),
 ]
 
 
 # claims whose argument the kernel cannot check yet: the verdict the kernel gives (an
 # earlier prover's proof stays in the record as untrusted evidence)
-CLAIMS = awaiting_kernel(
-    CLAIMS,
-    {
-        "tri/n2/arbitrary-q": (
-            Verdict.NUMERIC_ONLY,
-            "one concrete configuration decided outside the kernel.",
-        ),
-        "eq5.29": (
-            Verdict.PROVED_FIXED,
-            "the general quotient rule is a statement the kernel cannot read yet; the kernel checks "
-            "the concrete patches of degree <= 2.",
-        ),
-        "eq5.30-corrected": (
-            Verdict.NUMERIC_ONLY,
-            "the statement uses an unspecified function X(t), which the kernel does not read.",
-        ),
-    },
-)
+CLAIMS = awaiting_kernel(CLAIMS, {
+    "tri/n2/arbitrary-q": (Verdict.NUMERIC_ONLY,
+        "one concrete configuration decided outside the kernel."),
+    "eq5.29": (Verdict.PROVED_FIXED,
+        "the general quotient rule is a statement the kernel cannot read yet; the kernel checks "
+        "the concrete patches of degree <= 2."),
+    "eq5.30-corrected": (Verdict.NUMERIC_ONLY,
+        "the statement uses an unspecified function X(t), which the kernel does not read."),
+})

@@ -136,157 +136,98 @@ def _convex_num(S: Any) -> tuple:
 
 
 CLAIMS: list[Claim] = [
-    claim(
-        label="tri/dimPn",
-        title="The control net has dim P^n = binom(n+2, 2) = (n+1)(n+2)/2 points",
-        section=S52,
-        printed="§5.2",
-        where="Kontrolno mrežo določa dim P^n ...",
-        kind=Kind.IDENTITY,
-        statement=eq(binom(n + 2, 2), (n + 1) * (n + 2) / 2),
-        symbols=dict(NAT),
-        strategy=TermIdentity(binom(n + 2, 2), (n + 1) * (n + 2) / 2, LinearDomain((n,), [n])),
-        numeric=lambda S: (mpmath.mpf(len(tr.multi_indices(S.n))), mpmath.mpf((S.n + 1) * (S.n + 2)) / 2),
-        expect=Verdict.PROVED_GENERAL,
-        note="Numeric: the count of the evaluator's multi-indices i + j + k = n.",
-    ),
-    claim(
-        label="eq5.4",
-        title="(5.4): the de Casteljau algorithm; every b_i^r(u) is an affine combination of "
-        "the control points (weights sum to 1 for u + v + w = 1)",
-        section=S52,
-        printed="(5.4)",
-        where="de Casteljau",
-        kind=Kind.DEFINITION,
-        statement=eq(
-            sym(r"\mathbf{b}_{\mathbf{i}}^r(\mathbf{u})"),
-            sym(
-                r"u\mathbf{b}^{r-1}_{\mathbf{i}+\mathbf{e}_1}+v\mathbf{b}^{r-1}_{\mathbf{i}+\mathbf{e}_2}"
-                r"+w\mathbf{b}^{r-1}_{\mathbf{i}+\mathbf{e}_3}"
-            ),
-        ),
-        symbols=dict(NAT),
-        strategy=PerDegree(
-            _b54,
-            "every level of (5.4) on the all-ones net is 1 (u + v + w = 1)",
-            check_all(
-                lambda rng: [
-                    (tr.tri_casteljau({k: (1,) for k in tr.multi_indices(dd)}, nbary(rng)), (mpmath.mpf(1),))
-                    for dd in range(6)
-                ]
-            ),
-        ),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-        note="A definition: checked that each point of each level is an affine combination of the "
-        "net (exact, n <= 6); that b_0^n is the Bernstein form is Izrek 18 / (5.11).",
-    ),
-    claim(
-        label="tri/affine",
-        title="Triangular patches are affinely invariant (de Casteljau uses only linear interpolation)",
-        section=S52,
-        printed="Afina invariantnost",
-        where="§5.2 properties",
-        kind=Kind.IDENTITY,
-        statement=eq(sym(r"\Phi(\mathbf{b}^n(\mathbf{u}))"), sym(r"(\Phi\mathbf{b})^n(\mathbf{u})")),
-        symbols=dict(NAT),
-        strategy=PerDegree(
-            _b_aff,
-            "A b(u) + z = de Casteljau of the mapped net, points in R^2, A, z symbolic",
-            check_all(_n_aff),
-            hi=4,
-        ),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-    ),
-    claim(
-        label="tri/param-affine",
-        title="Invariance under affine maps of the parameter: barycentric "
-        "coordinates do not change under an affine map of the domain triangle",
-        section=S52,
-        printed="Invariantnost za afine transformacije parametra",
-        where="§5.2 properties",
-        kind=Kind.IDENTITY,
-        statement=eq(
-            sym(r"\mathbf{u}(\Psi\mathbf{p};\Psi\mathbf{a},\Psi\mathbf{b},\Psi\mathbf{c})"),
-            sym(r"\mathbf{u}(\mathbf{p};\mathbf{a},\mathbf{b},\mathbf{c})"),
-        ),
-        symbols={},
-        strategy=AllOf(
-            tuple(
-                PolyIdentity(
-                    c.subs(PSI, simultaneous=True), c, PARAM_CONT, nonzero=(*NONDEGENERATE, gA.det())
-                )
-                for c in BARY
-            )
-        ),
-        numeric=lambda S: _n_param(srng(S))[0],
-        expect=Verdict.PROVED_GENERAL,
-        uses=(f"{KEY}:eq5.2",),
-        note="By (5.2): each area is multiplied by det A, which cancels (det A != 0).",
-    ),
-    claim(
-        label="tri/convex-hull",
-        title="Convex hull property: for 0 <= u, v, w <= 1 every b_i^r is a convex "
-        "combination of the b^{r-1}",
-        section=S52,
-        printed="Lastnost konveksne ovojnice",
-        where="§5.2 properties",
-        kind=Kind.INEQUALITY,
-        statement=sym(r"u,v,w\ge0,\ u+v+w=1"),
-        symbols={(u, v): Triangle()},
-        strategy=Nonnegative((u, v, 1 - u - v), Simplex(u, v)),
-        numeric=_convex_num,
-        expect=Verdict.PROVED_GENERAL,
-        note="The weights of each step of (5.4) are u, v, w = 1 - u - v: nonnegative on the "
-        "triangle (certificate) and summing to 1, for every n, r and i.",
-    ),
-    claim(
-        label="tri/boundary-curves",
-        title="Boundary curves: b^n(u, 0, 1-u) is the Bézier curve of the boundary points b_{i,0,n-i}",
-        section=S52,
-        printed="Robne krivulje",
-        where="for v = 0",
-        kind=Kind.IDENTITY,
-        statement=eq(
-            sym(r"\mathbf{b}^n(u,0,1-u)"),
-            sp.Sum(b[i, 0, n - i] * binom(n, i) * u**i * (1 - u) ** (n - i), (i, 0, n)),
-        ),
-        symbols=dict(NAT),
-        strategy=Argued(
-            SumIdentity(
-                PATCH,
-                sp.Sum(b[i, 0, n - i] * binom(n, i) * u**i * (1 - u) ** (n - i), (i, 0, n)),
-                (u,),
-                subs={v: sp.S.Zero, w: 1 - u},
-            ),
-            NumericOnly("boundary curve", check_all(lambda rng: _n_boundary(rng)[:1])),
-        ),
-        numeric=None,
-        expect=Verdict.PROVED_GENERAL,
-        uses=(f"{KEY}:eq5.11",),
-    ),
-    claim(
-        label="tri/boundary-curves/casteljau",
-        title="At v = 0: b_i^r(u, 0, w) = u b^{r-1}_{i+e1} + w b^{r-1}_{i+e3}, "
-        "and the row j = 0 is the curve de Casteljau scheme of the boundary points",
-        section=S52,
-        printed="Robne krivulje",
-        where="displayed formula",
-        kind=Kind.IDENTITY,
-        statement=eq(
-            sym(r"\mathbf{b}_{\mathbf{i}}^r(u,0,w)"),
-            sym(r"u\mathbf{b}^{r-1}_{\mathbf{i}+\mathbf{e}_1}+w\mathbf{b}^{r-1}_{\mathbf{i}+\mathbf{e}_3}"),
-        ),
-        symbols=dict(NAT),
-        strategy=PerDegree(
-            _b_boundary_levels,
-            "levels at (u, 0, 1-u) against the curve scheme",
-            check_all(lambda rng: _n_boundary(rng)[1:]),
-        ),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-    ),
+    claim(label="tri/dimPn", title="The control net has dim P^n = binom(n+2, 2) = (n+1)(n+2)/2 points",
+          section=S52, printed="§5.2", where="Kontrolno mrežo določa dim P^n ...",
+          statement=eq(binom(n + 2, 2), (n + 1) * (n + 2) / 2), symbols=dict(NAT),
+          strategy=TermIdentity(binom(n + 2, 2), (n + 1) * (n + 2) / 2, LinearDomain((n,), [n])),
+          numeric=lambda S: (mpmath.mpf(len(tr.multi_indices(S.n))), mpmath.mpf((S.n + 1) * (S.n + 2)) / 2),
+          expect=Verdict.PROVED_GENERAL,
+          note="Numeric: the count of the evaluator's multi-indices i + j + k = n."),
+    claim(label="eq5.4",
+          title="(5.4): the de Casteljau algorithm; every b_i^r(u) is an affine combination of "
+                "the control points (weights sum to 1 for u + v + w = 1)", section=S52, printed="(5.4)",
+          where="de Casteljau", kind=Kind.DEFINITION,
+          statement=eq(
+                        sym(r"\mathbf{b}_{\mathbf{i}}^r(\mathbf{u})"),
+                        sym(
+                            r"u\mathbf{b}^{r-1}_{\mathbf{i}+\mathbf{e}_1}+v\mathbf{b}^{r-1}_{\mathbf{i}+\mathbf{e}_2}"
+                            r"+w\mathbf{b}^{r-1}_{\mathbf{i}+\mathbf{e}_3}"
+                        ),
+                    ), symbols=dict(NAT),
+          strategy=PerDegree(
+                       _b54,
+                       "every level of (5.4) on the all-ones net is 1 (u + v + w = 1)",
+                       check_all(
+                           lambda rng: [
+                               (tr.tri_casteljau({k: (1,) for k in tr.multi_indices(dd)}, nbary(rng)),
+                                (mpmath.mpf(1),))
+                               for dd in range(6)
+                           ]
+                       ),
+                   ), expect=Verdict.PROVED_FIXED,
+          note="A definition: checked that each point of each level is an affine combination of the "
+               "net (exact, n <= 6); that b_0^n is the Bernstein form is Izrek 18 / (5.11)."),
+    claim(label="tri/affine",
+          title="Triangular patches are affinely invariant (de Casteljau uses only linear interpolation)",
+          section=S52, printed="Afina invariantnost", where="§5.2 properties",
+          statement=eq(sym(r"\Phi(\mathbf{b}^n(\mathbf{u}))"), sym(r"(\Phi\mathbf{b})^n(\mathbf{u})")),
+          symbols=dict(NAT),
+          strategy=PerDegree(
+                       _b_aff,
+                       "A b(u) + z = de Casteljau of the mapped net, points in R^2, A, z symbolic",
+                       check_all(_n_aff),
+                       hi=4,
+                   ), expect=Verdict.PROVED_FIXED),
+    claim(label="tri/param-affine",
+          title="Invariance under affine maps of the parameter: barycentric "
+                "coordinates do not change under an affine map of the domain triangle", section=S52,
+          printed="Invariantnost za afine transformacije parametra", where="§5.2 properties",
+          statement=eq(
+                        sym(r"\mathbf{u}(\Psi\mathbf{p};\Psi\mathbf{a},\Psi\mathbf{b},\Psi\mathbf{c})"),
+                        sym(r"\mathbf{u}(\mathbf{p};\mathbf{a},\mathbf{b},\mathbf{c})"),
+                    ), symbols={},
+          strategy=AllOf(tuple(PolyIdentity(c.subs(PSI, simultaneous=True), c, PARAM_CONT,
+                                            nonzero=(*NONDEGENERATE, gA.det())) for c in BARY)),
+          numeric=lambda S: _n_param(srng(S))[0], expect=Verdict.PROVED_GENERAL, uses=(f"{KEY}:eq5.2",),
+          note="By (5.2): each area is multiplied by det A, which cancels (det A != 0)."),
+    claim(label="tri/convex-hull",
+          title="Convex hull property: for 0 <= u, v, w <= 1 every b_i^r is a convex combination of the "
+                "b^{r-1}",
+          section=S52, printed="Lastnost konveksne ovojnice", where="§5.2 properties", kind=Kind.INEQUALITY,
+          statement=sym(r"u,v,w\ge0,\ u+v+w=1"), symbols={(u, v): Triangle()},
+          strategy=Nonnegative((u, v, 1 - u - v), Simplex(u, v)), numeric=_convex_num,
+          expect=Verdict.PROVED_GENERAL,
+          note="The weights of each step of (5.4) are u, v, w = 1 - u - v: nonnegative on the "
+               "triangle (certificate) and summing to 1, for every n, r and i."),
+    claim(label="tri/boundary-curves",
+          title="Boundary curves: b^n(u, 0, 1-u) is the Bézier curve of the boundary points b_{i,0,n-i}",
+          section=S52, printed="Robne krivulje", where="for v = 0",
+          statement=eq(
+                        sym(r"\mathbf{b}^n(u,0,1-u)"),
+                        sp.Sum(b[i, 0, n - i] * binom(n, i) * u**i * (1 - u) ** (n - i), (i, 0, n)),
+                    ), symbols=dict(NAT),
+          strategy=Argued(
+                       SumIdentity(
+                           PATCH,
+                           sp.Sum(b[i, 0, n - i] * binom(n, i) * u**i * (1 - u) ** (n - i), (i, 0, n)),
+                           (u,),
+                           subs={v: sp.S.Zero, w: 1 - u},
+                       ),
+                       NumericOnly("boundary curve", check_all(lambda rng: _n_boundary(rng)[:1])),
+                   ), expect=Verdict.PROVED_GENERAL, uses=(f"{KEY}:eq5.11",)),
+    claim(label="tri/boundary-curves/casteljau",
+          title="At v = 0: b_i^r(u, 0, w) = u b^{r-1}_{i+e1} + w b^{r-1}_{i+e3}, "
+                "and the row j = 0 is the curve de Casteljau scheme of the boundary points", section=S52,
+          printed="Robne krivulje", where="displayed formula",
+          statement=eq(
+                        sym(r"\mathbf{b}_{\mathbf{i}}^r(u,0,w)"),
+                        sym(r"u\mathbf{b}^{r-1}_{\mathbf{i}+\mathbf{e}_1}+w\mathbf{b}^{r-1}_{\mathbf{i}+\mathbf{e}_3}"),
+                    ), symbols=dict(NAT),
+          strategy=PerDegree(
+                       _b_boundary_levels,
+                       "levels at (u, 0, 1-u) against the curve scheme",
+                       check_all(lambda rng: _n_boundary(rng)[1:]),
+                   ), expect=Verdict.PROVED_FIXED),
 ]
 
 
@@ -326,31 +267,21 @@ def _scheme_num(digits: int, seed: int) -> NumericOutcome:
 
 CLAIMS.insert(
     before(CLAIMS, "tri/dimPn"),
-    claim(
-        label="tri/scheme-n4",
-        title="The n = 4 scheme of control points: row i (from the bottom) has middle index i, "
-        "the first index runs 0..n-i from left to right, k = n - i - j",
-        section=S52,
-        printed="§5.2",
-        where="V primeru n = 4",
-        kind=Kind.CLASSIFICATION,
-        statement=sym(
-            r"\mathbf{b}_{040};\ \mathbf{b}_{031}\,\mathbf{b}_{130};\ \ldots;\ "
-            r"\mathbf{b}_{004}\cdots\mathbf{b}_{400}"
-        ),
-        symbols={},
-        strategy=Witness(_scheme, "the printed array", _scheme_num),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-    ),
+    claim(label="tri/scheme-n4",
+          title="The n = 4 scheme of control points: row i (from the bottom) has middle index i, "
+                "the first index runs 0..n-i from left to right, k = n - i - j", section=S52, printed="§5.2",
+          where="V primeru n = 4", kind=Kind.CLASSIFICATION,
+          statement=sym(
+                        r"\mathbf{b}_{040};\ \mathbf{b}_{031}\,\mathbf{b}_{130};\ \ldots;\ "
+                        r"\mathbf{b}_{004}\cdots\mathbf{b}_{400}"
+                    ), symbols={}, strategy=Witness(_scheme, "the printed array", _scheme_num),
+          expect=Verdict.PROVED_FIXED),
 )
 
 
 # claims whose argument the kernel cannot check yet: the verdict the kernel gives (an
 # earlier prover's proof stays in the record as untrusted evidence)
-CLAIMS = awaiting_kernel(
-    CLAIMS,
-    {
-        "tri/scheme-n4": (Verdict.NUMERIC_ONLY, "one concrete configuration decided outside the kernel."),
-    },
-)
+CLAIMS = awaiting_kernel(CLAIMS, {
+    "tri/scheme-n4": (Verdict.NUMERIC_ONLY,
+        "one concrete configuration decided outside the kernel."),
+})

@@ -205,165 +205,100 @@ def _n_57(rng: random.Random) -> list:
 
 
 CLAIMS: list[Claim] = [
-    claim(
-        label="tri/blossom/symmetric",
-        title="The triangular blossom is symmetric in its arguments",
-        section=S53,
-        printed="§5.3",
-        where="simetrična funkcija svojih parametrov",
-        kind=Kind.IDENTITY,
-        statement=eq(
-            sym(r"\mathbf{b}[\mathbf{u}_1,\ldots,\mathbf{u}_n]"),
-            sym(r"\mathbf{b}[\mathbf{u}_{\pi(1)},\ldots,\mathbf{u}_{\pi(n)}]"),
-        ),
-        symbols=dict(NAT),
-        strategy=PerDegree(
-            _b_sym,
-            "adjacent transpositions (they generate the symmetric group), symbolic arguments",
-            check_all(_n_sym),
-            hi=4,
-        ),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-    ),
-    claim(
-        label="tri/blossom/multiaffine",
-        title="The triangular blossom is affine in each argument",
-        section=S53,
-        printed="§5.3",
-        where="afina glede na vse parametre",
-        kind=Kind.IDENTITY,
-        statement=eq(
-            sym(r"\mathbf{b}[\alpha\mathbf{x}+(1-\alpha)\mathbf{y},\ldots]"),
-            sym(r"\alpha\mathbf{b}[\mathbf{x},\ldots]+(1-\alpha)\mathbf{b}[\mathbf{y},\ldots]"),
-        ),
-        symbols=dict(NAT),
-        strategy=PerDegree(
-            _b_aff_blossom, "every argument position, symbolic arguments", check_all(_n_aff_blossom), hi=4
-        ),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-    ),
-    claim(
-        label="tri/blossom/diagonal",
-        title="Diagonal property b(u) = b[u^<n>]",
-        section=S53,
-        printed="§5.3",
-        where=r"b(u) = b[u^<n>]",
-        kind=Kind.IDENTITY,
-        statement=eq(sym(r"\mathbf{b}(\mathbf{u})"), sym(r"\mathbf{b}[\mathbf{u}^{\langle n\rangle}]")),
-        symbols=dict(NAT),
-        strategy=PerDegree(
-            lambda deg: [(sblossom(snet(deg), [U3] * deg), sbez(snet(deg), U3))],
-            "blossom with n equal symbolic arguments against the Bernstein sum",
-            check_all(_n_diag),
-        ),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-        uses=(f"{KEY}:eq5.11",),
-    ),
-    claim(
-        label="thm16",
-        title="Izrek 16 (5.5): b_i = b[e1^<i>, e2^<j>, e3^<k>]",
-        section=S53,
-        printed="Izrek 16, (5.5)",
-        where="control points as blossom values",
-        kind=Kind.IDENTITY,
-        statement=eq(
-            sym(r"\mathbf{b}_{\mathbf{i}}"),
-            sym(
-                r"\mathbf{b}[\mathbf{e}_1^{\langle i\rangle},\mathbf{e}_2^"
-                r"{\langle j\rangle},\mathbf{e}_3^{\langle k\rangle}]"
-            ),
-        ),
-        symbols=dict(NAT),
-        strategy=PerDegree(_b_thm16, "every multi-index", check_all(_n_thm16)),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-        uses=(f"{KEY}:thm16/step1",),
-        note="For each fixed n (n <= max_n, capped at 6): no general proof (the blossom with "
-        "symbolic n arguments is not a closed sum here).",
-    ),
-    claim(
-        label="thm16/step1",
-        title="Proof of Izrek 16: one step with e1 gives b^1_i(e1) = b_{i+1,j,k}, |i| = n-1",
-        section=S53,
-        printed="proof of Izrek 16",
-        where="first display",
-        kind=Kind.IDENTITY,
-        statement=eq(sym(r"\mathbf{b}^1_{\mathbf{i}}(\mathbf{e}_1)"), sym(r"\mathbf{b}_{i+1,j,k}")),
-        symbols=dict(NAT),
-        strategy=PerDegree(_b_thm16_step, "level 1 at e1", check_all(_n_thm16_step)),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-        note="The text adds: the result is the degree n-1 net without the points b_{0,j,k}; "
-        "repeating with e2, e3 gives Izrek 16.",
-    ),
-    claim(
-        label="eq5.6",
-        title="AS PRINTED: (5.6) b_i^r(u) = b[u^<r>, e1^<i>, e2^<i>, e3^<k>], i + j + k = n - r",
-        section=S53,
-        printed="(5.6)",
-        where="intermediate points as blossom values",
-        kind=Kind.IDENTITY,
-        statement=eq(
-            sym(r"\mathbf{b}^r_{\mathbf{i}}(\mathbf{u})"),
-            sym(
-                r"\mathbf{b}[\mathbf{u}^{\langle r\rangle},\mathbf{e}_1^{\langle i\rangle},\mathbf{e}_2^"
-                r"{\langle i\rangle},\mathbf{e}_3^{\langle k\rangle}]"
-            ),
-        ),
-        symbols={},
-        strategy=Witness(_eq56_witness, "n = 1, r = 0, i = (1, 0, 0)", _n_eq56, universal=True),
-        numeric=None,
-        expect=Verdict.REFUTED,
-        corrected_by=f"{KEY}:eq5.6-corrected",
-        note="The exponent of e2 is printed <i> (a slip for <j>): the right side then has "
-        "r + 2i + k = n + i - j arguments, a blossom of degree n only when i = j.",
-    ),
-    claim(
-        label="eq5.6-corrected",
-        title="(5.6) corrected: b_i^r(u) = b[u^<r>, e1^<i>, e2^<j>, e3^<k>]",
-        section=S53,
-        printed="(5.6)",
-        where="corrected (e2^<j>)",
-        kind=Kind.IDENTITY,
-        statement=eq(
-            sym(r"\mathbf{b}^r_{\mathbf{i}}(\mathbf{u})"),
-            sym(
-                r"\mathbf{b}[\mathbf{u}^{\langle r\rangle},\mathbf{e}_1^{\langle i\rangle},\mathbf{e}_2^"
-                r"{\langle j\rangle},\mathbf{e}_3^{\langle k\rangle}]"
-            ),
-        ),
-        symbols=dict(NAT),
-        strategy=PerDegree(_b_56c, "all r and |i| = n - r, symbolic u", check_all(_n_56c), hi=5),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-        corrects=f"{KEY}:eq5.6",
-    ),
-    claim(
-        label="eq5.7",
-        title="(5.7): c_i = b[f1^<i>, f2^<j>, f3^<k>] are the control points over "
-        "the domain triangle f1, f2, f3",
-        section=S53,
-        printed="(5.7)",
-        where="change of the domain triangle",
-        kind=Kind.IDENTITY,
-        statement=eq(
-            sym(r"\mathbf{c}_{\mathbf{i}}"),
-            sym(
-                r"\mathbf{b}[\mathbf{f}_1^{\langle i\rangle},\mathbf{f}_2^"
-                r"{\langle j\rangle},\mathbf{f}_3^{\langle k\rangle}]"
-            ),
-        ),
-        symbols=dict(NAT),
-        strategy=PerDegree(
-            _b_57,
-            "sum c_i B_i(u') = b(u'_1 f1 + u'_2 f2 + u'_3 f3), f and u' symbolic",
-            check_all(_n_57),
-            hi=3,
-        ),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-    ),
+    claim(label="tri/blossom/symmetric", title="The triangular blossom is symmetric in its arguments",
+          section=S53, printed="§5.3", where="simetrična funkcija svojih parametrov",
+          statement=eq(
+                        sym(r"\mathbf{b}[\mathbf{u}_1,\ldots,\mathbf{u}_n]"),
+                        sym(r"\mathbf{b}[\mathbf{u}_{\pi(1)},\ldots,\mathbf{u}_{\pi(n)}]"),
+                    ), symbols=dict(NAT),
+          strategy=PerDegree(
+                       _b_sym,
+                       "adjacent transpositions (they generate the symmetric group), symbolic arguments",
+                       check_all(_n_sym),
+                       hi=4,
+                   ), expect=Verdict.PROVED_FIXED),
+    claim(label="tri/blossom/multiaffine", title="The triangular blossom is affine in each argument",
+          section=S53, printed="§5.3", where="afina glede na vse parametre",
+          statement=eq(
+                        sym(r"\mathbf{b}[\alpha\mathbf{x}+(1-\alpha)\mathbf{y},\ldots]"),
+                        sym(r"\alpha\mathbf{b}[\mathbf{x},\ldots]+(1-\alpha)\mathbf{b}[\mathbf{y},\ldots]"),
+                    ), symbols=dict(NAT),
+          strategy=PerDegree(
+                       _b_aff_blossom, "every argument position, symbolic arguments",
+                             check_all(_n_aff_blossom), hi=4
+                   ), expect=Verdict.PROVED_FIXED),
+    claim(label="tri/blossom/diagonal", title="Diagonal property b(u) = b[u^<n>]", section=S53,
+          printed="§5.3", where=r"b(u) = b[u^<n>]",
+          statement=eq(sym(r"\mathbf{b}(\mathbf{u})"), sym(r"\mathbf{b}[\mathbf{u}^{\langle n\rangle}]")),
+          symbols=dict(NAT),
+          strategy=PerDegree(
+                       lambda deg: [(sblossom(snet(deg), [U3] * deg), sbez(snet(deg), U3))],
+                       "blossom with n equal symbolic arguments against the Bernstein sum",
+                       check_all(_n_diag),
+                   ), expect=Verdict.PROVED_FIXED, uses=(f"{KEY}:eq5.11",)),
+    claim(label="thm16", title="Izrek 16 (5.5): b_i = b[e1^<i>, e2^<j>, e3^<k>]", section=S53,
+          printed="Izrek 16, (5.5)", where="control points as blossom values", kind=Kind.IDENTITY,
+          statement=eq(
+                        sym(r"\mathbf{b}_{\mathbf{i}}"),
+                        sym(
+                            r"\mathbf{b}[\mathbf{e}_1^{\langle i\rangle},\mathbf{e}_2^"
+                            r"{\langle j\rangle},\mathbf{e}_3^{\langle k\rangle}]"
+                        ),
+                    ), symbols=dict(NAT),
+          strategy=PerDegree(_b_thm16, "every multi-index", check_all(_n_thm16)), expect=Verdict.PROVED_FIXED,
+          uses=(f"{KEY}:thm16/step1",),
+          note="For each fixed n (n <= max_n, capped at 6): no general proof (the blossom with "
+               "symbolic n arguments is not a closed sum here)."),
+    claim(label="thm16/step1",
+          title="Proof of Izrek 16: one step with e1 gives b^1_i(e1) = b_{i+1,j,k}, |i| = n-1", section=S53,
+          printed="proof of Izrek 16", where="first display",
+          statement=eq(sym(r"\mathbf{b}^1_{\mathbf{i}}(\mathbf{e}_1)"), sym(r"\mathbf{b}_{i+1,j,k}")),
+          symbols=dict(NAT), strategy=PerDegree(_b_thm16_step, "level 1 at e1", check_all(_n_thm16_step)),
+          expect=Verdict.PROVED_FIXED,
+          note="The text adds: the result is the degree n-1 net without the points b_{0,j,k}; "
+               "repeating with e2, e3 gives Izrek 16."),
+    claim(label="eq5.6",
+          title="AS PRINTED: (5.6) b_i^r(u) = b[u^<r>, e1^<i>, e2^<i>, e3^<k>], i + j + k = n - r",
+          section=S53, printed="(5.6)", where="intermediate points as blossom values",
+          statement=eq(
+                        sym(r"\mathbf{b}^r_{\mathbf{i}}(\mathbf{u})"),
+                        sym(
+                            r"\mathbf{b}[\mathbf{u}^{\langle r\rangle},\mathbf{e}_1^{\langle "
+                            r"i\rangle},\mathbf{e}_2^"
+                            r"{\langle i\rangle},\mathbf{e}_3^{\langle k\rangle}]"
+                        ),
+                    ), symbols={},
+          strategy=Witness(_eq56_witness, "n = 1, r = 0, i = (1, 0, 0)", _n_eq56, universal=True),
+          expect=Verdict.REFUTED, corrected_by=f"{KEY}:eq5.6-corrected",
+          note="The exponent of e2 is printed <i> (a slip for <j>): the right side then has "
+               "r + 2i + k = n + i - j arguments, a blossom of degree n only when i = j."),
+    claim(label="eq5.6-corrected", title="(5.6) corrected: b_i^r(u) = b[u^<r>, e1^<i>, e2^<j>, e3^<k>]",
+          section=S53, printed="(5.6)", where="corrected (e2^<j>)",
+          statement=eq(
+                        sym(r"\mathbf{b}^r_{\mathbf{i}}(\mathbf{u})"),
+                        sym(
+                            r"\mathbf{b}[\mathbf{u}^{\langle r\rangle},\mathbf{e}_1^{\langle "
+                            r"i\rangle},\mathbf{e}_2^"
+                            r"{\langle j\rangle},\mathbf{e}_3^{\langle k\rangle}]"
+                        ),
+                    ), symbols=dict(NAT),
+          strategy=PerDegree(_b_56c, "all r and |i| = n - r, symbolic u", check_all(_n_56c), hi=5),
+          expect=Verdict.PROVED_FIXED, corrects=f"{KEY}:eq5.6"),
+    claim(label="eq5.7",
+          title="(5.7): c_i = b[f1^<i>, f2^<j>, f3^<k>] are the control points over the domain triangle "
+                "f1, f2, f3",
+          section=S53, printed="(5.7)", where="change of the domain triangle",
+          statement=eq(
+                        sym(r"\mathbf{c}_{\mathbf{i}}"),
+                        sym(
+                            r"\mathbf{b}[\mathbf{f}_1^{\langle i\rangle},\mathbf{f}_2^"
+                            r"{\langle j\rangle},\mathbf{f}_3^{\langle k\rangle}]"
+                        ),
+                    ), symbols=dict(NAT),
+          strategy=PerDegree(
+                       _b_57,
+                       "sum c_i B_i(u') = b(u'_1 f1 + u'_2 f2 + u'_3 f3), f and u' symbolic",
+                       check_all(_n_57),
+                       hi=3,
+                   ), expect=Verdict.PROVED_FIXED),
 ]

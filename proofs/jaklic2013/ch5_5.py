@@ -99,20 +99,15 @@ def S4(term: sp.Expr, m1: Any, m2: Any) -> sp.Sum:
     return sp.Sum(sp.Sum(sp.Sum(sp.Sum(term, (l2, 0, m2 - l1)), (l1, 0, m2)), (j, 0, m1 - i)), (i, 0, m1))
 
 
-L19D = S4(
-    b[i + l1, j + l2, n - i - j - l1 - l2] * tri_bern(r, l1, l2, DIR[:2] + (f,)) * tri_bern(n - r, i, j),
-    n - r,
-    r,
-)
-R20D = S4(
-    b[i + l1, j + l2, n - i - j - l1 - l2] * tri_bern(n - r, l1, l2) * tri_bern(r, i, j, DIR[:2] + (f,)),
-    r,
-    n - r,
-)
+L19D = S4(b[i + l1, j + l2, n - i - j - l1 - l2] * tri_bern(r, l1, l2, DIR[:2] + (f,))
+          * tri_bern(n - r, i, j),
+          n - r, r)
+R20D = S4(b[i + l1, j + l2, n - i - j - l1 - l2] * tri_bern(n - r, l1, l2)
+          * tri_bern(r, i, j, DIR[:2] + (f,)),
+          r, n - r)
 #: finite Fubini by the sum algebra (inner sums over b_{i+l}: compared whole after renaming i <-> l)
-SWAP = SumIdentity(
-    L19D, R20D, (d, e, f, u, v, w), params=(n, r), param_domain=LinearDomain((n, r), [r, n - r])
-)
+SWAP = SumIdentity(L19D, R20D, (d, e, f, u, v, w), params=(n, r),
+                   param_domain=LinearDomain((n, r), [r, n - r]))
 EDGE = SumIdentity(
     sum_tri(b[i, j, n - i - j] * tri_bern(n, i, j), n),
     sp.Sum(b[0, j, n - j] * tri_bern(n, 0, j), (j, 0, n)),
@@ -360,10 +355,8 @@ def _b_520r1(deg: int) -> list:
     net = snet(deg)
     lev = slevels(net, [U3] * (deg - 1))[deg - 1]
     return [
-        (
-            Dop(sbez(net, U3)),
-            sp.expand(deg * (DIR[0] * lev[UNIT[0]] + DIR[1] * lev[UNIT[1]] + DIR[2] * lev[UNIT[2]])),
-        )
+        (Dop(sbez(net, U3)),
+         sp.expand(deg * (DIR[0] * lev[UNIT[0]] + DIR[1] * lev[UNIT[1]] + DIR[2] * lev[UNIT[2]])))
     ]
 
 
@@ -523,433 +516,259 @@ def dclaim(
     **kw: Any,
 ) -> Claim:
     """A claim of §5.5 proved for all n by ``proof`` and checked per degree by ``build``."""
-    return claim(
-        label=label,
-        title=title,
-        section=S55,
-        printed=printed,
-        where=where,
-        statement=statement,
-        symbols=kw.pop("symbols", dict(NAT)),
-        strategy=Argued(proof, PerDegree(build, where, check_all(num), lo=lo, hi=hi)),
-        expect=expect,
-        uses=uses,
-        **kw,
-    )
+    return claim(label=label, title=title, section=S55, printed=printed, where=where, statement=statement,
+                 strategy=Argued(proof, PerDegree(build, where, check_all(num), lo=lo, hi=hi)),
+                 symbols=kw.pop("symbols", dict(NAT)), expect=expect, uses=uses, **kw)
 
 
 CLAIMS: list[Claim] = [
-    claim(
-        label="eq5.13",
-        title="(5.13): D_d x = d x_u + e x_v + f x_w is the tangent of the image of the line "
-        "u + t d at t = 0 (the geometric interpretation)",
-        section=S55,
-        printed="(5.13)",
-        where="directional derivative",
-        kind=Kind.DEFINITION,
-        statement=eq(DB, sym(r"d\mathbf{x}_u+e\mathbf{x}_v+f\mathbf{x}_w")),
-        symbols=dict(NAT),
-        strategy=PerDegree(
-            lambda deg: [
-                (
-                    Dop(sbez(snet(deg), U3)),
-                    sp.expand(
-                        sp.diff(
-                            sbez(snet(deg), tuple(a + t * c for a, c in zip(U3, DIR, strict=True))), t
-                        ).subs(t, 0)
-                    ),
-                )
-            ],
-            "d/dt b(u + t d) at t = 0 against (5.13)",
-            check_all(_n_514),
-        ),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-        note="A definition; checked that for the patch it is the derivative along the line through "
-        "u parallel to d (chain rule), as the text interprets it.",
-    ),
-    claim(
-        label="tri/partial/line1",
-        title="Partial derivative, line 1 -> 2: d/du sum n!/(i!j!k!) u^i v^j w^k b_i = "
-        "n sum (n-1)!/((i-1)! j! k!) u^{i-1} v^j w^k b_i",
-        section=S55,
-        printed="derivation of (5.14)",
-        where="lines 1-2",
-        kind=Kind.IDENTITY,
-        statement=eq(sp.Derivative(PATCH, u), LINE2),
-        symbols=dict(NAT),
-        strategy=Argued(PD_L1, PerDegree(_pick([0]), "line 1-2", check_all(_n_partial(0)), lo=1)),
-        numeric=None,
-        expect=Verdict.PROVED_GENERAL,
-        note="The sum is finite: differentiated summand by summand (casteljau.symbolic.sums."
-        "differentiate); d/du of u^i is i u^(i-1); the (i-1)! of the text is read with the zero "
-        "convention (the encoded binom(n-1, i-1) binom(n-i, j)).",
-    ),
-    claim(
-        label="tri/partial/line2",
-        title="Partial derivative, line 2 -> 3: the index shift i - 1 -> i",
-        section=S55,
-        printed="derivation of (5.14)",
-        where="lines 2-3",
-        kind=Kind.IDENTITY,
-        statement=eq(LINE2, LINE3),
-        symbols={n: Natural(1)},
-        strategy=Argued(PD_L2, PerDegree(_pick([1]), "lines 2-3", check_all(_n_partial(0)), lo=1)),
-        numeric=None,
-        expect=Verdict.PROVED_GENERAL,
-        note="Re-indexing i -> i + 1 (the term i = 0 vanishes).",
-    ),
-    claim(
-        label="tri/partial/line3",
-        title="Partial derivative, line 3 -> 4: = n sum_{|i|=n-1} b_{i+e1} B_i^{n-1}(u)",
-        section=S55,
-        printed="derivation of (5.14)",
-        where="lines 3-4",
-        kind=Kind.IDENTITY,
-        statement=eq(LINE3, LINE4),
-        symbols={n: Natural(1)},
-        strategy=Argued(PD_L3, PerDegree(_pick([2]), "lines 3-4", check_all(_n_partial(0)), lo=1)),
-        numeric=None,
-        expect=Verdict.PROVED_GENERAL,
-        uses=(f"{KEY}:eq5.8",),
-        note="(5.8) for degree n - 1. The extraction prints the last line with b_{i+e_i} (a bold "
-        "multi-index i as the subscript of e); read as e_1, as the derivation requires.",
-    ),
-    claim(
-        label="tri/partial/v",
-        title="'Similarly' for v: d/dv b^n = n sum_{|i|=n-1} b_{i+e2} B_i^{n-1}(u)",
-        section=S55,
-        printed="derivation of (5.14)",
-        where="Podobno dobimo še parcialna odvoda glede na v",
-        kind=Kind.IDENTITY,
-        statement=eq(sp.Derivative(PATCH, v), n * sum_tri(b[i, j + 1, k1] * tri_bern(n - 1, i, j), n - 1)),
-        symbols={n: Natural(1)},
-        strategy=Argued(PD_V, PerDegree(_pick([3]), "d/dv", check_all(_n_partial(1)), lo=1)),
-        numeric=None,
-        expect=Verdict.PROVED_GENERAL,
-        note="As for u (summand-by-summand derivative, then the index shift).",
-    ),
-    claim(
-        label="tri/partial/w",
-        title="'Similarly' for w: d/dw b^n = n sum_{|i|=n-1} b_{i+e3} B_i^{n-1}(u)",
-        section=S55,
-        printed="derivation of (5.14)",
-        where="Podobno ... glede na w",
-        kind=Kind.IDENTITY,
-        statement=eq(sp.Derivative(PATCH, w), n * sum_tri(b[i, j, k1 + 1] * tri_bern(n - 1, i, j), n - 1)),
-        symbols={n: Natural(1)},
-        strategy=Argued(PD_W, PerDegree(_pick([4]), "d/dw", check_all(_n_partial(2)), lo=1)),
-        numeric=None,
-        expect=Verdict.PROVED_GENERAL,
-        note="As for u (summand-by-summand derivative, then the index shift).",
-    ),
-    dclaim(
-        expect=Verdict.PROVED_GENERAL,
-        label="eq5.14",
-        title="(5.14): D_d b^n = n sum_{|i|=n-1} [d b_{i+e1} + e b_{i+e2} + f b_{i+e3}] B_i^{n-1}",
-        printed="(5.14)",
-        where="directional derivative of the patch",
-        statement=eq(DB, RHS514),
-        proof=EQ514,
-        build=_b_514,
-        num=_n_514,
-        lo=1,
-        symbols={n: Natural(1)},
-        uses=(f"{KEY}:eq5.13", f"{KEY}:tri/partial/line3", f"{KEY}:tri/partial/v", f"{KEY}:tri/partial/w"),
-    ),
-    dclaim(
-        expect=Verdict.PROVED_GENERAL,
-        label="eq5.15",
-        title="(5.15): D_d b^n = n sum_{|i|=n-1} b_i^1(d) B_i^{n-1}(u)",
-        printed="(5.15)",
-        where="one de Casteljau step with d",
-        statement=eq(
-            DB, n * sum_tri(sym(r"\mathbf{b}^1_{\mathbf{i}}(\mathbf{d})") * tri_bern(n - 1, i, j), n - 1)
-        ),
-        proof=Deduction(
-            (f"{KEY}:eq5.14",),
-            "By (5.4), b_i^1(d) = d b_{i+e1} + e b_{i+e2} + f b_{i+e3}: the bracket of (5.14).",
-        ),
-        build=_b_514,
-        num=_n_514,
-        lo=1,
-        symbols={n: Natural(1)},
-        uses=(f"{KEY}:eq5.14",),
-    ),
-    dclaim(
-        expect=Verdict.PROVED_GENERAL,
-        label="eq5.16",
-        title="(5.16): D_d b^n(u) = n b[d, u^<n-1>]",
-        printed="(5.16)",
-        where="in blossom form",
-        statement=eq(DB, n * sym(r"\mathbf{b}[\mathbf{d},\mathbf{u}^{\langle n-1\rangle}]")),
-        proof=Deduction(
-            (f"{KEY}:eq5.15", f"{KEY}:eq5.11"),
-            "b[d, u^<n-1>] is (5.4) with d at step 1 and u at steps 2..n, i.e. de Casteljau at u of the "
-            "degree n-1 net {b_i^1(d)}; by (5.11) (Izrek 18, for independent points, hence for any) it "
-            "is sum b_i^1(d) B_i^{n-1}(u), so (5.15) is (5.16).",
-        ),
-        build=_b_516,
-        num=_n_516,
-        lo=1,
-        hi=5,
-        symbols={n: Natural(1)},
-        uses=(f"{KEY}:eq5.15", f"{KEY}:eq5.11"),
-    ),
-    dclaim(
-        expect=Verdict.PROVED_GENERAL,
-        label="eq5.17",
-        title="(5.17): D_d^r b^n(u) = n!/(n-r)! b[d^<r>, u^<n-r>]",
-        printed="(5.17)",
-        where="r-th derivative",
-        statement=eq(
-            sym(r"D^r_{\mathbf{d}}\mathbf{b}^n(\mathbf{u})"),
-            fa(n)
-            / fa(n - r)
-            * sym(r"\mathbf{b}[\mathbf{d}^{\langle r\rangle},\mathbf{u}^{\langle n-r\rangle}]"),
-        ),
-        proof=Deduction(
-            (f"{KEY}:eq5.19", f"{KEY}:eq5.11"),
-            "(5.19), and b[d^<r>, u^<n-r>] = de Casteljau at u of the net {b_j^r(d)} = "
-            "sum b_j^r(d) B_j^{n-r}(u) by (5.11) for that net.",
-        ),
-        build=_b_517,
-        num=_n_517,
-        hi=5,
-        uses=(f"{KEY}:eq5.19", f"{KEY}:eq5.11"),
-    ),
-    dclaim(
-        expect=Verdict.PROVED_GENERAL,
-        label="eq5.18",
-        title="(5.18): D^{r,s}_{d1,d2} b^n(u) = n!/(n-r-s)! b[d1^<r>, d2^<s>, u^<n-r-s>]",
-        printed="(5.18)",
-        where="mixed directional derivatives",
-        statement=eq(
-            sym(r"D^{r,s}_{\mathbf{d}_1,\mathbf{d}_2}\mathbf{b}^n(\mathbf{u})"),
-            fa(n)
-            / fa(n - r - s_)
-            * sym(
-                r"\mathbf{b}[\mathbf{d}_1^{\langle r\rangle},\mathbf{d}_2^{\langle s\rangle},"
-                r"\mathbf{u}^{\langle n-r-s\rangle}]"
-            ),
-        ),
-        proof=Deduction(
-            (f"{KEY}:eq5.19", f"{KEY}:eq5.17", f"{KEY}:eq5.11"),
-            "D_{d1}, D_{d2} are constant-coefficient operators and commute; D^r_{d1} b = n!/(n-r)! "
-            "sum b_j^r(d1) B_j^{n-r}(u) (5.19); (5.19) with d2 for the degree n-r net {b_j^r(d1)} and "
-            "then (5.11) for the net after s steps with d2 give the blossom with arguments d1^<r>, "
-            "d2^<s>, u^<n-r-s> (in this order of de Casteljau steps).",
-        ),
-        build=_b_518,
-        num=_n_518,
-        hi=4,
-        uses=(f"{KEY}:eq5.19", f"{KEY}:eq5.17"),
-    ),
-    claim(
-        label="eq5.19/step",
-        title="Induction step of (5.19): (n-r) n!/(n-r)! = n!/(n-r-1)!",
-        section=S55,
-        printed="(5.19)",
-        where="factor of one more derivative",
-        kind=Kind.IDENTITY,
-        statement=eq(fa(n) / fa(n - r) * (n - r), fa(n) / fa(n - r - 1)),
-        symbols={n: Natural(1), r: IndexRange(0, n - 1)},
-        strategy=EQ519_STEP,
-        numeric=lambda S: (
-            mpmath.mpf(factorial(S.n)) / factorial(S.n - S.r) * (S.n - S.r),
-            mpmath.mpf(factorial(S.n)) / factorial(S.n - S.r - 1),
-        ),
-        expect=Verdict.PROVED_GENERAL,
-    ),
-    dclaim(
-        expect=Verdict.PROVED_GENERAL,
-        label="eq5.19",
-        title="(5.19): D_d^r b^n(u) = n!/(n-r)! sum_{|j|=n-r} b_j^r(d) B_j^{n-r}(u)",
-        printed="(5.19)",
-        where="r-th derivative in Bernstein form",
-        statement=eq(
-            sym(r"D^r_{\mathbf{d}}\mathbf{b}^n(\mathbf{u})"),
-            fa(n)
-            / fa(n - r)
-            * sum_tri(sym(r"\mathbf{b}^r_{\mathbf{j}}(\mathbf{d})") * tri_bern(n - r, i, j), n - r),
-        ),
-        proof=Deduction(
-            (f"{KEY}:eq5.15", f"{KEY}:eq5.11", f"{KEY}:eq5.19/step"),
-            "Induction on r. r = 0 is (5.11). Step: D_d of sum_{|j|=n-r} b_j^r(d) B_j^{n-r}(u) is (5.15) "
-            "for the degree n-r net {b_j^r(d)} (proved for independent points, hence for these), whose "
-            "one-step points at d are b_j^{r+1}(d) by (5.4); the factor is (n-r) n!/(n-r)! = "
-            "n!/(n-r-1)! (eq5.19/step).",
-        ),
-        build=_b_519,
-        num=_n_519,
-        hi=5,
-        uses=(f"{KEY}:eq5.15", f"{KEY}:eq5.11", f"{KEY}:eq5.19/step"),
-    ),
-    claim(
-        label="eq5.20/swap",
-        title="(5.19) and (5.20) with (5.10) inserted are the same double sum "
-        "sum_{|a|=n-r} sum_{|l|=r} b_{a+l} B_l^r(d) B_a^{n-r}(u) in the other order",
-        section=S55,
-        printed="(5.20)",
-        where="Z izvajanjem de Casteljauovega algoritma v drugem vrstnem redu",
-        kind=Kind.IDENTITY,
-        statement=eq(L19D, R20D),
-        symbols={},
-        strategy=Argued(SWAP, PerDegree(_b_swap, "both orders expanded", check_all(_n_520))),
-        numeric=None,
-        expect=Verdict.PROVED_GENERAL,
-        uses=(f"{KEY}:thm18",),
-        note="The exchange of the order of summation (finite Fubini) by the sum algebra: the inner "
-        "sums over b_{i+l} compared whole, the two summation multi-indices renamed into each other.",
-    ),
-    dclaim(
-        expect=Verdict.PROVED_GENERAL,
-        label="eq5.20",
-        title="(5.20): D_d^r b^n(u) = n!/(n-r)! sum_{|j|=r} b_j^{n-r}(u) B_j^r(d)",
-        printed="(5.20)",
-        where="the other order",
-        statement=eq(
-            sym(r"D^r_{\mathbf{d}}\mathbf{b}^n(\mathbf{u})"),
-            fa(n)
-            / fa(n - r)
-            * sum_tri(
-                sym(r"\mathbf{b}^{n-r}_{\mathbf{j}}(\mathbf{u})") * tri_bern(r, i, j, DIR[:2] + (f,)), r
-            ),
-        ),
-        proof=Deduction(
-            (f"{KEY}:eq5.19", f"{KEY}:thm18", f"{KEY}:eq5.20/swap"),
-            "Insert (5.10) for b_j^r(d) in (5.19) and for b_j^{n-r}(u) in (5.20) (Izrek 18 holds for "
-            "any triple in homogeneous form); the two double sums agree by eq5.20/swap.",
-        ),
-        build=_b_520,
-        num=_n_520,
-        hi=5,
-        uses=(f"{KEY}:eq5.19", f"{KEY}:thm18", f"{KEY}:eq5.20/swap"),
-    ),
-    dclaim(
-        expect=Verdict.PROVED_GENERAL,
-        label="eq5.20/r1",
-        title="r = 1 in (5.20): D_d b^n = n (d b^{n-1}_{e1}(u) + e b^{n-1}_{e2}(u) + f b^{n-1}_{e3}(u))",
-        printed="after (5.20)",
-        where="V enačbo (5.20) postavimo r = 1",
-        statement=eq(
-            DB,
-            n
-            * sym(
-                r"(d\mathbf{b}^{n-1}_{\mathbf{e}_1}+e\mathbf{b}^{n-1}_{\mathbf{e}_2}+f\mathbf{b}^{n-1}_"
-                r"{\mathbf{e}_3})"
-            ),
-        ),
-        proof=Deduction(
-            (f"{KEY}:eq5.20",),
-            "(5.20) at r = 1 with B^1_{e1}(d) = d, B^1_{e2}(d) = e, B^1_{e3}(d) = f.",
-        ),
-        build=_b_520r1,
-        num=_n_520r1,
-        lo=1,
-        symbols={n: Natural(1)},
-        uses=(f"{KEY}:eq5.20",),
-    ),
-    claim(
-        label="tri/tangent-plane",
-        title="The points b^{n-1}_{e1}(u), b^{n-1}_{e2}(u), b^{n-1}_{e3}(u) span the tangent "
-        "plane at b^n(u): b^n(u) is their combination with u, v, w and every D_d b^n is parallel to "
-        "their plane",
-        section=S55,
-        printed="after (5.20)",
-        where="tangentno ravnino",
-        kind=Kind.IDENTITY,
-        statement=sym(
-            r"\mathbf{b}^n(\mathbf{u}),\ D_{\mathbf{d}}\mathbf{b}^n\in"
-            r"\text{plane of }\mathbf{b}^{n-1}_{\mathbf{e}_m}"
-        ),
-        symbols=dict(NAT),
-        strategy=PerDegree(
-            _b_tangent,
-            "b = u P1 + v P2 + w P3, D_d b = n (d (P1 - P3) + e (P2 - P3)) for d+e+f = 0",
-            check_all(_n_tangent),
-            lo=1,
-        ),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-        uses=(f"{KEY}:eq5.20/r1",),
-        note="The extraction lists b^{n-1}_{e3}(u) twice; the three points are those of e1, e2, e3.",
-    ),
-    claim(
-        label="tri/tangent-plane/corner",
-        title="At the corner b_{0,n,0} the tangent plane is spanned by b_{0,n,0}, "
-        "b_{0,n-1,1}, b_{1,n-1,0} (analogously at b_{n,0,0}, b_{0,0,n})",
-        section=S55,
-        printed="after (5.20)",
-        where="V posebnem primeru - robni kontrolni točki",
-        kind=Kind.IDENTITY,
-        statement=sym(
-            r"\mathbf{b}^{n-1}_{\mathbf{e}_m}(\mathbf{e}_2)\in\{\mathbf{b}_{1,n-1,0},\mathbf{b}_{0,n,0},\mathbf{b}_{0,n-1,1}\}"
-        ),
-        symbols=dict(NAT),
-        strategy=PerDegree(_b_corner, "the points of level n-1 at each corner", check_all(_n_corner), lo=1),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-        uses=(f"{KEY}:tri/tangent-plane", f"{KEY}:thm16"),
-    ),
-    claim(
-        label="eq5.21/edge",
-        title="At u = 0 only the terms with i = 0 of a Bernstein sum remain",
-        section=S55,
-        printed="(5.21)",
-        where="B_{i0}^{n-r}(u) at u = 0",
-        kind=Kind.IDENTITY,
-        statement=eq(
-            sum_tri(b[i, j, n - i - j] * tri_bern(n, i, j), n).subs(u, 0),
-            sp.Sum(b[0, j, n - j] * tri_bern(n, 0, j), (j, 0, n)),
-        ),
-        symbols={n: Natural(0)},
-        strategy=EDGE,
-        numeric=lambda S: (mpmath.mpf(1), mpmath.mpf(1)),
-        expect=Verdict.PROVED_GENERAL,
-        note="Zero base 0^i split off (i = 0 / i >= 1); the points stand for any net, here the "
-        "net b^r(d) of (5.21). Numerically covered by eq5.21.",
-    ),
-    dclaim(
-        expect=Verdict.PROVED_GENERAL,
-        label="eq5.21",
-        title="(5.21): D_d^r b^n(u)|_{u=0} = n!/(n-r)! sum_{|i0|=n-r} b_{i0}^r(d) B_{i0}^{n-r}(u)|_{u=0}, "
-        "i0 = (0, j, k)",
-        printed="(5.21)",
-        where="derivatives at the edge u = 0",
-        statement=eq(
-            sym(r"D^r_{\mathbf{d}}\mathbf{b}^n|_{u=0}"),
-            fa(n)
-            / fa(n - r)
-            * sp.Sum(
-                sym(r"\mathbf{b}^r_{0,j,n-r-j}(\mathbf{d})") * tri_bern(n - r, 0, j), (j, 0, n - r)
-            ).subs(u, 0),
-        ),
-        proof=Deduction(
-            (f"{KEY}:eq5.19", f"{KEY}:eq5.21/edge"),
-            "(5.19) at u = 0 and eq5.21/edge for the net {b_j^r(d)}.",
-        ),
-        build=_b_521,
-        num=_n_521,
-        hi=5,
-        uses=(f"{KEY}:eq5.19", f"{KEY}:eq5.21/edge"),
-    ),
-    claim(
-        label="eq5.21/rows",
-        title="The derivatives of order <= r at the edge u = 0 depend only on the r+1 rows "
-        "b_{i,j,k}, i <= r, nearest the edge",
-        section=S55,
-        printed="after (5.21)",
-        where="odvisen le od r+1 vrstic",
-        kind=Kind.IDENTITY,
-        statement=sym(r"\partial D^r_{\mathbf{d}}\mathbf{b}^n|_{u=0}/\partial\mathbf{b}_{ijk}=0,\ i>r"),
-        symbols=dict(NAT),
-        strategy=PerDegree(
-            _b_rows, "coefficient of every b_ijk with i > r in D_d^r b^n at u = 0 is 0", check_all(_n_rows)
-        ),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-        uses=(f"{KEY}:eq5.21",),
-        note="Numeric: changing the rows i > r leaves the derivatives of order <= r at the edge unchanged.",
-    ),
+    claim(label="eq5.13",
+          title="(5.13): D_d x = d x_u + e x_v + f x_w is the tangent of the image of the line "
+                "u + t d at t = 0 (the geometric interpretation)", section=S55, printed="(5.13)",
+          where="directional derivative", kind=Kind.DEFINITION,
+          statement=eq(DB, sym(r"d\mathbf{x}_u+e\mathbf{x}_v+f\mathbf{x}_w")), symbols=dict(NAT),
+          strategy=PerDegree(
+                       lambda deg: [
+                           (
+                               Dop(sbez(snet(deg), U3)),
+                               sp.expand(
+                                   sp.diff(
+                                       sbez(snet(deg), tuple(a + t * c for a, c in zip(U3, DIR,
+                                                                                       strict=True))), t
+                                   ).subs(t, 0)
+                               ),
+                           )
+                       ],
+                       "d/dt b(u + t d) at t = 0 against (5.13)",
+                       check_all(_n_514),
+                   ), expect=Verdict.PROVED_FIXED,
+          note="A definition; checked that for the patch it is the derivative along the line through "
+               "u parallel to d (chain rule), as the text interprets it."),
+    claim(label="tri/partial/line1",
+          title="Partial derivative, line 1 -> 2: d/du sum n!/(i!j!k!) u^i v^j w^k b_i = "
+                "n sum (n-1)!/((i-1)! j! k!) u^{i-1} v^j w^k b_i", section=S55,
+          printed="derivation of (5.14)", where="lines 1-2", statement=eq(sp.Derivative(PATCH, u), LINE2),
+          symbols=dict(NAT),
+          strategy=Argued(PD_L1, PerDegree(_pick([0]), "line 1-2", check_all(_n_partial(0)), lo=1)),
+          expect=Verdict.PROVED_GENERAL,
+          note="The sum is finite: differentiated summand by summand (casteljau.symbolic.sums."
+               "differentiate); d/du of u^i is i u^(i-1); the (i-1)! of the text is read with the zero "
+               "convention (the encoded binom(n-1, i-1) binom(n-i, j))."),
+    claim(label="tri/partial/line2", title="Partial derivative, line 2 -> 3: the index shift i - 1 -> i",
+          section=S55, printed="derivation of (5.14)", where="lines 2-3", statement=eq(LINE2, LINE3),
+          symbols={n: Natural(1)},
+          strategy=Argued(PD_L2, PerDegree(_pick([1]), "lines 2-3", check_all(_n_partial(0)), lo=1)),
+          expect=Verdict.PROVED_GENERAL, note="Re-indexing i -> i + 1 (the term i = 0 vanishes)."),
+    claim(label="tri/partial/line3",
+          title="Partial derivative, line 3 -> 4: = n sum_{|i|=n-1} b_{i+e1} B_i^{n-1}(u)", section=S55,
+          printed="derivation of (5.14)", where="lines 3-4", statement=eq(LINE3, LINE4),
+          symbols={n: Natural(1)},
+          strategy=Argued(PD_L3, PerDegree(_pick([2]), "lines 3-4", check_all(_n_partial(0)), lo=1)),
+          expect=Verdict.PROVED_GENERAL, uses=(f"{KEY}:eq5.8",),
+          note="(5.8) for degree n - 1. The extraction prints the last line with b_{i+e_i} (a bold "
+               "multi-index i as the subscript of e); read as e_1, as the derivation requires."),
+    claim(label="tri/partial/v", title="'Similarly' for v: d/dv b^n = n sum_{|i|=n-1} b_{i+e2} B_i^{n-1}(u)",
+          section=S55, printed="derivation of (5.14)", where="Podobno dobimo še parcialna odvoda glede na v",
+          statement=eq(sp.Derivative(PATCH, v), n * sum_tri(b[i, j + 1, k1] * tri_bern(n - 1, i, j), n - 1)),
+          symbols={n: Natural(1)},
+          strategy=Argued(PD_V, PerDegree(_pick([3]), "d/dv", check_all(_n_partial(1)), lo=1)),
+          expect=Verdict.PROVED_GENERAL,
+          note="As for u (summand-by-summand derivative, then the index shift)."),
+    claim(label="tri/partial/w", title="'Similarly' for w: d/dw b^n = n sum_{|i|=n-1} b_{i+e3} B_i^{n-1}(u)",
+          section=S55, printed="derivation of (5.14)", where="Podobno ... glede na w",
+          statement=eq(sp.Derivative(PATCH, w), n * sum_tri(b[i, j, k1 + 1] * tri_bern(n - 1, i, j), n - 1)),
+          symbols={n: Natural(1)},
+          strategy=Argued(PD_W, PerDegree(_pick([4]), "d/dw", check_all(_n_partial(2)), lo=1)),
+          expect=Verdict.PROVED_GENERAL,
+          note="As for u (summand-by-summand derivative, then the index shift)."),
+    dclaim(label="eq5.14",
+           title="(5.14): D_d b^n = n sum_{|i|=n-1} [d b_{i+e1} + e b_{i+e2} + f b_{i+e3}] B_i^{n-1}",
+           printed="(5.14)", where="directional derivative of the patch", statement=eq(DB, RHS514),
+           proof=EQ514, build=_b_514, num=_n_514, lo=1, symbols={n: Natural(1)},
+           uses=(f"{KEY}:eq5.13", f"{KEY}:tri/partial/line3", f"{KEY}:tri/partial/v", f"{KEY}:tri/partial/w"),
+           expect=Verdict.PROVED_GENERAL),
+    dclaim(label="eq5.15", title="(5.15): D_d b^n = n sum_{|i|=n-1} b_i^1(d) B_i^{n-1}(u)", printed="(5.15)",
+           where="one de Casteljau step with d",
+           statement=eq(DB, n * sum_tri(sym(r"\mathbf{b}^1_{\mathbf{i}}(\mathbf{d})") * tri_bern(n - 1, i, j),
+                                        n - 1)),
+           proof=Deduction(
+                     (f"{KEY}:eq5.14",),
+                     "By (5.4), b_i^1(d) = d b_{i+e1} + e b_{i+e2} + f b_{i+e3}: the bracket of (5.14).",
+                 ), build=_b_514, num=_n_514, lo=1, symbols={n: Natural(1)}, uses=(f"{KEY}:eq5.14",),
+           expect=Verdict.PROVED_GENERAL),
+    dclaim(label="eq5.16", title="(5.16): D_d b^n(u) = n b[d, u^<n-1>]", printed="(5.16)",
+           where="in blossom form",
+           statement=eq(DB, n * sym(r"\mathbf{b}[\mathbf{d},\mathbf{u}^{\langle n-1\rangle}]")),
+           proof=Deduction(
+                     (f"{KEY}:eq5.15", f"{KEY}:eq5.11"),
+                     "b[d, u^<n-1>] is (5.4) with d at step 1 and u at steps 2..n, i.e. de Casteljau at u "
+                     "of the "
+                     "degree n-1 net {b_i^1(d)}; by (5.11) (Izrek 18, for independent points, hence for "
+                     "any) it "
+                     "is sum b_i^1(d) B_i^{n-1}(u), so (5.15) is (5.16).",
+                 ), build=_b_516, num=_n_516, lo=1, hi=5, symbols={n: Natural(1)},
+           uses=(f"{KEY}:eq5.15", f"{KEY}:eq5.11"), expect=Verdict.PROVED_GENERAL),
+    dclaim(label="eq5.17", title="(5.17): D_d^r b^n(u) = n!/(n-r)! b[d^<r>, u^<n-r>]", printed="(5.17)",
+           where="r-th derivative",
+           statement=eq(
+                         sym(r"D^r_{\mathbf{d}}\mathbf{b}^n(\mathbf{u})"),
+                         fa(n)
+                         / fa(n - r)
+                         * sym(r"\mathbf{b}[\mathbf{d}^{\langle r\rangle},\mathbf{u}^{\langle n-r\rangle}]"),
+                     ),
+           proof=Deduction(
+                     (f"{KEY}:eq5.19", f"{KEY}:eq5.11"),
+                     "(5.19), and b[d^<r>, u^<n-r>] = de Casteljau at u of the net {b_j^r(d)} = "
+                     "sum b_j^r(d) B_j^{n-r}(u) by (5.11) for that net.",
+                 ), build=_b_517, num=_n_517, hi=5, uses=(f"{KEY}:eq5.19", f"{KEY}:eq5.11"),
+           expect=Verdict.PROVED_GENERAL),
+    dclaim(label="eq5.18", title="(5.18): D^{r,s}_{d1,d2} b^n(u) = n!/(n-r-s)! b[d1^<r>, d2^<s>, u^<n-r-s>]",
+           printed="(5.18)", where="mixed directional derivatives",
+           statement=eq(
+                         sym(r"D^{r,s}_{\mathbf{d}_1,\mathbf{d}_2}\mathbf{b}^n(\mathbf{u})"),
+                         fa(n)
+                         / fa(n - r - s_)
+                         * sym(
+                             r"\mathbf{b}[\mathbf{d}_1^{\langle r\rangle},\mathbf{d}_2^{\langle s\rangle},"
+                             r"\mathbf{u}^{\langle n-r-s\rangle}]"
+                         ),
+                     ),
+           proof=Deduction(
+                     (f"{KEY}:eq5.19", f"{KEY}:eq5.17", f"{KEY}:eq5.11"),
+                     "D_{d1}, D_{d2} are constant-coefficient operators and commute; D^r_{d1} b = n!/(n-r)! "
+                     "sum b_j^r(d1) B_j^{n-r}(u) (5.19); (5.19) with d2 for the degree n-r net {b_j^r(d1)} "
+                     "and "
+                     "then (5.11) for the net after s steps with d2 give the blossom with arguments d1^<r>, "
+                     "d2^<s>, u^<n-r-s> (in this order of de Casteljau steps).",
+                 ), build=_b_518, num=_n_518, hi=4, uses=(f"{KEY}:eq5.19", f"{KEY}:eq5.17"),
+           expect=Verdict.PROVED_GENERAL),
+    claim(label="eq5.19/step", title="Induction step of (5.19): (n-r) n!/(n-r)! = n!/(n-r-1)!", section=S55,
+          printed="(5.19)", where="factor of one more derivative",
+          statement=eq(fa(n) / fa(n - r) * (n - r), fa(n) / fa(n - r - 1)),
+          symbols={n: Natural(1), r: IndexRange(0, n - 1)}, strategy=EQ519_STEP,
+          numeric=lambda S: (
+                      mpmath.mpf(factorial(S.n)) / factorial(S.n - S.r) * (S.n - S.r),
+                      mpmath.mpf(factorial(S.n)) / factorial(S.n - S.r - 1),
+                  ), expect=Verdict.PROVED_GENERAL),
+    dclaim(label="eq5.19", title="(5.19): D_d^r b^n(u) = n!/(n-r)! sum_{|j|=n-r} b_j^r(d) B_j^{n-r}(u)",
+           printed="(5.19)", where="r-th derivative in Bernstein form",
+           statement=eq(
+                         sym(r"D^r_{\mathbf{d}}\mathbf{b}^n(\mathbf{u})"),
+                         fa(n) / fa(n - r)
+                         * sum_tri(sym(r"\mathbf{b}^r_{\mathbf{j}}(\mathbf{d})") * tri_bern(n - r, i, j),
+                                   n - r),
+                     ),
+           proof=Deduction(
+                     (f"{KEY}:eq5.15", f"{KEY}:eq5.11", f"{KEY}:eq5.19/step"),
+                     "Induction on r. r = 0 is (5.11). Step: D_d of sum_{|j|=n-r} b_j^r(d) B_j^{n-r}(u) is "
+                     "(5.15) "
+                     "for the degree n-r net {b_j^r(d)} (proved for independent points, hence for these), "
+                     "whose "
+                     "one-step points at d are b_j^{r+1}(d) by (5.4); the factor is (n-r) n!/(n-r)! = "
+                     "n!/(n-r-1)! (eq5.19/step).",
+                 ), build=_b_519, num=_n_519, hi=5,
+           uses=(f"{KEY}:eq5.15", f"{KEY}:eq5.11", f"{KEY}:eq5.19/step"), expect=Verdict.PROVED_GENERAL),
+    claim(label="eq5.20/swap",
+          title="(5.19) and (5.20) with (5.10) inserted are the same double sum "
+                "sum_{|a|=n-r} sum_{|l|=r} b_{a+l} B_l^r(d) B_a^{n-r}(u) in the other order", section=S55,
+          printed="(5.20)", where="Z izvajanjem de Casteljauovega algoritma v drugem vrstnem redu",
+          statement=eq(L19D, R20D), symbols={},
+          strategy=Argued(SWAP, PerDegree(_b_swap, "both orders expanded", check_all(_n_520))), numeric=None,
+          expect=Verdict.PROVED_GENERAL, uses=(f"{KEY}:thm18",),
+          note="The exchange of the order of summation (finite Fubini) by the sum algebra: the inner "
+               "sums over b_{i+l} compared whole, the two summation multi-indices renamed into each other."),
+    dclaim(label="eq5.20", title="(5.20): D_d^r b^n(u) = n!/(n-r)! sum_{|j|=r} b_j^{n-r}(u) B_j^r(d)",
+           printed="(5.20)", where="the other order",
+           statement=eq(
+                         sym(r"D^r_{\mathbf{d}}\mathbf{b}^n(\mathbf{u})"),
+                         fa(n)
+                         / fa(n - r)
+                         * sum_tri(sym(r"\mathbf{b}^{n-r}_{\mathbf{j}}(\mathbf{u})")
+                                   * tri_bern(r, i, j, DIR[:2] + (f,)), r),
+                     ),
+           proof=Deduction(
+                     (f"{KEY}:eq5.19", f"{KEY}:thm18", f"{KEY}:eq5.20/swap"),
+                     "Insert (5.10) for b_j^r(d) in (5.19) and for b_j^{n-r}(u) in (5.20) (Izrek 18 holds "
+                     "for "
+                     "any triple in homogeneous form); the two double sums agree by eq5.20/swap.",
+                 ), build=_b_520, num=_n_520, hi=5,
+           uses=(f"{KEY}:eq5.19", f"{KEY}:thm18", f"{KEY}:eq5.20/swap"), expect=Verdict.PROVED_GENERAL),
+    dclaim(label="eq5.20/r1",
+           title="r = 1 in (5.20): D_d b^n = n (d b^{n-1}_{e1}(u) + e b^{n-1}_{e2}(u) + f b^{n-1}_{e3}(u))",
+           printed="after (5.20)", where="V enačbo (5.20) postavimo r = 1",
+           statement=eq(
+                         DB,
+                         n
+                         * sym(
+                             r"(d\mathbf{b}^{n-1}_{\mathbf{e}_1}+e\mathbf{b}^{n-1}_{\mathbf{e}_2}+f\mathbf{b}^{n-1}_"
+                             r"{\mathbf{e}_3})"
+                         ),
+                     ),
+           proof=Deduction(
+                     (f"{KEY}:eq5.20",),
+                     "(5.20) at r = 1 with B^1_{e1}(d) = d, B^1_{e2}(d) = e, B^1_{e3}(d) = f.",
+                 ), build=_b_520r1, num=_n_520r1, lo=1, symbols={n: Natural(1)}, uses=(f"{KEY}:eq5.20",),
+           expect=Verdict.PROVED_GENERAL),
+    claim(label="tri/tangent-plane",
+          title="The points b^{n-1}_{e1}(u), b^{n-1}_{e2}(u), b^{n-1}_{e3}(u) span the tangent "
+                "plane at b^n(u): b^n(u) is their combination with u, v, w and every D_d b^n is parallel to "
+                "their plane", section=S55, printed="after (5.20)", where="tangentno ravnino",
+          statement=sym(
+                        r"\mathbf{b}^n(\mathbf{u}),\ D_{\mathbf{d}}\mathbf{b}^n\in"
+                        r"\text{plane of }\mathbf{b}^{n-1}_{\mathbf{e}_m}"
+                    ), symbols=dict(NAT),
+          strategy=PerDegree(
+                       _b_tangent,
+                       "b = u P1 + v P2 + w P3, D_d b = n (d (P1 - P3) + e (P2 - P3)) for d+e+f = 0",
+                       check_all(_n_tangent),
+                       lo=1,
+                   ), expect=Verdict.PROVED_FIXED, uses=(f"{KEY}:eq5.20/r1",),
+          note="The extraction lists b^{n-1}_{e3}(u) twice; the three points are those of e1, e2, e3."),
+    claim(label="tri/tangent-plane/corner",
+          title="At the corner b_{0,n,0} the tangent plane is spanned by b_{0,n,0}, "
+                "b_{0,n-1,1}, b_{1,n-1,0} (analogously at b_{n,0,0}, b_{0,0,n})", section=S55,
+          printed="after (5.20)", where="V posebnem primeru - robni kontrolni točki",
+          statement=sym(
+                        r"\mathbf{b}^{n-1}_{\mathbf{e}_m}(\mathbf{e}_2)\in\{\mathbf{b}_{1,n-1,0},\mathbf{b}_{0,n,0},\mathbf{b}_{0,n-1,1}\}"
+                    ), symbols=dict(NAT),
+          strategy=PerDegree(_b_corner, "the points of level n-1 at each corner", check_all(_n_corner), lo=1),
+          expect=Verdict.PROVED_FIXED, uses=(f"{KEY}:tri/tangent-plane", f"{KEY}:thm16")),
+    claim(label="eq5.21/edge", title="At u = 0 only the terms with i = 0 of a Bernstein sum remain",
+          section=S55, printed="(5.21)", where="B_{i0}^{n-r}(u) at u = 0",
+          statement=eq(
+                        sum_tri(b[i, j, n - i - j] * tri_bern(n, i, j), n).subs(u, 0),
+                        sp.Sum(b[0, j, n - j] * tri_bern(n, 0, j), (j, 0, n)),
+                    ), symbols={n: Natural(0)}, strategy=EDGE,
+          numeric=lambda S: (mpmath.mpf(1), mpmath.mpf(1)), expect=Verdict.PROVED_GENERAL,
+          note="Zero base 0^i split off (i = 0 / i >= 1); the points stand for any net, here the "
+               "net b^r(d) of (5.21). Numerically covered by eq5.21."),
+    dclaim(label="eq5.21",
+           title="(5.21): D_d^r b^n(u)|_{u=0} = n!/(n-r)! sum_{|i0|=n-r} b_{i0}^r(d) B_{i0}^{n-r}(u)|_{u=0}, "
+                 "i0 = (0, j, k)", printed="(5.21)", where="derivatives at the edge u = 0",
+           statement=eq(
+                         sym(r"D^r_{\mathbf{d}}\mathbf{b}^n|_{u=0}"),
+                         fa(n)
+                         / fa(n - r)
+                         * sp.Sum(sym(r"\mathbf{b}^r_{0,j,n-r-j}(\mathbf{d})") * tri_bern(n - r, 0, j),
+                                  (j, 0, n - r)).subs(
+                             u, 0
+                         ),
+                     ),
+           proof=Deduction(
+                     (f"{KEY}:eq5.19", f"{KEY}:eq5.21/edge"),
+                     "(5.19) at u = 0 and eq5.21/edge for the net {b_j^r(d)}.",
+                 ), build=_b_521, num=_n_521, hi=5, uses=(f"{KEY}:eq5.19", f"{KEY}:eq5.21/edge"),
+           expect=Verdict.PROVED_GENERAL),
+    claim(label="eq5.21/rows",
+          title="The derivatives of order <= r at the edge u = 0 depend only on the r+1 rows "
+                "b_{i,j,k}, i <= r, nearest the edge", section=S55, printed="after (5.21)",
+          where="odvisen le od r+1 vrstic",
+          statement=sym(r"\partial D^r_{\mathbf{d}}\mathbf{b}^n|_{u=0}/\partial\mathbf{b}_{ijk}=0,\ i>r"),
+          symbols=dict(NAT),
+          strategy=PerDegree(
+                       _b_rows, "coefficient of every b_ijk with i > r in D_d^r b^n at u = 0 is 0",
+                             check_all(_n_rows)
+                   ), expect=Verdict.PROVED_FIXED, uses=(f"{KEY}:eq5.21",),
+          note="Numeric: changing the rows i > r leaves the derivatives of order <= r at the edge "
+               "unchanged."),
 ]

@@ -163,127 +163,74 @@ def _n_extrap(rng: random.Random) -> str:
 _UV = {(u, v): Triangle()}
 
 CLAIMS: list[Claim] = [
-    claim(
-        label="eq5.22",
-        title="(5.22): c_i = b[v^<i>, e2^<j>, e3^<k>] are the control points of b^n over the "
-        "triangle with â = v1 a + v2 b + v3 c (first index with â)",
-        section=S56,
-        printed="(5.22)",
-        where="extension",
-        kind=Kind.IDENTITY,
-        statement=eq(
-            sym(r"\mathbf{c}_{\mathbf{i}}"),
-            sym(
-                r"\mathbf{b}[\mathbf{v}^{\langle i\rangle},\mathbf{e}_2^{\langle j"
-                r"\rangle},\mathbf{e}_3^{\langle k\rangle}]"
-            ),
-        ),
-        symbols=dict(NAT),
-        strategy=PerDegree(
-            _b_522, "sum c_i B_i(u') = b(u'_1 v + u'_2 e2 + u'_3 e3), v symbolic", check_all(_n_522), hi=4
-        ),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-        uses=(f"{KEY}:eq5.7",),
-        note="The text names the new triangle b, â, c; the formula puts â with the first index, "
-        "which is how it is encoded.",
-    ),
-    claim(
-        label="eq5.22/casteljau",
-        title="The c_i are intermediate points of de Casteljau for b(v): c_{i,j,k} = b^i_{0,j,k}(v)",
-        section=S56,
-        printed="after (5.22)",
-        where="vmesne točke de Casteljauovega algoritma za b(v)",
-        kind=Kind.IDENTITY,
-        statement=eq(sym(r"\mathbf{c}_{ijk}"), sym(r"\mathbf{b}^i_{0,j,k}(\mathbf{v})")),
-        symbols=dict(NAT),
-        strategy=PerDegree(_b_522c, "every multi-index, v symbolic", check_all(_n_522c), hi=5),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-        uses=(f"{KEY}:eq5.6-corrected",),
-    ),
-    claim(
-        label="eq5.22/edge",
-        title="On the common edge u = 0 the control points agree: c_{0,j,k} = b[e2^<j>, e3^<k>] = b_{0,j,k}",
-        section=S56,
-        printed="after (5.22)",
-        where="skupni rob",
-        kind=Kind.IDENTITY,
-        statement=eq(sym(r"\mathbf{c}_{0,j,k}"), sym(r"\mathbf{b}_{0,j,k}")),
-        symbols=dict(NAT),
-        strategy=PerDegree(_b_522e, "j + k = n", check_all(_n_522e)),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-        uses=(f"{KEY}:thm16",),
-    ),
-    claim(
-        label="tri/extension/extrapolation",
-        title="For â outside the triangle the extension uses no convex "
-        "combinations: some coordinate of v is negative",
-        section=S56,
-        printed="after (5.22)",
-        where="odsekoma linearne ekstrapolacije",
-        kind=Kind.INEQUALITY,
-        statement=sym(r"\hat{\mathbf{a}}\notin\triangle\Rightarrow\min(v_1,v_2,v_3)<0"),
-        symbols={},
-        strategy=Argued(
-            Deduction(
-                (f"{KEY}:eq5.1/sign-corrected",),
-                "By eq5.1/sign-corrected a point outside "
-                "the closed triangle has a negative coordinate; the steps of (5.22) at v then have "
-                "a negative weight.",
-            ),
-            NumericOnly("random exterior points", bool_check(_n_extrap, 40)),
-        ),
-        numeric=None,
-        expect=Verdict.PROVED_GENERAL,
-        uses=(f"{KEY}:eq5.1/sign-corrected",),
-        note="The accompanying remark 'hence not stable' is not a checkable statement.",
-    ),
-    claim(
-        label="tri/subdivision",
-        title="Subdivision at v: the three sub-nets over (v, e2, e3), (e1, v, e3), "
-        "(e1, e2, v) reproduce the patch",
-        section=S56,
-        printed="§5.6",
-        where="algoritem delitve",
-        kind=Kind.IDENTITY,
-        statement=eq(
-            sym(r"\sum\mathbf{c}^{(m)}_{\mathbf{i}}B_{\mathbf{i}}^n(\mathbf{u}')"),
-            sym(r"\mathbf{b}^n(\ldots)"),
-        ),
-        symbols=dict(NAT),
-        strategy=PerDegree(_b_sub, "each sub-triangle, v symbolic", check_all(_n_sub), hi=4),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-        uses=(f"{KEY}:eq5.7",),
-    ),
-    claim(
-        label="tri/subdivision/convex",
-        title="For â inside the triangle subdivision uses convex combinations (v1, v2, v3 >= 0)",
-        section=S56,
-        printed="§5.6",
-        where="konveksne kombinacije",
-        kind=Kind.INEQUALITY,
-        statement=sym(r"v_1,v_2,v_3\ge0"),
-        symbols=_UV,
-        strategy=Nonnegative((NU[0], NU[1], 1 - NU[0] - NU[1]), Simplex(NU[0], NU[1])),
-        numeric=_convex_num,
-        expect=Verdict.PROVED_GENERAL,
-    ),
-    claim(
-        label="tri/subdivision/convergence",
-        title="With a dense enough sequence of inserted points the control nets converge to the surface",
-        section=S56,
-        printed="§5.6",
-        where="zaporedje ustreznih kontrolnih mrež konvergira",
-        kind=Kind.LIMIT,
-        statement=sym(r"\max|\mathbf{c}_{\mathbf{i}}-\mathbf{b}(\ldots)|\to0"),
-        symbols={},
-        strategy=NumericOnly("convergence is a limit statement; measured on the 1/m grids", _subdiv_conv),
-        numeric=None,
-        expect=Verdict.NUMERIC_ONLY,
-        note="Numeric experiment: the error of the sub-nets over the triangles of the grid of "
-        "step 1/m decreases by a factor > 3 at each halving (O(1/m^2)).",
-    ),
+    claim(label="eq5.22",
+          title="(5.22): c_i = b[v^<i>, e2^<j>, e3^<k>] are the control points of b^n over the "
+                "triangle with â = v1 a + v2 b + v3 c (first index with â)", section=S56, printed="(5.22)",
+          where="extension",
+          statement=eq(
+                        sym(r"\mathbf{c}_{\mathbf{i}}"),
+                        sym(
+                            r"\mathbf{b}[\mathbf{v}^{\langle i\rangle},\mathbf{e}_2^{\langle j"
+                            r"\rangle},\mathbf{e}_3^{\langle k\rangle}]"
+                        ),
+                    ), symbols=dict(NAT),
+          strategy=PerDegree(
+                       _b_522, "sum c_i B_i(u') = b(u'_1 v + u'_2 e2 + u'_3 e3), v symbolic",
+                             check_all(_n_522), hi=4
+                   ), expect=Verdict.PROVED_FIXED, uses=(f"{KEY}:eq5.7",),
+          note="The text names the new triangle b, â, c; the formula puts â with the first index, "
+               "which is how it is encoded."),
+    claim(label="eq5.22/casteljau",
+          title="The c_i are intermediate points of de Casteljau for b(v): c_{i,j,k} = b^i_{0,j,k}(v)",
+          section=S56, printed="after (5.22)", where="vmesne točke de Casteljauovega algoritma za b(v)",
+          statement=eq(sym(r"\mathbf{c}_{ijk}"), sym(r"\mathbf{b}^i_{0,j,k}(\mathbf{v})")), symbols=dict(NAT),
+          strategy=PerDegree(_b_522c, "every multi-index, v symbolic", check_all(_n_522c), hi=5),
+          expect=Verdict.PROVED_FIXED, uses=(f"{KEY}:eq5.6-corrected",)),
+    claim(label="eq5.22/edge",
+          title="On the common edge u = 0 the control points agree: c_{0,j,k} = b[e2^<j>, e3^<k>] = "
+                "b_{0,j,k}",
+          section=S56, printed="after (5.22)", where="skupni rob",
+          statement=eq(sym(r"\mathbf{c}_{0,j,k}"), sym(r"\mathbf{b}_{0,j,k}")), symbols=dict(NAT),
+          strategy=PerDegree(_b_522e, "j + k = n", check_all(_n_522e)), expect=Verdict.PROVED_FIXED,
+          uses=(f"{KEY}:thm16",)),
+    claim(label="tri/extension/extrapolation",
+          title="For â outside the triangle the extension uses no convex "
+                "combinations: some coordinate of v is negative", section=S56, printed="after (5.22)",
+          where="odsekoma linearne ekstrapolacije", kind=Kind.INEQUALITY,
+          statement=sym(r"\hat{\mathbf{a}}\notin\triangle\Rightarrow\min(v_1,v_2,v_3)<0"), symbols={},
+          strategy=Argued(
+                       Deduction(
+                           (f"{KEY}:eq5.1/sign-corrected",),
+                           "By eq5.1/sign-corrected a point outside "
+                           "the closed triangle has a negative coordinate; the steps of (5.22) at v then "
+                           "have "
+                           "a negative weight.",
+                       ),
+                       NumericOnly("random exterior points", bool_check(_n_extrap, 40)),
+                   ), expect=Verdict.PROVED_GENERAL, uses=(f"{KEY}:eq5.1/sign-corrected",),
+          note="The accompanying remark 'hence not stable' is not a checkable statement."),
+    claim(label="tri/subdivision",
+          title="Subdivision at v: the three sub-nets over (v, e2, e3), (e1, v, e3), (e1, e2, v) reproduce "
+                "the patch",
+          section=S56, printed="§5.6", where="algoritem delitve",
+          statement=eq(
+                        sym(r"\sum\mathbf{c}^{(m)}_{\mathbf{i}}B_{\mathbf{i}}^n(\mathbf{u}')"),
+                        sym(r"\mathbf{b}^n(\ldots)"),
+                    ), symbols=dict(NAT),
+          strategy=PerDegree(_b_sub, "each sub-triangle, v symbolic", check_all(_n_sub), hi=4),
+          expect=Verdict.PROVED_FIXED, uses=(f"{KEY}:eq5.7",)),
+    claim(label="tri/subdivision/convex",
+          title="For â inside the triangle subdivision uses convex combinations (v1, v2, v3 >= 0)",
+          section=S56, printed="§5.6", where="konveksne kombinacije", kind=Kind.INEQUALITY,
+          statement=sym(r"v_1,v_2,v_3\ge0"), symbols=_UV,
+          strategy=Nonnegative((NU[0], NU[1], 1 - NU[0] - NU[1]), Simplex(NU[0], NU[1])), numeric=_convex_num,
+          expect=Verdict.PROVED_GENERAL),
+    claim(label="tri/subdivision/convergence",
+          title="With a dense enough sequence of inserted points the control nets converge to the surface",
+          section=S56, printed="§5.6", where="zaporedje ustreznih kontrolnih mrež konvergira",
+          kind=Kind.LIMIT, statement=sym(r"\max|\mathbf{c}_{\mathbf{i}}-\mathbf{b}(\ldots)|\to0"), symbols={},
+          strategy=NumericOnly("convergence is a limit statement; measured on the 1/m grids", _subdiv_conv),
+          expect=Verdict.NUMERIC_ONLY,
+          note="Numeric experiment: the error of the sub-nets over the triangles of the grid of "
+               "step 1/m decreases by a factor > 3 at each halving (O(1/m^2))."),
 ]

@@ -186,9 +186,8 @@ def _insufficient() -> tuple[bool, dict]:
     ]
     ext = {
         key: tuple(
-            sblossom(
-                {k: p[m] for k, p in net.items()}, [V] * key[0] + [UNIT[1]] * key[1] + [UNIT[2]] * key[2]
-            )
+            sblossom({k: p[m] for k, p in net.items()},
+                     [V] * key[0] + [UNIT[1]] * key[1] + [UNIT[2]] * key[2])
             for m in range(3)
         )
         for key in keys(2)
@@ -219,136 +218,84 @@ def _insufficient_num(digits: int, seed: int) -> NumericOutcome:
 
 
 CLAIMS: list[Claim] = [
-    claim(
-        label="eq5.23/only-if",
-        title="(5.23) is necessary: a C^s join forces b̂_(r,j,k) = b^r_{0,j,k}(v), r <= s",
-        section=S57,
-        printed="(5.23)",
-        where="potreben pogoj",
-        kind=Kind.EQUIVALENCE,
-        statement=sym(r"C^s\Rightarrow\hat{\mathbf{b}}_{(r,j,k)}=\mathbf{b}^r_{0,j,k}(\mathbf{v}),\ r\le s"),
-        symbols=dict(NAT),
-        strategy=RowSpaces(
-            _edge_forms,
-            _rows_forms,
-            lambda nn, ss: list(_delta(nn).values()),
-            _cases,
-            "only-if",
-            "delta = b̂ - c (c the extension (5.22), c_{r,j,k} = b^r_{0,j,k}(v)): the derivatives "
-            "of order <= s of sum delta_i B_i across the edge vanish => delta_i = 0 for i <= s",
-            bool_check(_n_onlyif, 20),
-        ),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-        uses=(f"{KEY}:eq5.22", f"{KEY}:eq5.22/casteljau", f"{KEY}:eq5.21/rows"),
-        note="Both patches over the second triangle: the first by its extension (5.22); the join is "
-        "C^s iff the difference polynomial has vanishing derivatives up to order s on the edge. "
-        "Exact ranks for n <= 6, s <= n, one transversal direction (1, -1, 0).",
-    ),
-    claim(
-        label="eq5.23/if",
-        title="(5.23) is sufficient: b̂_(r,j,k) = b^r_{0,j,k}(v) for r <= s gives a C^s join",
-        section=S57,
-        printed="(5.23)",
-        where="zadosten pogoj",
-        kind=Kind.EQUIVALENCE,
-        statement=sym(r"\hat{\mathbf{b}}_{(r,j,k)}=\mathbf{b}^r_{0,j,k}(\mathbf{v}),\ r\le s\Rightarrow C^s"),
-        symbols=dict(NAT),
-        strategy=PerDegree(
-            _b_if,
-            "delta_i = 0 for i <= s: every derivative of order <= s in every direction vanishes on the edge",
-            check_all(_n_if),
-        ),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-        uses=(f"{KEY}:eq5.22", f"{KEY}:eq5.22/casteljau"),
-        note="Exact for n <= 6, every s <= n, symbolic direction (d, e, -d-e) and edge parameter.",
-    ),
-    claim(
-        label="eq5.23/C0",
-        title="s = 0: the patches share the boundary polygon, b̂_(0,j,k) = b_{0,j,k}",
-        section=S57,
-        printed="after (5.23)",
-        where="pogoj zveznosti",
-        kind=Kind.IDENTITY,
-        statement=eq(sym(r"\hat{\mathbf{b}}_{(0,j,k)}"), sym(r"\mathbf{b}_{0,j,k}")),
-        symbols=dict(NAT),
-        strategy=PerDegree(_b_c0, "b^0_{0,j,k}(v) = b_{0,j,k}", check_all(lambda rng: _n_522c(rng)[:1])),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-    ),
-    claim(
-        label="eq5.23/C1",
-        title="s = 1: b̂_(1,j,k) = v1 b_{1,j,k} + v2 b_{0,j+1,k} + v3 b_{0,j,k+1}",
-        section=S57,
-        printed="after (5.23)",
-        where="primer s = 1",
-        kind=Kind.IDENTITY,
-        statement=eq(
-            sym(r"\hat{\mathbf{b}}_{(1,j,k)}"),
-            sym(r"v_1\mathbf{b}_{1,j,k}+v_2\mathbf{b}_{0,j+1,k}+v_3\mathbf{b}_{0,j,k+1}"),
-        ),
-        symbols=dict(NAT),
-        strategy=PerDegree(_b_c1, "b^1_{0,j,k}(v) by (5.4)", check_all(_n_522c)),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-        uses=(f"{KEY}:eq5.23/if",),
-    ),
-    claim(
-        label="tri/C1/coplanar",
-        title="Under the C^1 condition each pair of sub-triangles of the nets along "
-        "the common edge is coplanar",
-        section=S57,
-        printed="after (5.23)",
-        where="koplanaren",
-        kind=Kind.IDENTITY,
-        statement=eq(
-            sym(
-                r"\det[\hat{\mathbf{b}}-\mathbf{b}_{0,j+1,k},\mathbf{b}_{1,j,k}-\mathbf{b}_{0,j+1,k},"
-                r"\mathbf{b}_{0,j,k+1}-\mathbf{b}_{0,j+1,k}]"
-            ),
-            0,
-        ),
-        symbols={},
-        strategy=PolyIdentity(COPLANAR, sp.S.Zero, (*Q1, *Q2, *Q3, NU[0], NU[1])),
-        numeric=_coplanar_num,
-        expect=Verdict.PROVED_GENERAL,
-        uses=(f"{KEY}:eq5.23/C1",),
-        note="The same combination v for all j + k = n - 1 (and v the coordinates of â) is the "
-        "'affine image of the pair of domain triangles' of the text.",
-    ),
-    claim(
-        label="tri/C1/coplanar-insufficient",
-        title="Coplanarity of the sub-triangle pairs alone is not sufficient for C^1",
-        section=S57,
-        printed="after (5.23)",
-        where="Samo koplanarnost ... ni zadosti",
-        kind=Kind.CLASSIFICATION,
-        statement=sym(r"\exists\ \text{coplanar pairs, not}\ C^1"),
-        symbols={},
-        strategy=Witness(
-            _insufficient,
-            "n = 2, v = (-1, 1, 1): the pair at (1,1,0) coplanar with the "
-            "combination (-1, 2, 0) instead of v",
-            _insufficient_num,
-        ),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-        uses=(f"{KEY}:eq5.23/only-if",),
-        note="A concrete configuration, exact: both coplanarity determinants are 0 and the "
-        "cross-boundary derivative difference on the edge is a nonzero polynomial.",
-    ),
+    claim(label="eq5.23/only-if",
+          title="(5.23) is necessary: a C^s join forces b̂_(r,j,k) = b^r_{0,j,k}(v), r <= s", section=S57,
+          printed="(5.23)", where="potreben pogoj", kind=Kind.EQUIVALENCE,
+          statement=sym(r"C^s\Rightarrow\hat{\mathbf{b}}_{(r,j,k)}=\mathbf{b}^r_{0,j,k}(\mathbf{v}),\ r\le "
+                        r"s"),
+          symbols=dict(NAT),
+          strategy=RowSpaces(
+                       _edge_forms,
+                       _rows_forms,
+                       lambda nn, ss: list(_delta(nn).values()),
+                       _cases,
+                       "only-if",
+                       "delta = b̂ - c (c the extension (5.22), c_{r,j,k} = b^r_{0,j,k}(v)): the derivatives "
+                       "of order <= s of sum delta_i B_i across the edge vanish => delta_i = 0 for i <= s",
+                       bool_check(_n_onlyif, 20),
+                   ), expect=Verdict.PROVED_FIXED,
+          uses=(f"{KEY}:eq5.22", f"{KEY}:eq5.22/casteljau", f"{KEY}:eq5.21/rows"),
+          note="Both patches over the second triangle: the first by its extension (5.22); the join is "
+               "C^s iff the difference polynomial has vanishing derivatives up to order s on the edge. "
+               "Exact ranks for n <= 6, s <= n, one transversal direction (1, -1, 0)."),
+    claim(label="eq5.23/if",
+          title="(5.23) is sufficient: b̂_(r,j,k) = b^r_{0,j,k}(v) for r <= s gives a C^s join", section=S57,
+          printed="(5.23)", where="zadosten pogoj", kind=Kind.EQUIVALENCE,
+          statement=sym(r"\hat{\mathbf{b}}_{(r,j,k)}=\mathbf{b}^r_{0,j,k}(\mathbf{v}),\ r\le s\Rightarrow "
+                        r"C^s"),
+          symbols=dict(NAT),
+          strategy=PerDegree(
+                       _b_if,
+                       "delta_i = 0 for i <= s: every derivative of order <= s in every direction vanishes "
+                       "on the edge",
+                       check_all(_n_if),
+                   ), expect=Verdict.PROVED_FIXED, uses=(f"{KEY}:eq5.22", f"{KEY}:eq5.22/casteljau"),
+          note="Exact for n <= 6, every s <= n, symbolic direction (d, e, -d-e) and edge parameter."),
+    claim(label="eq5.23/C0", title="s = 0: the patches share the boundary polygon, b̂_(0,j,k) = b_{0,j,k}",
+          section=S57, printed="after (5.23)", where="pogoj zveznosti",
+          statement=eq(sym(r"\hat{\mathbf{b}}_{(0,j,k)}"), sym(r"\mathbf{b}_{0,j,k}")), symbols=dict(NAT),
+          strategy=PerDegree(_b_c0, "b^0_{0,j,k}(v) = b_{0,j,k}", check_all(lambda rng: _n_522c(rng)[:1])),
+          expect=Verdict.PROVED_FIXED),
+    claim(label="eq5.23/C1", title="s = 1: b̂_(1,j,k) = v1 b_{1,j,k} + v2 b_{0,j+1,k} + v3 b_{0,j,k+1}",
+          section=S57, printed="after (5.23)", where="primer s = 1",
+          statement=eq(
+                        sym(r"\hat{\mathbf{b}}_{(1,j,k)}"),
+                        sym(r"v_1\mathbf{b}_{1,j,k}+v_2\mathbf{b}_{0,j+1,k}+v_3\mathbf{b}_{0,j,k+1}"),
+                    ), symbols=dict(NAT),
+          strategy=PerDegree(_b_c1, "b^1_{0,j,k}(v) by (5.4)", check_all(_n_522c)),
+          expect=Verdict.PROVED_FIXED, uses=(f"{KEY}:eq5.23/if",)),
+    claim(label="tri/C1/coplanar",
+          title="Under the C^1 condition each pair of sub-triangles of the nets along the common edge is "
+                "coplanar",
+          section=S57, printed="after (5.23)", where="koplanaren",
+          statement=eq(
+                        sym(
+                            r"\det[\hat{\mathbf{b}}-\mathbf{b}_{0,j+1,k},\mathbf{b}_{1,j,k}-\mathbf{b}_{0,j+1,k},"
+                            r"\mathbf{b}_{0,j,k+1}-\mathbf{b}_{0,j+1,k}]"
+                        ),
+                        0,
+                    ), symbols={}, strategy=PolyIdentity(COPLANAR, sp.S.Zero, (*Q1, *Q2, *Q3, NU[0], NU[1])),
+          numeric=_coplanar_num, expect=Verdict.PROVED_GENERAL, uses=(f"{KEY}:eq5.23/C1",),
+          note="The same combination v for all j + k = n - 1 (and v the coordinates of â) is the "
+               "'affine image of the pair of domain triangles' of the text."),
+    claim(label="tri/C1/coplanar-insufficient",
+          title="Coplanarity of the sub-triangle pairs alone is not sufficient for C^1", section=S57,
+          printed="after (5.23)", where="Samo koplanarnost ... ni zadosti", kind=Kind.CLASSIFICATION,
+          statement=sym(r"\exists\ \text{coplanar pairs, not}\ C^1"), symbols={},
+          strategy=Witness(
+                       _insufficient,
+                       "n = 2, v = (-1, 1, 1): the pair at (1,1,0) coplanar with the "
+                       "combination (-1, 2, 0) instead of v",
+                       _insufficient_num,
+                   ), expect=Verdict.PROVED_FIXED, uses=(f"{KEY}:eq5.23/only-if",),
+          note="A concrete configuration, exact: both coplanarity determinants are 0 and the "
+               "cross-boundary derivative difference on the edge is a nonzero polynomial."),
 ]
 
 
 # claims whose argument the kernel cannot check yet: the verdict the kernel gives (an
 # earlier prover's proof stays in the record as untrusted evidence)
-CLAIMS = awaiting_kernel(
-    CLAIMS,
-    {
-        "tri/C1/coplanar-insufficient": (
-            Verdict.NUMERIC_ONLY,
-            "one concrete configuration decided outside the kernel.",
-        ),
-    },
-)
+CLAIMS = awaiting_kernel(CLAIMS, {
+    "tri/C1/coplanar-insufficient": (Verdict.NUMERIC_ONLY,
+        "one concrete configuration decided outside the kernel."),
+})

@@ -110,106 +110,72 @@ def _n_convex19(S: Any) -> tuple:
 
 
 CLAIMS: list[Claim] = [
-    claim(
-        label="eq5.24",
-        title="(5.24) holds for the points (5.25): sum_{|i|=n} b_i B_i^n = sum_{|i|=n+1} b_i^(1) "
-        "B_i^{n+1} on u + v + w = 1",
-        section=S58,
-        printed="(5.24)",
-        where="degree elevation",
-        kind=Kind.IDENTITY,
-        statement=eq(PATCH, ELEV),
-        symbols=dict(NAT),
-        strategy=Argued(EQ524, PerDegree(lambda deg: _b_thm19(deg)[:1], "w = 1 - u - v", check_all(_n_elev))),
-        numeric=None,
-        expect=Verdict.PROVED_GENERAL,
-        uses=(f"{KEY}:thm19/step",),
-    ),
-    claim(
-        label="thm19/step",
-        title="Proof of Izrek 19: (u + v + w) sum b_i B_i^n = sum b_i^(1) B_i^{n+1} "
-        "(multiply by u + v + w = 1 and compare coefficients)",
-        section=S58,
-        printed="proof of Izrek 19",
-        where="Dokaz",
-        kind=Kind.IDENTITY,
-        statement=eq((u + v + w) * PATCH, ELEV),
-        symbols=dict(NAT),
-        strategy=Argued(
-            TH19_STEP,
-            PerDegree(
-                lambda deg: [(sp.expand((u + v + w) * sbez(snet(deg), U3)), sbez(_elev_net(snet(deg)), U3))],
-                "homogeneous",
-                check_all(_n_elev),
-            ),
-        ),
-        numeric=None,
-        expect=Verdict.PROVED_GENERAL,
-    ),
-    claim(
-        label="thm19",
-        title="Izrek 19 (5.25): the elevated points are b_i^(1) = (i b_{i-e1} + j "
-        "b_{i-e2} + k b_{i-e3})/(n+1)",
-        section=S58,
-        printed="Izrek 19, (5.25)",
-        where="degree elevation",
-        kind=Kind.IDENTITY,
-        statement=eq(
-            sym(r"\mathbf{b}^{(1)}_{\mathbf{i}}"),
-            sym(
-                r"\frac{1}{n+1}[i\mathbf{b}_{\mathbf{i}-\mathbf{e}_1}+j\mathbf{b}_"
-                r"{\mathbf{i}-\mathbf{e}_2}+k\mathbf{b}_{\mathbf{i}-\mathbf{e}_3}]"
-            ),
-        ),
-        symbols=dict(NAT),
-        strategy=Argued(
-            Deduction(
-                (f"{KEY}:eq5.24", f"{KEY}:thm19/step"),
-                "(5.25) satisfies (5.24) (eq5.24, thm19/step); the points are unique: on u + v + w = 1 "
-                "a degree n+1 form is determined by its values (homogeneity), and the B_i^{n+1} are "
-                "distinct monomials times nonzero constants, hence linearly independent (checked "
-                "exactly per degree as a rank).",
-            ),
-            PerDegree(
-                _b_thm19, "(5.25) satisfies (5.24); rank of the B^{n+1} = their number", check_all(_n_elev)
-            ),
-        ),
-        numeric=None,
-        expect=Verdict.PROVED_GENERAL,
-        uses=(f"{KEY}:eq5.24", f"{KEY}:thm19/step"),
-    ),
-    claim(
-        label="thm19/convex",
-        title="Elevation is piecewise linear interpolation: the weights i/(n+1), j/(n+1), "
-        "k/(n+1) are >= 0 and sum to 1 (the new net lies in the convex hull)",
-        section=S58,
-        printed="after Izrek 19",
-        where="konveksni ovojnici",
-        kind=Kind.IDENTITY,
-        statement=eq(i / (n + 1) + j / (n + 1) + (n + 1 - i - j) / (n + 1), 1),
-        symbols={n: Natural(0), i: IndexRange(0, n + 1), j: IndexRange(0, n + 1 - i)},
-        strategy=TermIdentity(
-            i / (n + 1) + j / (n + 1) + (n + 1 - i - j) / (n + 1),
-            sp.S.One,
-            LinearDomain((n, i, j), [n, i, j, n + 1 - i - j]),
-        ),
-        numeric=_n_convex19,
-        expect=Verdict.PROVED_GENERAL,
-        note="Nonnegativity is that of the indices i, j, k >= 0 over n + 1 > 0.",
-    ),
-    claim(
-        label="thm19/convergence",
-        title="Repeated degree elevation gives control nets converging to the surface",
-        section=S58,
-        printed="after Izrek 19",
-        where="S ponavljanjem postopka višanja stopnje ... konvergira",
-        kind=Kind.LIMIT,
-        statement=sym(r"\max_{\mathbf{i}}|\mathbf{b}^{(m)}_{\mathbf{i}}-\mathbf{b}(\mathbf{i}/(n+m))|\to0"),
-        symbols={},
-        strategy=NumericOnly("a limit statement; measured for m = 1..16", _elev_conv),
-        numeric=None,
-        expect=Verdict.NUMERIC_ONLY,
-        note="Numeric experiment (cubic net): the distance between the m-times elevated net and the "
-        "patch at the points i/(n+m) decreases monotonically (about like 1/m).",
-    ),
+    claim(label="eq5.24",
+          title="(5.24) holds for the points (5.25): sum_{|i|=n} b_i B_i^n = sum_{|i|=n+1} b_i^(1) "
+                "B_i^{n+1} on u + v + w = 1", section=S58, printed="(5.24)", where="degree elevation",
+          statement=eq(PATCH, ELEV), symbols=dict(NAT),
+          strategy=Argued(EQ524, PerDegree(lambda deg: _b_thm19(deg)[:1], "w = 1 - u - v",
+                                           check_all(_n_elev))),
+          expect=Verdict.PROVED_GENERAL, uses=(f"{KEY}:thm19/step",)),
+    claim(label="thm19/step",
+          title="Proof of Izrek 19: (u + v + w) sum b_i B_i^n = sum b_i^(1) B_i^{n+1} "
+                "(multiply by u + v + w = 1 and compare coefficients)", section=S58,
+          printed="proof of Izrek 19", where="Dokaz", statement=eq((u + v + w) * PATCH, ELEV),
+          symbols=dict(NAT),
+          strategy=Argued(
+                       TH19_STEP,
+                       PerDegree(
+                           lambda deg: [(sp.expand((u + v + w) * sbez(snet(deg), U3)),
+                                         sbez(_elev_net(snet(deg)), U3))],
+                           "homogeneous",
+                           check_all(_n_elev),
+                       ),
+                   ), expect=Verdict.PROVED_GENERAL),
+    claim(label="thm19",
+          title="Izrek 19 (5.25): the elevated points are b_i^(1) = (i b_{i-e1} + j b_{i-e2} + k "
+                "b_{i-e3})/(n+1)",
+          section=S58, printed="Izrek 19, (5.25)", where="degree elevation",
+          statement=eq(
+                        sym(r"\mathbf{b}^{(1)}_{\mathbf{i}}"),
+                        sym(
+                            r"\frac{1}{n+1}[i\mathbf{b}_{\mathbf{i}-\mathbf{e}_1}+j\mathbf{b}_"
+                            r"{\mathbf{i}-\mathbf{e}_2}+k\mathbf{b}_{\mathbf{i}-\mathbf{e}_3}]"
+                        ),
+                    ), symbols=dict(NAT),
+          strategy=Argued(
+                       Deduction(
+                           (f"{KEY}:eq5.24", f"{KEY}:thm19/step"),
+                           "(5.25) satisfies (5.24) (eq5.24, thm19/step); the points are unique: on u + v "
+                           "+ w = 1 "
+                           "a degree n+1 form is determined by its values (homogeneity), and the B_i^{n+1} "
+                           "are "
+                           "distinct monomials times nonzero constants, hence linearly independent (checked "
+                           "exactly per degree as a rank).",
+                       ),
+                       PerDegree(
+                           _b_thm19, "(5.25) satisfies (5.24); rank of the B^{n+1} = their number",
+                                 check_all(_n_elev)
+                       ),
+                   ), expect=Verdict.PROVED_GENERAL, uses=(f"{KEY}:eq5.24", f"{KEY}:thm19/step")),
+    claim(label="thm19/convex",
+          title="Elevation is piecewise linear interpolation: the weights i/(n+1), j/(n+1), "
+                "k/(n+1) are >= 0 and sum to 1 (the new net lies in the convex hull)", section=S58,
+          printed="after Izrek 19", where="konveksni ovojnici", kind=Kind.IDENTITY,
+          statement=eq(i / (n + 1) + j / (n + 1) + (n + 1 - i - j) / (n + 1), 1),
+          symbols={n: Natural(0), i: IndexRange(0, n + 1), j: IndexRange(0, n + 1 - i)},
+          strategy=TermIdentity(
+                       i / (n + 1) + j / (n + 1) + (n + 1 - i - j) / (n + 1),
+                       sp.S.One,
+                       LinearDomain((n, i, j), [n, i, j, n + 1 - i - j]),
+                   ), numeric=_n_convex19, expect=Verdict.PROVED_GENERAL,
+          note="Nonnegativity is that of the indices i, j, k >= 0 over n + 1 > 0."),
+    claim(label="thm19/convergence",
+          title="Repeated degree elevation gives control nets converging to the surface", section=S58,
+          printed="after Izrek 19", where="S ponavljanjem postopka višanja stopnje ... konvergira",
+          kind=Kind.LIMIT,
+          statement=sym(r"\max_{\mathbf{i}}|\mathbf{b}^{(m)}_{\mathbf{i}}-\mathbf{b}(\mathbf{i}/(n+m))|\to0"),
+          symbols={}, strategy=NumericOnly("a limit statement; measured for m = 1..16", _elev_conv),
+          expect=Verdict.NUMERIC_ONLY,
+          note="Numeric experiment (cubic net): the distance between the m-times elevated net and the "
+               "patch at the points i/(n+m) decreases monotonically (about like 1/m)."),
 ]

@@ -75,6 +75,8 @@ NAT = {n: Natural(0)}
 HOM = (u, v, w)  # independent parameters (homogeneous form); nonzero where a power u^(i-1) occurs
 
 
+
+
 def before(claims: list[Claim], label: str) -> int:
     """The position of a claim in ``claims`` (an insertion keeps the order of the text)."""
     return [c.label for c in claims].index(label)

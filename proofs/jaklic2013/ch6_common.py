@@ -50,18 +50,19 @@ S6, S61, S62 = "6", "6.1", "6.2"
 NAT = {sp.Symbol("n", integer=True): Natural(0)}
 FIXED = Verdict.PROVED_FIXED
 #: concrete rational m-simplices (vertices v^(1), ..., v^(m+1)) for fixed-degree identities
-SIMPLEX = {1: ((-1,), (2,)), 2: ((0, 0), (3, 1), (1, 2)), 3: ((0, 0, 0), (2, 0, 1), (1, 3, 0), (0, 1, 2))}
+SIMPLEX = {1: ((-1,), (2,)), 2: ((0, 0), (3, 1), (1, 2)), 3: ((0, 0, 0), (2, 0, 1), (1, 3, 0),
+                                                             (0, 1, 2))}
 #: degree caps per dimension so that a default run stays fast
 CAP = {1: 5, 2: 4, 3: 3}
+
+
 
 
 def _x(build: Any) -> Any:
     """Both sides expanded first (all sides here are polynomials over Q; PerDegree then cancels
     their difference, which is immediate on expanded forms)."""
-
     def run(n: int) -> list:
         return [(sp.expand(a), sp.expand(c)) for a, c in build(n)]
-
     run.__name__ = getattr(build, "__name__", "build")
     return run
 
@@ -87,10 +88,9 @@ def _rand_net(rng: random.Random, n: int, k: int) -> dict[tuple[int, ...], Fract
 
 
 def _power_eval(a: dict, x: Sequence[Any]) -> mpmath.mpf:
-    return mpmath.fsum(
-        nm.to_mpf(c) * mpmath.fprod([nm.to_mpf(xi) ** e for xi, e in zip(x, g, strict=True)])
-        for g, c in a.items()
-    )
+    return mpmath.fsum(nm.to_mpf(c) * mpmath.fprod([nm.to_mpf(xi) ** e for xi, e in zip(x, g,
+                                                                                        strict=True)])
+                       for g, c in a.items())
 
 
 # ------------------------------------------------------------------------------------------------

@@ -57,21 +57,16 @@ B1 = dsum(P[i, j] * bern(i, n, u) * bern(j, n - i, v))
 B2 = dsum(P[j, i] * bern(i, n, s) * bern(j, n - i, t))
 B3 = dsum(P[j, n - i - j] * bern(i, n, s) * bern(j, n - i, t))
 #: the second line of (4): B1 regrouped in u, (1-u)v, (1-u)(1-v)
-EQ4 = dsum(P[i, j] * C(n, i) * C(n - i, j) * u**i * ((1 - u) * v) ** j * ((1 - u) * (1 - v)) ** (n - i - j))
+EQ4 = dsum(P[i, j] * C(n, i) * C(n - i, j) * u**i * ((1 - u) * v) ** j
+           * ((1 - u) * (1 - v)) ** (n - i - j))
 MAP3 = {x: u, y: (1 - u) * v}
 REL6 = (s - (1 - u) * v, (1 - s) * t - u)
 REL8 = (s - (1 - u) * (1 - v), (1 - s) * t - u)
 #: (6) and (8) solved for (s, t) where 1 - s != 0, and the one point where 1 - s = 0
-PARAM6 = {
-    "param": {s: (1 - u) * v, t: u / (1 - v + u * v)},
-    "param_den": 1 - v + u * v,
-    "degenerate": ({u: sp.Integer(0), v: sp.Integer(1), s: sp.Integer(1)},),
-}
-PARAM8 = {
-    "param": {s: (1 - u) * (1 - v), t: u / (u + v - u * v)},
-    "param_den": u + v - u * v,
-    "degenerate": ({u: sp.Integer(0), v: sp.Integer(0), s: sp.Integer(1)},),
-}
+PARAM6 = {"param": {s: (1 - u) * v, t: u / (1 - v + u * v)}, "param_den": 1 - v + u * v,
+          "degenerate": ({u: sp.Integer(0), v: sp.Integer(1), s: sp.Integer(1)},)}
+PARAM8 = {"param": {s: (1 - u) * (1 - v), t: u / (u + v - u * v)}, "param_den": u + v - u * v,
+          "degenerate": ({u: sp.Integer(0), v: sp.Integer(0), s: sp.Integer(1)},)}
 
 NET = {P: Points(3), n: Natural(0)}
 SQ_UV = {u: Interval(0, 1), v: Interval(0, 1)}
@@ -86,11 +81,8 @@ def src(section: str, label: str, where: str) -> Source:
 # -- numeric encodings (casteljau.numeric only) ---------------------------------------------
 
 
-def vsum(
-    S: Any,
-    weight: Callable[[int, int], Any],
-    index: Callable[[int, int], tuple[int, int]] = lambda a, b: (a, b),
-) -> tuple:
+def vsum(S: Any, weight: Callable[[int, int], Any], index: Callable[[int, int], tuple[int, int]]
+         = lambda a, b: (a, b)) -> tuple:
     """``sum_a sum_{b <= n-a} weight(a, b) * P[index(a, b)]`` with the sample's random net."""
     acc = [mpmath.mpf(0)] * 3
     for a in range(S.n + 1):
@@ -111,9 +103,8 @@ def on8(S: Any) -> tuple[Any, Any]:
     return km.map8(S.exact["u"], S.exact["v"])
 
 
-def exact_on(
-    rel_map: Callable[[Fraction, Fraction], tuple[Fraction, Fraction]],
-) -> Callable[[random.Random], dict[sp.Symbol, sp.Rational]]:
+def exact_on(rel_map: Callable[[Fraction, Fraction], tuple[Fraction, Fraction]]
+             ) -> Callable[[random.Random], dict[sp.Symbol, sp.Rational]]:
     """Exact rational points (u, v, s, t) on the relations, for counterexamples."""
 
     def pick(rng: random.Random) -> dict[sp.Symbol, sp.Rational]:
@@ -124,55 +115,25 @@ def exact_on(
     return pick
 
 
-def sum_claim(
-    *,
-    label: str,
-    title: str,
-    section: str,
-    printed: str,
-    where: str,
-    lhs: sp.Expr,
-    rhs: sp.Expr,
-    cont: tuple[sp.Symbol, ...],
-    numeric: Callable[[Any], Any],
-    symbols: dict,
-    uses: tuple[str, ...] = (),
-    expect: Verdict,
-    **kw: Any,
-) -> Claim:
+def sum_claim(*, label: str, title: str, section: str, printed: str, where: str, lhs: sp.Expr,
+              rhs: sp.Expr, cont: tuple[sp.Symbol, ...], numeric: Callable[[Any], Any],
+              symbols: dict, uses: tuple[str, ...] = (), expect: Verdict, **kw: Any) -> Claim:
     """An identity between double sums over the poles, for all n."""
     strategy = SumIdentity(lhs, rhs, cont, **kw)
     latex = sp.latex(sp.Eq(lhs, rhs, evaluate=False))
     if kw.get("subs"):
         latex += r"\quad\text{where } " + ",\\ ".join(
-            f"{sp.latex(a)} = {sp.latex(b)}" for a, b in kw["subs"].items()
-        )
+            f"{sp.latex(a)} = {sp.latex(b)}" for a, b in kw["subs"].items())
     if kw.get("relations"):
-        latex += r"\quad\text{on } " + ",\\ ".join(f"{sp.latex(r)} = 0" for r in kw["relations"])
-    return claim(
-        label=label,
-        title=title,
-        section=section,
-        printed=printed,
-        where=where,
-        kind=Kind.IDENTITY,
-        statement=sp.Eq(lhs, rhs, evaluate=False),
-        latex=latex,
-        symbols=symbols,
-        strategy=strategy,
-        numeric=numeric,
-        expect=expect,
-        uses=uses,
-    )
+        latex += r"\quad\text{on } " + ",\\ ".join(
+            f"{sp.latex(r)} = 0" for r in kw["relations"])
+    return claim(label=label, title=title, section=section, printed=printed, where=where, kind=Kind.IDENTITY,
+                 statement=sp.Eq(lhs, rhs, evaluate=False), latex=latex, symbols=symbols, strategy=strategy,
+                 numeric=numeric, expect=expect, uses=uses)
 
 
-def inclusion_numeric(
-    F: Callable,
-    G: Callable,
-    m: Callable,
-    sample: Callable,
-    inside: Callable,
-) -> Callable[[random.Random, int], tuple[Any, int]]:
+def inclusion_numeric(F: Callable, G: Callable, m: Callable, sample: Callable, inside: Callable,
+                      ) -> Callable[[random.Random, int], tuple[Any, int]]:
     """Pointwise check of one inclusion: ``m(a)`` lies in the target and ``G(m(a)) = F(a)``."""
 
     def run(rng: random.Random, count: int) -> tuple[Any, int, list[str]]:
@@ -190,12 +151,8 @@ def inclusion_numeric(
     return run
 
 
-def set_numeric(
-    forward: Callable,
-    backward: Callable,
-    image_a: Callable,
-    image_b: Callable,
-) -> Callable[[int, int], Any]:
+def set_numeric(forward: Callable, backward: Callable, image_a: Callable, image_b: Callable,
+                ) -> Callable[[int, int], Any]:
     """Both inclusions pointwise, plus the sampled Hausdorff distance of the two images (n = 3)."""
     from casteljau.model.outcome import NumericOutcome
     from casteljau.strategies.numcheck import tolerance
@@ -211,16 +168,10 @@ def set_numeric(
             h = nm.hausdorff(ha, hb)
         worst = max(e1, e2)
         tol = tolerance(digits)
-        return NumericOutcome(
-            ok=bool(worst <= tol and not b1 and not b2),
-            digits=digits,
-            max_error=worst,
-            points=c1 + c2,
-            tolerance=tol,
-            method="mpmath, both inclusions pointwise",
-            hausdorff=h,
-            worst={"outside": (b1 + b2)[:3]} if b1 or b2 else None,
-        )
+        return NumericOutcome(ok=bool(worst <= tol and not b1 and not b2), digits=digits,
+                              max_error=worst, points=c1 + c2, tolerance=tol,
+                              method="mpmath, both inclusions pointwise",
+                              hausdorff=h, worst={"outside": (b1 + b2)[:3]} if b1 or b2 else None)
 
     return check
 
@@ -235,24 +186,19 @@ def triangle_sample(rng: random.Random, r: int) -> tuple[Fraction, Fraction]:
     return pts[r % len(pts)] if r % 3 == 0 else nm.random_point_triangle(rng)
 
 
-def square_equality(
-    G: sp.Expr,
-    G_num: Callable,
-    alpha: tuple[Piece, ...],
-    beta: tuple[Piece, ...],
-    num_map: Callable,
-    num_inverse: Callable,
-    forward: str,
-    backward: str,
-) -> SetEquality:
+def square_equality(G: sp.Expr, G_num: Callable, alpha: tuple[Piece, ...], beta: tuple[Piece, ...],
+                    num_map: Callable, num_inverse: Callable, forward: str, backward: str,
+                    ) -> SetEquality:
     """{B1(u, v) : Q} = {G(s, t) : Q} by a piecewise map of Q onto Q each way (Props. 2, 3)."""
     uv, st = Box((u, v)), Box((s, t))
     return SetEquality(
         forward=Inclusion(B1, uv, G, st, alpha, text=forward),
         backward=Inclusion(G, st, B1, uv, beta, text=backward),
         numeric_check=set_numeric(
-            inclusion_numeric(kp.B1, G_num, lambda r, a, b: num_map(a, b), square_sample, nm.in_square),
-            inclusion_numeric(G_num, kp.B1, lambda r, a, b: num_inverse(a, b), square_sample, nm.in_square),
+            inclusion_numeric(kp.B1, G_num, lambda r, a, b: num_map(a, b), square_sample,
+                              nm.in_square),
+            inclusion_numeric(G_num, kp.B1, lambda r, a, b: num_inverse(a, b), square_sample,
+                              nm.in_square),
             lambda net, m: [kp.B1(net, *p) for p in nm.grid_square(m)],
             lambda net, m: [G_num(net, *p) for p in nm.grid_square(m)],
         ),

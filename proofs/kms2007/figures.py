@@ -103,16 +103,9 @@ def _kms_figure(outdir: Path, net: dict, key: str, m: int, limits: fg.Limits) ->
                     tris.append([(F(i + 1, m), F(j, m)), (F(i + 1, m), F(j + 1, m)), (F(i, m), F(j + 1, m))])
         facets = [[value[p] for p in t] for t in tris]
     else:
-        facets = [
-            [
-                value[(F(i, m), F(j, m))],
-                value[(F(i + 1, m), F(j, m))],
-                value[(F(i + 1, m), F(j + 1, m))],
-                value[(F(i, m), F(j + 1, m))],
-            ]
-            for i in range(m)
-            for j in range(m)
-        ]
+        facets = [[value[(F(i, m), F(j, m))], value[(F(i + 1, m), F(j, m))],
+                   value[(F(i + 1, m), F(j + 1, m))], value[(F(i, m), F(j + 1, m))]]
+                  for i in range(m) for j in range(m)]
     ax.add_collection3d(Poly3DCollection(facets, facecolors=(0.55, 0.70, 0.95, 0.30), edgecolors="none"))
     for color, family in (("C0", first_lines), ("C3", second_lines)):
         for line in family:
@@ -138,42 +131,23 @@ def _kms_figure(outdir: Path, net: dict, key: str, m: int, limits: fg.Limits) ->
     ax.tick_params(axis="both", pad=-2)
     ax.tick_params(axis="z", pad=-1)
     a, b = names
-    fig.text(
-        0.5,
-        0.955,
-        rf"${key[0]}_{key[1]}({a}, {b})$, $({a}, {b}) \in {_DOMAIN_TEX[dom]}$, step $1/{m}$",
-        ha="center",
-        va="center",
-        fontsize=9,
-    )
+    fig.text(0.5, 0.955, rf"${key[0]}_{key[1]}({a}, {b})$, $({a}, {b}) \in {_DOMAIN_TEX[dom]}$, step $1/{m}$",
+             ha="center", va="center", fontsize=9)
     drawn = tuple((float(lo), float(hi)) for lo, hi in (ax.get_xlim3d(), ax.get_ylim3d(), ax.get_zlim3d()))
     path = fg.save(fig, outdir / f"kms2007-fig{num}.pdf")
 
     samples: list[fg.Sample] = [((key, *p), value[p]) for p in fg.pick(pts, _interior(key))]
     samples += [(("net", i, j), poles[(i, j)]) for i, j in sorted(poles)]
     lbl = f"B{key[1]}({a}, {b}), ({a}, {b}) ∈ {dom}"
-    which = {
-        "B0": "triangular Bernstein polynomial (1)",
-        "B1": "rectangular form B1 of Proposition 1",
-        "B2": "rectangular form B2 of Proposition 2",
-        "B3": "rectangular form B3 of Proposition 3",
-    }[key]
-    caption = (
-        f"Graph of the polynomial {lbl} (kms2007, Fig. {num}: the {which}). "
-        f"Values computed with a constant step 1/{m} in each parameter over {dom}: lines of "
-        f"constant {a} (blue) and constant {b} (red); the n = {n} control net P_ij (black points, "
-        f"dashed net lines; the seeded figure net) is drawn too. Same net, view and axes in "
-        f"Figs. 1-4: the four representations give one surface."
-    )
-    return fg.Figure(
-        path=path,
-        label=f"fig:kms2007-{num}",
-        caption=caption,
-        doc="kms2007",
-        samples=samples,
-        limits=drawn,
-        view=KMS_VIEW,
-    )
+    which = {"B0": "triangular Bernstein polynomial (1)", "B1": "rectangular form B1 of Proposition 1",
+             "B2": "rectangular form B2 of Proposition 2", "B3": "rectangular form B3 of Proposition 3"}[key]
+    caption = (f"Graph of the polynomial {lbl} (kms2007, Fig. {num}: the {which}). "
+               f"Values computed with a constant step 1/{m} in each parameter over {dom}: lines of "
+               f"constant {a} (blue) and constant {b} (red); the n = {n} control net P_ij (black points, "
+               f"dashed net lines; the seeded figure net) is drawn too. Same net, view and axes in "
+               f"Figs. 1-4: the four representations give one surface.")
+    return fg.Figure(path=path, label=f"fig:kms2007-{num}", caption=caption, doc="kms2007",
+                  samples=samples, limits=drawn, view=KMS_VIEW)
 
 
 def figures(outdir: Path, m: int = 12) -> list[fg.Figure]:

@@ -73,7 +73,9 @@ def B0_casteljau(net: Net, x: object, y: object) -> Point:
     return level[(0, 0)]
 
 
-def _square_sum(net: Net, s: object, t: object, index: Callable[[int, int, int], tuple[int, int]]) -> Point:
+def _square_sum(
+    net: Net, s: object, t: object, index: Callable[[int, int, int], tuple[int, int]]
+) -> Point:
     """Kernel of B1, B2, B3: sum_i sum_{j<=n-i} P_{index(n,i,j)} b_i^n(s) b_j^{n-i}(t)."""
     n, pts = _mpf_net(net)
     bs = bernstein_basis(n, s)

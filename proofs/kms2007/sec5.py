@@ -53,51 +53,29 @@ def _numeric(digits: int, seed: int) -> NumericOutcome:
             worst = max(worst, nm.rel_diff(kp.B2(net, *km.map6(*p)), b1))
             worst = max(worst, nm.rel_diff(kp.B3(net, *km.map8(*p)), b1))
     tol = tolerance(digits)
-    return NumericOutcome(
-        ok=bool(worst <= tol),
-        digits=digits,
-        max_error=worst,
-        points=3 * 81,
-        tolerance=tol,
-        method="mpmath on the n = 3 figure net",
-        hausdorff=h,
-    )
+    return NumericOutcome(ok=bool(worst <= tol), digits=digits, max_error=worst, points=3 * 81,
+                          tolerance=tol, method="mpmath on the n = 3 figure net", hausdorff=h)
 
 
 CLAIMS = [
-    claim(
-        label="sec5",
-        title="Figures 1-4: B0, B1, B2, B3 of one n = 3 net give one surface",
-        section="5°",
-        printed="Figures 1-4",
-        where="По доказанному все четыре полинома ... одну и ту же поверхность",
-        kind=Kind.SET_EQUALITY,
-        statement=sp.Eq(sp.Symbol(r"B_0(\Delta)"), sp.Symbol(r"B_1(Q) = B_2(Q) = B_3(Q)")),
-        latex=r"n = 3:\quad B_0(\Delta) = B_1(Q) = B_2(Q) = B_3(Q)",
-        symbols={P: Points(3)},
-        strategy=AtDegree(
-            (PROP1.forward, PROP1.backward, PROP2.forward, PROP2.backward, PROP3.forward, PROP3.backward),
-            3,
-            _numeric,
-        ),
-        numeric=None,
-        expect=Verdict.PROVED_FIXED,
-        uses=("kms2007:prop1", "kms2007:prop2", "kms2007:prop3"),
-        note="The printed figures are missing from the extracted text; the net is a seeded "
-        "rational one (figure_net).",
-    ),
+    claim(label="sec5", title="Figures 1-4: B0, B1, B2, B3 of one n = 3 net give one surface", section="5°",
+          printed="Figures 1-4",
+          where="По доказанному все четыре полинома ... одну и ту же "
+                "поверхность", kind=Kind.SET_EQUALITY,
+          statement=sp.Eq(sp.Symbol(r"B_0(\Delta)"), sp.Symbol(r"B_1(Q) = B_2(Q) = B_3(Q)")),
+          latex=r"n = 3:\quad B_0(\Delta) = B_1(Q) = B_2(Q) = B_3(Q)", symbols={P: Points(3)},
+          strategy=AtDegree((PROP1.forward, PROP1.backward, PROP2.forward, PROP2.backward,
+                             PROP3.forward, PROP3.backward), 3, _numeric), expect=Verdict.PROVED_FIXED,
+          uses=("kms2007:prop1", "kms2007:prop2", "kms2007:prop3"),
+          note="The printed figures are missing from the extracted text; the net is a seeded "
+               "rational one (figure_net)."),
 ]
 
 
 # claims whose argument the kernel cannot check yet: the verdict the kernel gives (an
 # earlier prover's proof stays in the record as untrusted evidence)
-CLAIMS = awaiting_kernel(
-    CLAIMS,
-    {
-        "sec5": (
-            Verdict.NUMERIC_ONLY,
-            "an expansion at one fixed degree by an exact check outside the kernel (python-flint) "
-            "that hands the kernel no statement yet.",
-        ),
-    },
-)
+CLAIMS = awaiting_kernel(CLAIMS, {
+    "sec5": (Verdict.NUMERIC_ONLY,
+        "an expansion at one fixed degree by an exact check outside the kernel (python-flint) "
+        "that hands the kernel no statement yet."),
+})
