@@ -461,7 +461,7 @@ def walk_tree(tree: Any, cell: P.Cell, leaf: Any, depth: int = 0) -> int:
     return walk_tree(tree[2][0], below, leaf, depth + 1) + walk_tree(tree[2][1], above, leaf, depth + 1)
 
 
-def _real_hyps(st: Statement, reals: dict[str, RealDomain]) -> tuple:
+def real_hyps(st: Statement, reals: dict[str, RealDomain]) -> tuple:
     """The hypotheses as polynomials in the real symbols (a cover reads no other kind)."""
     from .terms import free
 
@@ -487,7 +487,7 @@ def check_cover(st: Statement, trees: dict[str, Any], virtual: dict[str, Any] | 
     leaves = 0
     from .normal import terms_vanish
 
-    hyps = _real_hyps(st, reals)
+    hyps = real_hyps(st, reals)
     for fam in sorted(need):
         if fam == "":
             leaves += walk_tree(trees[""], base, lambda c: terms_vanish(blocks.free_terms, c, reals,

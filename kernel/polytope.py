@@ -69,7 +69,7 @@ def show(a: Lin) -> str:
     return " + ".join(parts).replace("+ -", "- ")
 
 
-def _eliminate(rows: list[Lin], v: str) -> list[Lin] | None:
+def eliminate(rows: list[Lin], v: str) -> list[Lin] | None:
     pos = [r for r in rows if r[0].get(v, 0) > 0]
     neg = [r for r in rows if r[0].get(v, 0) < 0]
     out = [r for r in rows if not r[0].get(v, 0)]
@@ -109,7 +109,7 @@ class Cell:
         """True only if no rational point satisfies the constraints (exact elimination)."""
         rows: list[Lin] | None = _dedup([*self.ineqs, *extra])
         for v in self.variables:
-            rows = _eliminate(rows, v)
+            rows = eliminate(rows, v)
             if rows is None:
                 return False
         return any(not r[0] and r[1] < 0 for r in rows)
@@ -128,11 +128,11 @@ class Cell:
     def contains(self, env: dict[str, int]) -> bool:
         return all(value(g, env) >= 0 for g in self.ineqs)
 
-    def _bounds(self, v: str, rows: list[Lin]) -> tuple[int, int]:
+    def bounds(self, v: str, rows: list[Lin]) -> tuple[int, int]:
         cur: list[Lin] | None = rows
         for w in self.variables:
             if w != v and cur is not None:
-                cur = _eliminate(cur, w)
+                cur = eliminate(cur, w)
         if cur is None:
             raise Unbounded(f"too many constraints to bound {v}")
         lo = hi = None
@@ -161,7 +161,7 @@ class Cell:
             return
         v = todo[0]
         sub = Cell(tuple(todo), ())
-        lo, hi = sub._bounds(v, _dedup(rows))
+        lo, hi = sub.bounds(v, _dedup(rows))
         for x in range(lo, hi + 1):
             nxt = [subs(r, v, lin(const=x)) for r in rows]
             if any(not r[0] and r[1] < 0 for r in nxt):

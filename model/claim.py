@@ -180,22 +180,22 @@ class Claim:
         SymPy objects are written with ``srepr``; callables (numeric encodings) are left out, so
         the text is the same in every process and run.
         """
-        return _canon(self.statement) + " || " + self.statement_latex() + " || " + _canon(
+        return canonical_text(self.statement) + " || " + self.statement_latex() + " || " + canonical_text(
             self.strategy)
 
 
-def _canon(obj: Any) -> str:
+def canonical_text(obj: Any) -> str:
     import dataclasses
 
     if isinstance(obj, sp.Basic):
         return sp.srepr(obj)
     if isinstance(obj, (list, tuple)):
-        return "(" + ", ".join(_canon(o) for o in obj) + ")"
+        return "(" + ", ".join(canonical_text(o) for o in obj) + ")"
     if isinstance(obj, dict):
-        return "{" + ", ".join(f"{_canon(k)}: {_canon(v)}" for k, v in sorted(
+        return "{" + ", ".join(f"{canonical_text(k)}: {canonical_text(v)}" for k, v in sorted(
             obj.items(), key=lambda kv: str(kv[0]))) + "}"
     if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
-        parts = [f"{f.name}={_canon(getattr(obj, f.name))}" for f in dataclasses.fields(obj)
+        parts = [f"{f.name}={canonical_text(getattr(obj, f.name))}" for f in dataclasses.fields(obj)
                  if not callable(getattr(obj, f.name)) or dataclasses.is_dataclass(
                      getattr(obj, f.name))]
         return f"{type(obj).__name__}(" + ", ".join(parts) + ")"

@@ -475,7 +475,7 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
         from casteljau.kernel.terms import to_json
 
         region = strat.region
-        return None, {"kind": "nonneg", "terms": [to_json(kernel.from_sympy(e)) for e in strat._items()],
+        return None, {"kind": "nonneg", "terms": [to_json(kernel.from_sympy(e)) for e in strat.items()],
                       "box": [str(v) for v in region.variables] if isinstance(region, Box) else [],
                       "simplex": [str(region.x), str(region.y)] if isinstance(region, Simplex) else [],
                       "positive": []}
@@ -492,7 +492,7 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
             parts.append({"statement": None, "cert": {**maps_certificate(inc.A, inc.B, inc.pieces),
                                                       "cover": True}})
             for piece in inc.pieces:
-                sub = _cert_search(claim, inc._identity(piece), which, cfg)
+                sub = _cert_search(claim, inc.identity_on(piece), which, cfg)
                 if sub is None:
                     return None
                 parts.append({"statement": None if sub[0] is None else sub[0].to_json(),
@@ -502,7 +502,7 @@ def _cert_search(claim: Claim, strat: Any, which: str, cfg: Config) -> tuple[Any
 
     # statements without indices: the certificate of the general proof covers every value
     if isinstance(strat, Sign):
-        base = {"kind": "sign", "term": kernel_bridge.to_json_term(strat._e()), "var": str(strat.var),
+        base = {"kind": "sign", "term": kernel_bridge.to_json_term(strat.expression()), "var": str(strat.var),
                 "positive": [str(p) for p in strat.positive], "strict": strat.strict,
                 "open": strat.open}
         for e in range(5):  # the search: the least degree elevation the kernel accepts

@@ -364,7 +364,7 @@ def mutants(claim: Claim, per_claim: int = 6, seed: int = 20070310,
 
 
 def _canon(strategy: Any) -> str:
-    from casteljau.model.claim import _canon as canon
+    from casteljau.model.claim import canonical_text as canon
 
     return canon(strategy)
 

@@ -461,11 +461,11 @@ class Nonnegative:
     region: Box | Simplex
     subs: dict[sp.Symbol, sp.Expr] = field(default_factory=dict)
 
-    def _items(self) -> list[sp.Expr]:
+    def items(self) -> list[sp.Expr]:
         return [sp.expand(e.subs(self.subs, simultaneous=True)) for e in self.exprs]
 
     def prove(self, claim: Any) -> Outcome:
-        certs = [self.region.certify(e) for e in self._items()]
+        certs = [self.region.certify(e) for e in self.items()]
         ok = all(c.ok for c in certs)
         return Outcome(PROVED if ok else FAILED, f"Bernstein-coefficient certificate on {self.region}",
                        "; ".join(str(c) for c in certs))
@@ -479,7 +479,7 @@ class Nonnegative:
             else:
                 pts.append({v: _fr(nm.random_rational(rng)) for v in self.region.variables})
         for pt in pts:
-            for e in self._items():
+            for e in self.items():
                 val = e.subs(pt)
                 if val < 0:
                     return Outcome(REFUTED, "exact evaluation", counterexample={
@@ -540,7 +540,7 @@ class Inclusion:
             raise NotExact("more than one denominator in a piece")
         return dens.pop() if dens else None
 
-    def _identity(self, piece: Piece) -> SumIdentity:
+    def identity_on(self, piece: Piece) -> SumIdentity:
         Bv = self.B.variables
         if piece.zero:
             fix = {**piece.zero, **piece.forced}
@@ -615,7 +615,7 @@ class Inclusion:
             lines.append(f"map {piece.describe()} sends into {self.B}: "
                          f"{'yes' if inside else 'NOT SHOWN'}")
             details += notes
-            out = self._identity(piece).prove(None)
+            out = self.identity_on(piece).prove(None)
             ok = ok and out.status == PROVED
             lines.append(f"  G(m(a)) = F(a) for all n: {out.status} ({out.certificate})")
             details.append(out.detail)
@@ -624,7 +624,7 @@ class Inclusion:
     def exact(self, max_n: int, rng: random.Random) -> tuple[bool, dict | None, list[str]]:
         lines = []
         for piece in self.pieces:
-            ident = self._identity(piece)
+            ident = self.identity_on(piece)
             out = ident.exact(None, max_n, rng)
             lines.append(f"{piece.describe()}: {out.certificate}")
             if out.status != PROVED:
@@ -883,7 +883,7 @@ class AtDegree:
         lines = []
         for inc in self.inclusions:
             for piece in inc.pieces:
-                ok, cex = inc._identity(piece)._exact_at(self.degree, rng)
+                ok, cex = inc.identity_on(piece)._exact_at(self.degree, rng)
                 lines.append(f"{inc.text}; {piece.describe()}: {'equal' if ok else 'DIFFERENT'}")
                 if not ok:
                     return Outcome(REFUTED, "exact expansion", "\n".join(lines),

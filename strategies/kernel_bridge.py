@@ -336,10 +336,10 @@ def search_cover(st: Statement, seconds: float = 60.0) -> tuple[dict[str, Any] |
 
 def _search_cover(st: Statement, seconds: float, virtual: dict[int, list[str]] | None
                   ) -> tuple[dict[str, Any] | None, list[P.Cell]]:
-    from casteljau.kernel.check import _real_hyps
+    from casteljau.kernel.check import real_hyps
 
     reals = st.real_domains()
-    hyps = _real_hyps(st, reals)  # the statement's nonzero hypotheses, as the kernel reads them
+    hyps = real_hyps(st, reals)  # the statement's nonzero hypotheses, as the kernel reads them
     base = st.cell()
     blocks = Blocks(st.lhs, st.rhs, base.variables, virtual)
     budget, failed = _Budget(seconds), []
@@ -410,7 +410,7 @@ def _project(cell: P.Cell, keep: tuple[str, ...]) -> P.Cell:
     rows: list | None = list(cell.ineqs)
     for v in cell.variables:
         if v not in keep and rows is not None:
-            rows = P._eliminate(rows, v)
+            rows = P.eliminate(rows, v)
     if rows is None:
         return P.Cell(tuple(keep), ())
     return P.Cell(tuple(keep), tuple(rows))
@@ -439,15 +439,15 @@ def _window(cell: P.Cell, radius: int) -> P.Cell | None:
     box = cell
     for v in cell.variables:
         try:
-            lo, hi = box._bounds(v, list(box.ineqs))
+            lo, hi = box.bounds(v, list(box.ineqs))
         except P.Unbounded:
             lo = hi = None
             try:  # one side may still be bounded
-                lo = box.meet(P.lin({v: -1}, 10**9))._bounds(v, list(box.ineqs) + [P.lin({v: -1}, 10**9)])[0]
+                lo = box.meet(P.lin({v: -1}, 10**9)).bounds(v, list(box.ineqs) + [P.lin({v: -1}, 10**9)])[0]
             except P.Unbounded:
                 pass
             try:
-                hi = box.meet(P.lin({v: 1}, 10**9))._bounds(v, list(box.ineqs) + [P.lin({v: 1}, 10**9)])[1]
+                hi = box.meet(P.lin({v: 1}, 10**9)).bounds(v, list(box.ineqs) + [P.lin({v: 1}, 10**9)])[1]
             except P.Unbounded:
                 pass
             if lo is not None and lo <= -10**9:

@@ -23,7 +23,7 @@ import sympy as sp
 from casteljau.model.claim import Interval, Positive, Real
 from casteljau.model.outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
 from casteljau.strategies import numcheck
-from casteljau.symbolic.positivity import _coeff_ok, nonneg_box
+from casteljau.symbolic.positivity import coeff_ok, nonneg_box
 
 
 def _domain_value(dom: Any, rng: random.Random) -> sp.Rational:
@@ -74,11 +74,11 @@ class Sign:
     open: bool = False
     subs: dict[sp.Symbol, sp.Expr] = field(default_factory=dict)
 
-    def _e(self) -> sp.Expr:
+    def expression(self) -> sp.Expr:
         return sp.sympify(self.expr).subs(self.subs, simultaneous=True) if self.subs else self.expr
 
     def prove(self, claim: Any) -> Outcome:
-        num, den = sp.fraction(sp.together(self._e()))
+        num, den = sp.fraction(sp.together(self.expression()))
         gens = (self.var, *self.positive)
         lines = []
         cd = nonneg_box(sp.expand(den), (self.var,), self.positive, strict=True)
@@ -104,7 +104,7 @@ class Sign:
                        "parameters " + where, "\n".join(lines))
 
     def exact(self, claim: Any, max_n: int, rng: random.Random) -> Outcome:
-        e = self._e()
+        e = self.expression()
         for k in range(40):
             pt = exact_point(claim.symbols, e.free_symbols, rng)
             if self.open and pt.get(self.var) in (0, 1):
@@ -187,7 +187,7 @@ class Squares:
         total = sum((c * q**2 for c, q in self.terms), sp.S.Zero)
         if sp.expand(self.sign * self.expr - total) != 0:
             return Outcome(FAILED, "sum of squares", "the decomposition does not expand back")
-        if not all(_coeff_ok(c, self.positive, False) for c, _ in self.terms):
+        if not all(coeff_ok(c, self.positive, False) for c, _ in self.terms):
             return Outcome(FAILED, "sum of squares", "a coefficient is not nonnegative")
         def positive_monomial(q: sp.Expr) -> bool:
             if q.is_number:
@@ -197,7 +197,7 @@ class Squares:
             poly = sp.Poly(q, *self.positive)
             return len(poly.terms()) == 1 and poly.LC() != 0
 
-        strict_term = any(_coeff_ok(c, self.positive, True) and positive_monomial(q)
+        strict_term = any(coeff_ok(c, self.positive, True) and positive_monomial(q)
                           for c, q in self.terms)
         if self.strict and not strict_term:
             return Outcome(FAILED, "sum of squares", "no term is strictly positive")

@@ -41,7 +41,7 @@ class PositivityCertificate:
                 f"{self.degree}, all >= 0 (least {self.min_coefficient})")
 
 
-def _coeff_ok(c: sp.Expr, positive: tuple[sp.Symbol, ...], strict: bool) -> bool:
+def coeff_ok(c: sp.Expr, positive: tuple[sp.Symbol, ...], strict: bool) -> bool:
     c = sp.expand(c)
     if c.is_Rational:
         return c > 0 if strict else c >= 0
@@ -71,7 +71,7 @@ def nonneg_box(p: sp.Expr, xs: tuple[sp.Symbol, ...], positive: tuple[sp.Symbol,
                         w *= sp.binomial(al, b) / sp.binomial(d, b)
                     c += w * a
             coeffs[alpha] = sp.expand(c)
-        if all(_coeff_ok(c, positive, strict) for c in coeffs.values()):
+        if all(coeff_ok(c, positive, strict) for c in coeffs.values()):
             back = sp.S.Zero
             for alpha, c in coeffs.items():
                 term = c
@@ -99,7 +99,7 @@ def nonneg_triangle(p: sp.Expr, x: sp.Symbol, y: sp.Symbol, positive: tuple[sp.S
             H += c * x**a * y**b * (x + y + z) ** (d - a - b)
         Hp = sp.Poly(sp.expand(H), x, y, z)
         full = len(Hp.terms()) == (d + 1) * (d + 2) // 2
-        if all(_coeff_ok(c, positive, strict) for c in Hp.coeffs()) and Hp.terms() and (
+        if all(coeff_ok(c, positive, strict) for c in Hp.coeffs()) and Hp.terms() and (
                 full or not strict):
             back = sp.expand(Hp.as_expr().subs(z, 1 - x - y))
             if sp.expand(back - p) != 0:
