@@ -12,6 +12,7 @@ from __future__ import annotations
 import enum
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from fractions import Fraction
 from typing import Any
 
 import sympy as sp
@@ -177,33 +178,101 @@ class Claim:
     def canonical(self) -> str:
         """A canonical text of the statement and of what the strategy proves (regression key).
 
-        SymPy objects are written with ``srepr``; callables (numeric encodings) are left out, so
-        the text is the same in every process and run.
+        SymPy objects are written with ``srepr`` and the strategy's callables (fixed-degree
+        builders, nets, witnesses) by their source (:func:`canonical_text`); the numeric encoding
+        is not part of it (it cross-checks what is proved, it is not proved).
         """
         return canonical_text(self.statement) + " || " + self.statement_latex() + " || " + canonical_text(
             self.strategy)
 
 
 def canonical_text(obj: Any) -> str:
+    """A text of ``obj`` that is the same in every process and run: SymPy objects by ``srepr``,
+    dataclasses field by field, and callables (builders, nets, witnesses) by their source and
+    the source of the casteljau functions they call, their defaults and captured values."""
     import dataclasses
 
     if isinstance(obj, sp.Basic):
         return sp.srepr(obj)
     if isinstance(obj, (list, tuple)):
         return "(" + ", ".join(canonical_text(o) for o in obj) + ")"
+    if isinstance(obj, (set, frozenset)):
+        return "{" + ", ".join(sorted(canonical_text(o) for o in obj)) + "}"
     if isinstance(obj, dict):
         return "{" + ", ".join(f"{canonical_text(k)}: {canonical_text(v)}" for k, v in sorted(
             obj.items(), key=lambda kv: str(kv[0]))) + "}"
     if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
-        parts = [f"{f.name}={canonical_text(getattr(obj, f.name))}" for f in dataclasses.fields(obj)
-                 if not callable(getattr(obj, f.name)) or dataclasses.is_dataclass(
-                     getattr(obj, f.name))]
+        parts = [f"{f.name}={canonical_text(getattr(obj, f.name))}" for f in dataclasses.fields(obj)]
         return f"{type(obj).__name__}(" + ", ".join(parts) + ")"
-    if callable(obj):
-        return "<fn>"
-    if obj is None or isinstance(obj, (str, int, float, bool)):
+    if obj is None or isinstance(obj, (str, int, float, bool, Fraction)):
         return repr(obj)
+    if isinstance(obj, enum.Enum):
+        return f"{type(obj).__name__}.{obj.name}"
+    if isinstance(obj, type):
+        return f"<class {obj.__qualname__}>"
+    if callable(obj):
+        return _callable_text(obj, set())
     return f"<{type(obj).__name__}>"  # no addresses: the text is the same in every process
+
+
+_FN_TEXT: dict[Any, str] = {}
+
+
+def _callable_text(f: Any, seen: set[int]) -> str:
+    """A function by its source (whitespace folded, so a re-indentation is no change), the
+    casteljau functions it names (followed, once each), its defaults and its closure."""
+    import functools
+    import inspect
+    import types
+
+    if isinstance(f, functools.partial):
+        return (f"partial({_callable_text(f.func, seen)}, {canonical_text(f.args)}, "
+                f"{canonical_text(f.keywords)})")
+    if inspect.ismethod(f):
+        return f"method({canonical_text(f.__self__)}, {_callable_text(f.__func__, seen)})"
+    if not isinstance(f, types.FunctionType):
+        return f"<{type(f).__qualname__}>"
+    try:
+        return _FN_TEXT[f]
+    except (KeyError, TypeError):
+        pass
+    if id(f) in seen:
+        return f"<recursive {f.__qualname__}>"
+    seen.add(id(f))
+    try:
+        src = " ".join(inspect.getsource(f).split())
+    except (OSError, TypeError):
+        src = f"<no source {f.__qualname__}>"
+
+    def names(code: types.CodeType) -> set[str]:
+        out = set(code.co_names)
+        for c in code.co_consts:
+            if isinstance(c, types.CodeType):
+                out |= names(c)
+        return out
+
+    called = []
+    for name in sorted(names(f.__code__)):
+        g = f.__globals__.get(name)
+        if isinstance(g, types.FunctionType) and g.__module__.startswith("casteljau.") and g is not f:
+            called.append(f"{name}: {_callable_text(g, seen)}")
+        elif isinstance(g, (sp.Basic, str, int, Fraction)) and not isinstance(g, bool):
+            called.append(f"{name} = {canonical_text(g)}")
+    cells = [canonical_text(c.cell_contents) for c in (f.__closure__ or ()) if _filled(c)]
+    text = (f"fn {f.__module__}.{f.__qualname__}: {src} | defaults {canonical_text(f.__defaults__)} "
+            f"{canonical_text(f.__kwdefaults__)} | closure {cells} | uses [{'; '.join(called)}]")
+    seen.discard(id(f))
+    if "<recursive " not in text:  # a text cut at a cycle depends on where it was entered
+        _FN_TEXT[f] = text
+    return text
+
+
+def _filled(cell: Any) -> bool:
+    try:
+        cell.cell_contents  # noqa: B018 - an empty cell raises
+    except ValueError:
+        return False
+    return True
 
 
 def claim(*, doc: str, label: str, title: str, section: str, printed: str, where: str,

@@ -100,3 +100,49 @@ def test_update_baseline_is_atomic_and_readable(saved):
     data = load_baseline(str(saved))
     assert {c["id"] for c in data["claims"]} == {CLAIM, "kms2007:multinomial"}
     assert not list(saved.parent.glob(".casteljau-*"))
+
+
+def _helper_square(k):
+    return k * k
+
+
+def test_the_canonical_form_sees_a_changed_builder():
+    """Builders, nets and witnesses are part of what is proved: a claim whose fixed-degree
+    builder (or a casteljau function it calls) changes has a changed statement hash."""
+    import sympy as sp
+
+    from casteljau.model.claim import Verdict, claim
+    from casteljau.runner.engine import canonical_hash
+    from casteljau.strategies.per_degree import PerDegree
+
+    x = sp.Symbol("x")
+
+    def make(build):
+        return claim(doc="t", label="c", title="t", section="1", printed="(1)", where="w",
+                     statement=sp.Eq(x, x), symbols={}, strategy=PerDegree(build, "b"),
+                     expect=Verdict.PROVED_FIXED)
+
+    def first():
+        return make(lambda n: [(x**n, x**n)])
+
+    a, same = first(), first()  # two function objects of one source
+    b = make(lambda n: [(x**n, x**(n + 1))])
+    assert canonical_hash(a) != canonical_hash(b)
+    assert canonical_hash(a) == canonical_hash(same)  # the text, not the object's address
+
+    def via_helper(n):
+        return [(x ** _helper_square(n), x ** _helper_square(n))]
+
+    before = canonical_hash(make(via_helper))
+    from casteljau.model import claim as claim_mod
+
+    claim_mod._FN_TEXT.clear()
+    globals()["_helper_square"] = lambda k: k * k * k  # a called helper changes (not casteljau's)
+    try:
+        assert canonical_hash(make(via_helper)) == before  # only casteljau functions are followed
+    finally:
+        globals()["_helper_square"] = _helper_square_orig
+        claim_mod._FN_TEXT.clear()
+
+
+_helper_square_orig = _helper_square
