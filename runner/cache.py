@@ -10,7 +10,10 @@ The key of a record is the SHA-256 of
   invalidates every record);
 * the **document fingerprint**: the source of the claim's document package
   (``casteljau.proofs.<key>``), which holds the claim's numeric encoding and its support
-  strategies (a change there invalidates that document's records, and only those).
+  strategies (a change there invalidates that document's records, and only those); for a claim
+  of a user's claim file, the claim's own definition instead (its formula texts, declared
+  symbols and domains, expectation, derivation step, point dimension): editing one claim of a
+  file re-proves that claim only, and moving it to another line re-proves nothing.
 
 Only definite verdicts are stored (not ``TIMEOUT`` or ``ERROR``, which depend on the machine).
 Records are JSON files ``<dir>/<k[:2]>/<k>.json``, written atomically; an unreadable or
@@ -71,8 +74,24 @@ def document_fingerprint(doc: str) -> str | None:
     return _hash_files(list(folder.glob("*.py")))
 
 
-def key(claim: Any, cfg: Any) -> str | None:
+def claim_fingerprint(claim: Any) -> str | None:
+    """The document fingerprint of a project claim, or the definition of a claim-file claim
+    (``None``: neither, never cached)."""
     doc_fp = document_fingerprint(claim.doc)
+    if doc_fp is not None:
+        return doc_fp
+    extra = getattr(claim, "extra", None) or {}
+    if "lhs_text" not in extra:
+        return None
+    from casteljau.model.claim import canonical_text
+
+    own = canonical_text([claim.symbols, {k: v for k, v in extra.items() if k != "file"},
+                          getattr(claim.numeric, "dim", None)])
+    return hashlib.sha256(own.encode()).hexdigest()
+
+
+def key(claim: Any, cfg: Any) -> str | None:
+    doc_fp = claim_fingerprint(claim)
     if doc_fp is None:
         return None
     from casteljau.runner.engine import KNOWN, premises_of

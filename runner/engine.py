@@ -672,6 +672,7 @@ def run_claims(claims: list[Claim], cfg: Config, progress=None) -> list[dict[str
             c = pending.pop(ready)
             hit = store.get(c, cfg) if store is not None else None
             if hit is not None:
+                hit.update(base_record(c))  # where the claim stands now (a file line may move)
                 results[c.id] = hit
                 KNOWN[c.id] = hit["verdict"]
                 if progress is not None:

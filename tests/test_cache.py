@@ -89,3 +89,75 @@ def test_cli_reports_reuse(tmp_path, capsys, flag):
         assert "proof cache" not in first + second
     else:
         assert "0 of 1 records reused" in first and "1 of 1 records reused" in second
+
+
+FILE = '''[document]
+key = "notes"
+[symbols]
+t = { type = "real", min = "0", max = "1" }
+n = { type = "integer", min = "0" }
+[[claim]]
+id = "a"
+lhs = "(1-t)**2 + 2*t*(1-t) + t**2"
+rhs = "1"
+[[claim]]
+id = "b"
+lhs = "Sum(binomial(n, k)*t**k*(1-t)**(n-k), (k, 0, n))"
+rhs = "1"
+[[claim]]
+id = "c"
+lhs = "t*(1-t)"
+rhs = "t - t**2"
+'''
+
+
+def _check(tmp_path, text, name):
+    f = tmp_path / "lecture.claims.toml"
+    f.write_text(text)
+    out = tmp_path / f"{name}.json"
+    code = main(["check", str(f), "--cache", str(tmp_path / "cache"), "--max-n", "3", "--digits", "30",
+                 "--jobs", "2", "--quiet", "--json", str(out)])
+    assert code == 0
+    return {r["id"]: r for r in json.loads(out.read_text())["claims"]}
+
+
+def test_check_uses_the_cache_and_an_edit_reproves_only_that_claim(tmp_path, capsys):
+    cold = _check(tmp_path, FILE, "cold")
+    assert not any(r.get("cached") for r in cold.values())
+    warm = _check(tmp_path, FILE, "warm")
+    assert all(r.get("cached") for r in warm.values())
+    assert {k: r["verdict"] for k, r in warm.items()} == {k: r["verdict"] for k, r in cold.items()}
+    # claim c edited, and every claim moved two lines down: only c is proved again, and the
+    # reused records say where the claims stand now
+    edited = "# lecture 4\n\n" + FILE.replace('rhs = "t - t**2"', 'rhs = "-(t**2) + t"')
+    again = _check(tmp_path, edited, "edited")
+    assert again["notes:a"].get("cached") and again["notes:b"].get("cached")
+    assert not again["notes:c"].get("cached") and again["notes:c"]["verdict"] == cold["notes:c"]["verdict"]
+    assert again["notes:a"]["location"] != cold["notes:a"]["location"]
+
+
+def test_two_concurrent_runs_share_one_cache(tmp_path):
+    """Two runs at once on one cache directory (as on a shared file system): records are written
+    atomically, both runs get every verdict, and a third run reuses them all."""
+    import multiprocessing as mp
+
+    ctx = mp.get_context("fork")
+    cfg = _cfg(tmp_path)
+    queue = ctx.Queue()
+
+    def one_run(tag):
+        queue.put((tag, [r["verdict"] for r in run_claims(CLAIMS, cfg)]))
+
+    runs = [ctx.Process(target=one_run, args=(k,)) for k in range(2)]
+    for p in runs:
+        p.start()
+    got = dict(queue.get(timeout=600) for _ in runs)
+    for p in runs:
+        p.join(timeout=60)
+    a, b = got[0], got[1]
+    assert a == b
+    third = run_claims(CLAIMS, cfg)
+    assert all(r.get("cached") for r in third)
+    assert [r["verdict"] for r in third] == a
+    leftovers = [p for p in (tmp_path / "cache").rglob("*.tmp")]
+    assert not leftovers
