@@ -143,3 +143,26 @@ class ProofCache:
             os.replace(tmp, path)
         except OSError:  # a read-only or full disk only costs speed
             return
+
+    # -- how long each claim took (the runner starts the longest first) --------------------------
+    def timings(self) -> dict[str, float]:
+        """Seconds per claim id of the runs that used this cache (a damaged file is empty)."""
+        try:
+            data = json.loads((self.dir / "timings.json").read_text(encoding="utf-8"))
+        except (OSError, ValueError):
+            return {}
+        return {str(k): float(v) for k, v in data.items()
+                if isinstance(v, (int, float))} if isinstance(data, dict) else {}
+
+    def record_timings(self, seconds: dict[str, float]) -> None:
+        """Merge ``seconds`` into the timings, written atomically."""
+        merged = {**self.timings(), **{k: round(float(v), 3) for k, v in seconds.items()}}
+        try:
+            self.dir.mkdir(parents=True, exist_ok=True)
+            fd, tmp = tempfile.mkstemp(dir=self.dir, suffix=".tmp")
+            with os.fdopen(fd, "w", encoding="utf-8") as fh:
+                json.dump(merged, fh, sort_keys=True)
+            os.replace(tmp, self.dir / "timings.json")
+        except OSError:
+            return
+

@@ -657,7 +657,10 @@ def run_claims(claims: list[Claim], cfg: Config, progress=None) -> list[dict[str
     CURRENT[0] = cfg
     in_run = {c.id for c in claims}
     deps = {c.id: [p for p in premises_of(c.strategy) if p in in_run] for c in claims}
-    pending = list(claims)
+    # the longest claims first (by the timings of earlier runs on this cache; unknown: 0, the
+    # order of the text otherwise), so that no long claim is left alone at the end of the run
+    took = store.timings() if store is not None else {}
+    pending = sorted(claims, key=lambda c: -took.get(c.id, 0.0))
     running: dict[str, tuple[Any, Any, float, Claim]] = {}
     while pending or running:
         while pending and len(running) < max(cfg.jobs, 1):
@@ -718,4 +721,7 @@ def run_claims(claims: list[Claim], cfg: Config, progress=None) -> list[dict[str
                 progress(results[cid])
         if not done:
             time.sleep(0.005)
+    if store is not None:
+        store.record_timings({cid: r["seconds"] for cid, r in results.items()
+                              if not r.get("cached") and isinstance(r.get("seconds"), (int, float))})
     return [results[c.id] for c in claims]

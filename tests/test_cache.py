@@ -161,3 +161,13 @@ def test_two_concurrent_runs_share_one_cache(tmp_path):
     assert [r["verdict"] for r in third] == a
     leftovers = [p for p in (tmp_path / "cache").rglob("*.tmp")]
     assert not leftovers
+
+
+def test_runs_record_how_long_each_claim_took(tmp_path):
+    run_claims(CLAIMS, _cfg(tmp_path))
+    store = cache_mod.ProofCache(tmp_path / "cache")
+    took = store.timings()
+    assert set(took) == {c.id for c in CLAIMS} and all(v >= 0 for v in took.values())
+    (tmp_path / "cache" / "timings.json").write_text("{damaged")
+    assert store.timings() == {}  # a damaged file only loses the order, never a verdict
+    assert [r["verdict"] for r in run_claims(CLAIMS, _cfg(tmp_path))]
