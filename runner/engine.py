@@ -176,11 +176,20 @@ def run_claim(claim: Claim, cfg: Config) -> dict[str, Any]:
     strat = claim.strategy
     kernel_rec: dict[str, Any] = {}
     untrusted: dict[str, Any] = {}  # what a prover the kernel does not check found (evidence)
-    st, _ = _safe(kernel_bridge.statement, claim, strat)
+    phase: dict[str, float] = {}  # seconds per phase of this claim (the record's "timing")
+
+    def timed(name: str, fn: Any, *args: Any) -> Any:
+        t = time.perf_counter()
+        try:
+            return fn(*args)
+        finally:
+            phase[name] = phase.get(name, 0.0) + time.perf_counter() - t
+
+    st, _ = timed("statement", _safe, kernel_bridge.statement, claim, strat)
     if st is not None:
         cof = getattr(strat, "kernel_cofactors", None)
         cof = _safe(cof, claim)[0] if callable(cof) else None
-        res, err1 = _safe(kernel_outcomes, st, cfg, kernel_rec, cof,
+        res, err1 = timed("kernel", _safe, kernel_outcomes, st, cfg, kernel_rec, cof,
                           getattr(strat, "kernel_certificate", None))
         general, exact = res if res is not None else (None, None)
         err2 = None
@@ -191,22 +200,22 @@ def run_claim(claim: Claim, cfg: Config) -> dict[str, Any]:
             # a project document's claim the kernel cannot prove yet: the earlier (untrusted)
             # prover still runs, and what it finds is recorded as evidence that never decides
             if general.status != PROVED:
-                old, _ = _safe(strat.prove, claim)
+                old, _ = timed("untrusted", _safe, strat.prove, claim)
                 if old is not None and old.status == PROVED:
                     untrusted["general"] = old.to_json()
             if exact.status != PROVED and not (general.status == PROVED and not st.ints):
-                old, _ = _safe(strat.exact, claim, cfg.max_n, rng)
+                old, _ = timed("untrusted", _safe, strat.exact, claim, cfg.max_n, rng)
                 if old is not None and old.status in (PROVED, REFUTED):
                     untrusted["exact"] = old.to_json()
     else:
-        general, err1 = _safe(strat.prove, claim)
-        exact, err2 = _safe(strat.exact, claim, cfg.max_n, rng)
+        general, err1 = timed("search", _safe, strat.prove, claim)
+        exact, err2 = timed("search", _safe, strat.exact, claim, cfg.max_n, rng)
         if general is not None:
-            general = attest(general, claim, strat, "general", cfg, kernel_rec, untrusted)
+            general = timed("kernel", attest, general, claim, strat, "general", cfg, kernel_rec, untrusted)
         if exact is not None:
-            exact = attest(exact, claim, strat, "exact", cfg, kernel_rec, untrusted)
-    numeric, err3 = _safe(strat.numeric, claim, cfg.digits, cfg.seed) if claim.numeric or getattr(
-        strat, "numeric_check", None) else (None, None)
+            exact = timed("kernel", attest, exact, claim, strat, "exact", cfg, kernel_rec, untrusted)
+    numeric, err3 = timed("numeric", _safe, strat.numeric, claim, cfg.digits, cfg.seed) \
+        if claim.numeric or getattr(strat, "numeric_check", None) else (None, None)
     # a user's claim: its numeric encoding reads the same formula, so it can be evaluated at the
     # kernel's counterexample (same point, same control-point values) and must confirm it
     if exact is not None and exact.status == REFUTED and numeric is not None and claim.numeric \
@@ -224,7 +233,7 @@ def run_claim(claim: Claim, cfg: Config) -> dict[str, Any]:
     if cfg.certify and not errors:
         from casteljau.runner.certify import certify
 
-        certified, err4 = _safe(certify, claim, cfg.digits, cfg.seed)
+        certified, err4 = timed("certify", _safe, certify, claim, cfg.digits, cfg.seed)
         if err4:
             certified = {"certified": False, "reason": err4.splitlines()[0]}
         elif certified.get("refutes"):
@@ -284,6 +293,7 @@ def run_claim(claim: Claim, cfg: Config) -> dict[str, Any]:
                     "points": numeric.points, "tolerance": numeric.to_json()["tolerance"],
                     "hausdorff": numeric.to_json()["hausdorff"]} if numeric else None,
         "seconds": round(time.perf_counter() - t0, 4),
+        "timing": {k: round(v, 4) for k, v in phase.items()},
     })
     return record
 
