@@ -209,11 +209,17 @@ def run_claim(claim: Claim, cfg: Config) -> dict[str, Any]:
                     untrusted["exact"] = old.to_json()
     else:
         general, err1 = timed("search", _safe, strat.prove, claim)
-        exact, err2 = timed("search", _safe, strat.exact, claim, cfg.max_n, rng)
         if general is not None:
             general = timed("kernel", attest, general, claim, strat, "general", cfg, kernel_rec, untrusted)
-        if exact is not None:
-            exact = timed("kernel", attest, exact, claim, strat, "exact", cfg, kernel_rec, untrusted)
+        exact, err2 = None, None
+        if general is not None and general.status == PROVED:
+            # proved for all n by the kernel: its own exact check is the cross-check (as for a
+            # statement it reads); the earlier prover's exact search runs only without one
+            exact, err2 = timed("kernel", _safe, kernel_exact, claim, strat, cfg, kernel_rec)
+        if exact is None and err2 is None:
+            exact, err2 = timed("search", _safe, strat.exact, claim, cfg.max_n, rng)
+            if exact is not None:
+                exact = timed("kernel", attest, exact, claim, strat, "exact", cfg, kernel_rec, untrusted)
     numeric, err3 = timed("numeric", _safe, strat.numeric, claim, cfg.digits, cfg.seed) \
         if claim.numeric or getattr(strat, "numeric_check", None) else (None, None)
     # a user's claim: its numeric encoding reads the same formula, so it can be evaluated at the
@@ -653,6 +659,29 @@ def attest(out: Outcome, claim: Claim, strat: Any, which: str, cfg: Config,
                        counterexample=j.counterexample)
     untrusted[which] = out.to_json()
     return Outcome(FAILED, out.method, out.certificate, "the kernel rejected the certificate: " + j.detail)
+
+
+def kernel_exact(claim: Claim, strat: Any, cfg: Config, rec: dict[str, Any]) -> Outcome | None:
+    """The exact check of a claim whose general proof the kernel has checked: the kernel's own
+    check at every point of the domain with ``n <= max_n`` from the strategy's certificate
+    (as for a statement the kernel reads), without the earlier prover's exact search; ``None``
+    when the kernel has no such certificate (then the strategy's exact check runs)."""
+    got = _cert_for(claim, strat, "exact", cfg)
+    if got is None:
+        return None
+    st, cert = got
+    prem = {p: premise_verdict(p, cfg) for p in premises_of(strat)}
+    j = kernel.check(st, cert, prem)
+    if j.level == kernel.REFUTED:
+        rec["exact"] = {"statement": None if st is None else st.to_json(), "cert": cert,
+                        "premises": prem, **_judgement_json(j)}
+        return Outcome(REFUTED, "kernel: exact evaluation at a point of the domain", j.detail,
+                       counterexample=j.counterexample)
+    if j.level not in (kernel.FIXED, kernel.GENERAL):
+        return None
+    rec["exact"] = {"statement": None if st is None else st.to_json(), "cert": cert,
+                    "premises": prem, **_judgement_json(j)}
+    return Outcome(PROVED, "kernel: exact check of the certificate", j.detail, checked=list(j.checked))
 
 
 def run_claims(claims: list[Claim], cfg: Config, progress=None) -> list[dict[str, Any]]:

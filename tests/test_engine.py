@@ -572,3 +572,25 @@ def test_an_untrusted_proof_is_evidence_never_a_verdict():
     assert rec["verdict"] not in ("PROVED_GENERAL", "PROVED_FIXED")
     assert rec["untrusted_verdict"] == "PROVED_GENERAL" and rec["untrusted"]["general"]["status"] == PROVED
     assert "untrusted prover" in rec["reason"] and rec["ok"]
+
+
+def test_a_kernel_proved_claim_needs_no_earlier_exact_search():
+    """Proved for all n by the kernel, a claim's exact cross-check is the kernel's own check of
+    the certificate at every point with n <= max_n; the earlier prover's exact search (often the
+    slowest part) does not run."""
+    from casteljau.strategies.rational import AllOf
+
+    class NoExactSearch(AllOf):
+        def exact(self, claim, max_n, rng):
+            raise AssertionError("the earlier prover's exact search ran")
+
+    n, i = sp.symbols("n i", integer=True)
+    dom = LinearDomain((n, i), [i, n - i])
+    part = TermIdentity(C(n, i), C(n, n - i), dom)
+    c = Claim(id="t:sym", title="t", source=Source("t", "1", "(1)", "w"), kind=Kind.IDENTITY,
+              statement=sp.Eq(C(n, i), C(n, n - i)), symbols={n: Natural(0), i: IndexRange(0, n)},
+              strategy=NoExactSearch((part,)), numeric=None, expect=Verdict.PROVED_GENERAL)
+    rec = run_claim(c, Config(max_n=4, digits=30))
+    assert rec["verdict"] == Verdict.PROVED_GENERAL.value, rec["reason"]
+    assert rec["kernel"]["exact"]["level"] in ("fixed", "general"), rec["kernel"]
+    assert not rec["evidence"]["errors"]
