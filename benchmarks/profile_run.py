@@ -25,16 +25,22 @@ def main(argv: list[str] | None = None) -> int:
     total = sum(r.get("seconds", 0) for r in recs)
     phases: dict[str, float] = defaultdict(float)
     docs: dict[str, float] = defaultdict(float)
+    kparts: dict[str, float] = defaultdict(float)
     for r in recs:
         docs[r["doc"]] += r.get("seconds", 0)
         for k, v in (r.get("timing") or {}).items():
             phases[k] += v
+        for part in ("general", "exact"):  # the kernel's time on a statement it reads
+            kparts[part] += float(((r.get("kernel") or {}).get(part) or {}).get("seconds") or 0)
     print(f"{len(recs)} claims, {total:.1f} s of claim time")
     print("\nphase          seconds   share")
     for k, v in sorted(phases.items(), key=lambda kv: -kv[1]):
         print(f"{k:<12} {v:9.1f}  {100 * v / max(total, 1e-9):5.1f} %")
     rest = total - sum(phases.values())
     print(f"{'(other)':<12} {rest:9.1f}  {100 * rest / max(total, 1e-9):5.1f} %")
+    if any(kparts.values()):
+        print(f"  of kernel: general proofs (certificate search and check) {kparts['general']:.1f} s, "
+              f"fixed checks {kparts['exact']:.1f} s (statements the kernel reads)")
     print("\ndocument       seconds")
     for k, v in sorted(docs.items(), key=lambda kv: -kv[1]):
         print(f"{k:<12} {v:9.1f}")

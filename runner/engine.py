@@ -415,13 +415,15 @@ def kernel_outcomes(st: Any, cfg: Config, rec: dict[str, Any], cofactors: list |
                     hint: Any = None) -> tuple[Outcome, Outcome]:
     """The kernel's general proof (or refutation) and its fixed check of one statement (under
     relations with index symbols: of the difference with the strategy's ``cofactors``)."""
+    t0 = time.perf_counter()
     cert, gj = kernel_bridge.general(st, seconds=min(cfg.timeout / 4, 90), cofactors=cofactors,
                                      hint=hint)
+    t1 = time.perf_counter()
     sj = st.to_json()
     rec["statement"] = sj
-    rec["general"] = {"cert": cert, **_judgement_json(gj)}
+    rec["general"] = {"cert": cert, **_judgement_json(gj), "seconds": round(t1 - t0, 4)}
     fixed, fj = fixed_check(st, cfg, _cofactors_json(st, cofactors))
-    rec["exact"] = {"cert": fixed, **_judgement_json(fj)}
+    rec["exact"] = {"cert": fixed, **_judgement_json(fj), "seconds": round(time.perf_counter() - t1, 4)}
     if gj.level == kernel.GENERAL:
         general = Outcome(PROVED, "kernel: " + ("exact rational-function identity" if not st.ints
                           else "cover of the index domain, normal forms, remainder 0 over Q"),
