@@ -29,7 +29,7 @@ def flint_seconds(prop, n: int) -> float:
     t0 = time.perf_counter()
     for inc in (prop.forward, prop.backward):
         for piece in inc.pieces:
-            ok, _ = inc._identity(piece)._exact_at(n, random.Random(0))
+            ok, _ = inc.identity_on(piece)._exact_at(n, random.Random(0))
             assert ok
     return time.perf_counter() - t0
 
@@ -51,7 +51,7 @@ def sympy_seconds(prop, n: int, limit: float) -> str:
     try:
         for inc in (prop.forward, prop.backward):
             for piece in inc.pieces:
-                ident = inc._identity(piece)
+                ident = inc.identity_on(piece)
                 lhs = ident.lhs.subs(ident.subs, simultaneous=True) if ident.subs else ident.lhs
                 nn = sp.Symbol("n", integer=True)
                 diff = evaluate_sympy(lhs, {nn: n}) - evaluate_sympy(ident.rhs, {nn: n})

@@ -527,7 +527,7 @@ def truth_check(owner: Any, claim: Claim, rng: random.Random, check_n: int = 6
                 if isinstance(owner.region, Simplex) and sum(p) > 1:
                     continue
                 pts.append(dict(zip(vs, p, strict=True)))
-            for e in owner._items():
+            for e in owner.items():
                 for pt in pts:
                     val = e.xreplace(pt)
                     if val < 0:
@@ -535,7 +535,7 @@ def truth_check(owner: Any, claim: Claim, rng: random.Random, check_n: int = 6
                                                      "value": str(val)}
             return "true", f"every expression >= 0 at {len(pts)} exact points (sampled)", None
         if name == "Sign":
-            e = owner._e()
+            e = owner.expression()
             for k in range(200):
                 pt = exact_point(claim.symbols, e.free_symbols, rng)
                 pt[owner.var] = sp.Rational(k % 89 + (0 if not owner.open else 1), 90 if owner.open

@@ -159,3 +159,17 @@ def test_maps_into_survivors_decided() -> None:
     path = (("f", "pieces"), ("t", 0), ("f", "value"), ("t", 1))
     assert st.decide(_mutant(c, path, y / (2 - x), "scale"), 4, 1)[0] == "equivalent"
     assert st.decide(_mutant(c, path, 2 * y / (1 - x), "scale"), 4, 1)[0] == "NON-EQUIVALENT"
+
+
+def test_sign_and_nonnegative_survivors_are_decided() -> None:
+    """A mutant of a Sign or a Nonnegative claim gets an independent decision (the strategy's
+    expression is read through its public accessor), never "undecided" by an error."""
+    c = by_id("gms2006:phi-at-0")  # 4 lam2 mu (1 - lam2) > 0 on (0, 1)
+    lam2 = c.strategy.var
+    still = _mutant(c, (("f", "expr"),), 8 * lam2 * c.strategy.positive[0] * (1 - lam2), "scale")
+    status, how, _ = st.decide(still, 4, 1)
+    assert status == "equivalent", how
+    c2 = by_id("kms2007:prop1/step3")
+    e0 = c2.strategy.exprs[0]
+    status2, how2, _ = st.decide(_mutant(c2, (("f", "exprs"), ("t", 0)), 2 * e0, "scale"), 4, 1)
+    assert status2 != "undecided" and "Error" not in how2, how2
