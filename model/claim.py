@@ -211,14 +211,15 @@ def canonical_text(obj: Any) -> str:
     if isinstance(obj, type):
         return f"<class {obj.__qualname__}>"
     if callable(obj):
-        return _callable_text(obj, set())
+        return _callable_text(obj)
     return f"<{type(obj).__name__}>"  # no addresses: the text is the same in every process
 
 
 _FN_TEXT: dict[Any, str] = {}
+_ACTIVE: set[int] = set()  # the functions being written now, whatever the path to them
 
 
-def _callable_text(f: Any, seen: set[int]) -> str:
+def _callable_text(f: Any) -> str:
     """A function by its source (whitespace folded, so a re-indentation is no change), the
     casteljau functions it names (followed, once each), its defaults and its closure."""
     import functools
@@ -226,19 +227,29 @@ def _callable_text(f: Any, seen: set[int]) -> str:
     import types
 
     if isinstance(f, functools.partial):
-        return (f"partial({_callable_text(f.func, seen)}, {canonical_text(f.args)}, "
+        return (f"partial({_callable_text(f.func)}, {canonical_text(f.args)}, "
                 f"{canonical_text(f.keywords)})")
     if inspect.ismethod(f):
-        return f"method({canonical_text(f.__self__)}, {_callable_text(f.__func__, seen)})"
+        return f"method({canonical_text(f.__self__)}, {_callable_text(f.__func__)})"
     if not isinstance(f, types.FunctionType):
         return f"<{type(f).__qualname__}>"
     try:
         return _FN_TEXT[f]
     except (KeyError, TypeError):
         pass
-    if id(f) in seen:
+    if id(f) in _ACTIVE:  # a cycle (a recursive closure, mutually recursive helpers)
         return f"<recursive {f.__qualname__}>"
-    seen.add(id(f))
+    _ACTIVE.add(id(f))
+    try:
+        return _function_text(f)
+    finally:
+        _ACTIVE.discard(id(f))
+
+
+def _function_text(f: Any) -> str:
+    import inspect
+    import types
+
     try:
         src = " ".join(inspect.getsource(f).split())
     except (OSError, TypeError):
@@ -255,13 +266,12 @@ def _callable_text(f: Any, seen: set[int]) -> str:
     for name in sorted(names(f.__code__)):
         g = f.__globals__.get(name)
         if isinstance(g, types.FunctionType) and g.__module__.startswith("casteljau.") and g is not f:
-            called.append(f"{name}: {_callable_text(g, seen)}")
+            called.append(f"{name}: {_callable_text(g)}")
         elif isinstance(g, (sp.Basic, str, int, Fraction)) and not isinstance(g, bool):
             called.append(f"{name} = {canonical_text(g)}")
     cells = [canonical_text(c.cell_contents) for c in (f.__closure__ or ()) if _filled(c)]
     text = (f"fn {f.__module__}.{f.__qualname__}: {src} | defaults {canonical_text(f.__defaults__)} "
             f"{canonical_text(f.__kwdefaults__)} | closure {cells} | uses [{'; '.join(called)}]")
-    seen.discard(id(f))
     if "<recursive " not in text:  # a text cut at a cycle depends on where it was entered
         _FN_TEXT[f] = text
     return text

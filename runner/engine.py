@@ -23,6 +23,7 @@ worker process is ``TIMEOUT``.  Neither stops the run.
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import multiprocessing as mp
 import random
@@ -654,8 +655,8 @@ def attest(out: Outcome, claim: Claim, strat: Any, which: str, cfg: Config,
     rec[which] = {"statement": None if st is None else st.to_json(), "cert": cert,
                   "premises": prem, **_judgement_json(j)}
     want = kernel.GENERAL if which == "general" else (kernel.FIXED, kernel.GENERAL)
-    if j.level == want or j.level in want:
-        return out
+    if j.level == want or j.level in want:  # the range is what the kernel checked
+        return dataclasses.replace(out, checked=list(j.checked)) if j.checked else out
     if j.level == kernel.REFUTED:
         return Outcome(REFUTED, "kernel: exact evaluation at a point of the domain", j.detail,
                        counterexample=j.counterexample)

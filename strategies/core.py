@@ -748,6 +748,9 @@ class Definition:
         return None
 
     def exact(self, claim: Any, max_n: int, rng: random.Random) -> Outcome:
+        """The kernel's affine check first (its refutation of a shifted point decides), then the
+        encoding against the evaluator (the engine has the kernel's certificate checked again
+        before a PROVED here counts)."""
         from casteljau import kernel
 
         st, cert = self._affine(claim, max_n)
@@ -761,11 +764,9 @@ class Definition:
         if bad is not None:
             return Outcome(REFUTED, "exact value against the evaluator", "the definition's "
                            "encoding differs from the evaluator", counterexample=bad)
-        return Outcome(PROVED, "exact expansion over Q (python-flint)",
-                       f"weights sum to 1 exactly and every point of the net used, for n = 0..{max_n}"
+        return Outcome(PROVED, "kernel: affine combination of exactly the net", j.detail
                        + ("; exact values agree with the evaluator on sampled nets"
-                          if self.reference else ""),
-                       checked=list(range(max_n + 1)))
+                          if self.reference else ""), checked=list(j.checked))
 
     def numeric(self, claim: Any, digits: int, seed: int) -> NumericOutcome:
         return numcheck.check(claim, digits, seed)

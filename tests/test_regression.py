@@ -146,3 +146,15 @@ def test_the_canonical_form_sees_a_changed_builder():
 
 
 _helper_square_orig = _helper_square
+
+
+def test_a_recursive_builder_has_a_finite_canonical_form():
+    from casteljau.model.claim import canonical_text
+
+    def outer():
+        def rec(k):  # its closure holds rec itself
+            return 1 if k <= 0 else k * rec(k - 1)
+        return rec
+
+    text = canonical_text(outer())
+    assert "<recursive " in text and text == canonical_text(outer())
