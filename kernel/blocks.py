@@ -66,20 +66,56 @@ def derive(t: Term, x: str) -> Term:
     if tag == "sum" and x not in free(t[3]) | free(t[4]) and t[2] != x:
         return ("sum", derive(t[1], x), t[2], t[3], t[4])
     if tag == "diff":
-        inner = t[1]
-        for _ in range(t[3]):
-            inner = derive(inner, t[2])
-        return derive(inner, x)
+        return derive(_derived(t), x)
     raise Unsupported(f"a derivative of {tag} with respect to {x}")
+
+
+def _derived(t: Term) -> Term:
+    """The derivative term ``("diff", f, var, order)`` carried out (a numeric order only)."""
+    if not isinstance(t[3], int):
+        raise Unsupported("a derivative of symbolic order")
+    inner = t[1]
+    for _ in range(t[3]):
+        inner = derive(inner, t[2])
+    return inner
+
+
+def _beta(fs: list[Term], t: Term) -> list[Term]:
+    """The factors of one piece of ``int_0^1 ... dx`` with the integral carried out: the
+    factors without ``x`` stay, and ``B_k^m(x) x^a (1-x)^b`` (at most one Bernstein polynomial,
+    ``a``, ``b`` free of ``x``) becomes the Beta integral ``("ibern", k, m, a, b)``."""
+    x = t[2]
+    if t[3] != ("num", Fraction(0)) or t[4] != ("num", Fraction(1)):
+        raise Unsupported("an integral with symbolic bounds or not over [0, 1]")
+    one_minus = {("add", (("num", Fraction(1)), ("mul", (("num", Fraction(-1)), ("sym", x))))),
+                 ("add", (("mul", (("num", Fraction(-1)), ("sym", x))), ("num", Fraction(1))))}
+    zero, one = ("num", Fraction(0)), ("num", Fraction(1))
+    k = m = a = b = zero
+    berns = 0
+    rest = []
+    for f in fs:
+        if x not in free(f):
+            rest.append(f)
+            continue
+        base, e = (f[1], f[2]) if f[0] == "pow" else (f, one)
+        if x in free(e):
+            raise Unsupported("an exponent that depends on the integration variable")
+        if base == ("sym", x):
+            a = ("add", (a, e))
+        elif base in one_minus:
+            b = ("add", (b, e))
+        elif base[0] == "bern" and e == one and base[3] == ("sym", x) and berns == 0 \
+                and x not in free(base[1]) | free(base[2]):
+            k, m, berns = base[1], base[2], 1
+        else:
+            raise Unsupported("an integrand other than B_k^m(x) x^a (1-x)^b times constants")
+    return [*rest, ("ibern", k, m, a, b)]
 
 
 def pieces(t: Term) -> list[Piece]:
     tag = t[0]
     if tag == "diff":
-        inner = t[1]
-        for _ in range(t[3]):
-            inner = derive(inner, t[2])
-        return pieces(inner)
+        return pieces(_derived(t))
     if tag == "add":
         return [p for a in t[1] for p in pieces(a)]
     if tag == "mul":
@@ -94,6 +130,8 @@ def pieces(t: Term) -> list[Piece]:
         v = fresh(t[2])
         body = subst(t[1], {t[2]: ("sym", v)})
         return [([(v, t[3], t[4]), *u], f) for u, f in pieces(body)]
+    if tag == "int":
+        return [(u, _beta(fs, t)) for u, fs in pieces(t[1])]
     if _has(t, {"sum", "pt"}) and tag != "pt":
         raise Unsupported(f"a sum or point inside {tag}")
     return [([], [t])]

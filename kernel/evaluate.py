@@ -25,7 +25,7 @@ from functools import lru_cache
 
 import flint
 
-from .terms import Term, Undefined, Unsupported
+from .terms import Term, Undefined, Unsupported, free
 
 #: declared domain of a real symbol: ("interval", lo, hi) | ("real",) | ("positive",)
 RealDomain = tuple
@@ -296,6 +296,7 @@ class Evaluator:
         self.reals, self.hyps = reals, hyps
         self.hyp_polys: tuple[flint.fmpq_mpoly, ...] = ()
         self.defined: dict[str, RF] = {}
+        self.ivars: set[str] = set()  # the variables of integrals
 
     def atoms(self, t: Term, env: dict[str, int], out: set[str]) -> set[str]:
         tag = t[0]
@@ -310,6 +311,10 @@ class Evaluator:
                 self.atoms(a, env, out)
         elif tag in ("pow", "diff", "dpow"):
             self.atoms(t[1], env, out)
+        elif tag == "int":  # its variable is bound: a generator of the ring, not a symbol
+            self.ivars.add(t[2])
+            for a in (t[1], t[3], t[4]):
+                self.atoms(a, env, out)
         elif tag == "at":
             self.atoms(t[1], env, out)
             self.atoms(t[3], env, out)
@@ -326,10 +331,12 @@ class Evaluator:
         ``lets`` in order (a name is defined once, never a declared symbol, and is used only
         after its definition)."""
         atoms: set[str] = set()
+        self.ivars = set()
         for t in (*terms, *self.hyps, *(d for _, d in lets)):
             self.atoms(t, env, atoms)
         self.defined: dict[str, RF] = {}
-        names = (tuple(sorted(self.reals)) + tuple(sorted(atoms))) or ("_",)
+        names = (tuple(sorted(self.reals)) + tuple(sorted(self.ivars - set(self.reals)))
+                 + tuple(sorted(atoms))) or ("_",)
         self.names, self.ctx = names, _ctx(names)
         self.gens = dict(zip(names, self.ctx.gens(), strict=True))
         self.hyp_polys = ()
@@ -364,7 +371,7 @@ class Evaluator:
                 return self.const(Fraction(env[t[1]]))
             if t[1] in self.defined:
                 return self.defined[t[1]]
-            if t[1] not in self.reals:
+            if t[1] not in self.reals and t[1] not in self.ivars:
                 raise Unsupported(f"undeclared symbol '{t[1]}'")
             return RF(self.gens[t[1]], self.const(Fraction(1)).den)
         if tag == "pt":
@@ -424,10 +431,23 @@ class Evaluator:
             var = t[2]
             if var not in self.reals:
                 raise Unsupported(f"a derivative with respect to '{var}', not a real symbol")
-            for _ in range(t[3]):
+            order = t[3] if isinstance(t[3], int) else _nat(ival(t[3], env), "a derivative order")
+            for _ in range(order):
                 v = RF(v.num.derivative(var) * v.den - v.num * v.den.derivative(var), v.den * v.den)
                 v = self._reduce(v)
             return v
+        if tag == "int":  # a polynomial in var, integrated exactly, between two polynomials
+            f, a, b = self.val(t[1], env), self.val(t[3], env), self.val(t[4], env)
+            var = t[2]
+            if var not in self.gens or self.names.index(var) in {
+                    i for i, d in enumerate(f.den.degrees()) if d}:
+                raise Unsupported(f"an integral over '{var}' of a function that is not a "
+                                  "polynomial in it")
+            if not (a.den.is_constant() and b.den.is_constant()) or var in free(t[3]) | free(t[4]):
+                raise Unsupported("integration bounds that are not polynomials without the variable")
+            g = f.num.integral(var)
+            ends = [[w.num / w.den if x == var else self.gens[x] for x in self.names] for w in (a, b)]
+            return self._reduce(RF(g.compose(*ends[1]) - g.compose(*ends[0]), f.den))
         if tag == "at":  # the rational function f, then var := value (a polynomial)
             f, w = self.val(t[1], env), self.val(t[3], env)
             if t[2] not in self.reals or not w.den.is_constant():

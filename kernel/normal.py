@@ -309,6 +309,24 @@ class Normalizer:
             if not self.cell.implies(top) and not self.cell.implies(P.add(P.scale(top, -1), P.lin(const=-1))):
                 raise NeedSplit(top, "the order of a derivative against the exponent")
             raise NeedSplit(e, "a derivative of a power with an exponent of unknown sign")
+        if tag == "ibern":  # int_0^1 B_k^m(x) x^a (1-x)^b dx (the Beta integral)
+            k, mm, a, b = (affine(z, self.ints) for z in t[1:])
+            mk = P.add(mm, P.scale(k, -1))
+            if m != 1:
+                raise LeafFail("an integral in a denominator")
+            if self.cell.implies(k) and self.cell.implies(mk):
+                ka, mkb = P.add(k, a), P.add(mk, b)
+                self.ge0(ka, f"the integral of x^({P.show(ka)}) needs {P.show(ka)} >= 0")
+                self.ge0(mkb, f"the integral of (1-x)^({P.show(mkb)}) needs {P.show(mkb)} >= 0")
+                top = P.add(P.add(ka, mkb), P.lin(const=1))
+                for f, e in ((mm, 1), (k, -1), (mk, -1), (ka, 1), (mkb, 1), (top, -1)):
+                    self.walk(("fact", _lin_term(f)), e)
+                return
+            if self.cell.implies(P.add(P.scale(k, -1), P.lin(const=-1))) or self.cell.implies(
+                    P.add(P.scale(mk, -1), P.lin(const=-1))):
+                nt.zero = True
+                return
+            raise NeedSplit(k if not self.cell.implies(k) else mk, "the range of B_k^m")
         if tag == "delta":
             d = affine(("add", (t[1], ("mul", (("num", Fraction(-1)), t[2])))), self.ints)
             if self.cell.implies_eq(d):
@@ -407,7 +425,10 @@ def subst(t: Term, m: dict[str, Term]) -> Term:
         inner = {k: v for k, v in m.items() if k != t[2]}
         return (tag, subst(t[1], inner), t[2], subst(t[3], m), subst(t[4], m))
     if tag == "diff":
-        return (tag, subst(t[1], m), t[2], t[3])
+        return (tag, subst(t[1], m), t[2], t[3] if isinstance(t[3], int) else subst(t[3], m))
+    if tag == "int":
+        inner = {k: v for k, v in m.items() if k != t[2]}
+        return (tag, subst(t[1], inner), t[2], subst(t[3], m), subst(t[4], m))
     return (tag, *(subst(a, m) for a in t[1:]))
 
 

@@ -8,6 +8,8 @@ A term is a nested tuple, JSON-serialisable as nested lists::
     ("bern", k, m, x)            ("delta", a, b)           ("diff", f, var, order)
     ("sum", body, var, lo, hi)   ("prod", body, var, lo, hi)
     ("at", f, var, value)        ``f`` with the real symbol ``var`` replaced by ``value``
+    ("int", f, var, a, b)        the definite integral of ``f`` over ``var`` from ``a`` to ``b``
+    ("ibern", k, m, a, b)        ``int_0^1 B_k^m(x) x^a (1-x)^b dx`` (made by the kernel only)
     ("dpow", base, e, k)         the k-th derivative of ``x**e`` at ``x = base``:
                                  ``e (e-1) ... (e-k+1) base**(e-k)``, and 0 when ``0 <= e < k``
 
@@ -135,11 +137,15 @@ def _read(e: Any) -> Term:
         return body
     if isinstance(e, sp.Derivative):
         out = _read(e.expr)
-        for var, count in e.variable_count:
-            if not isinstance(count, (int, sp.Integer)):
-                raise Unsupported("a derivative of symbolic order")
-            out = ("diff", out, str(var), int(count))
+        for var, count in e.variable_count:  # a symbolic order is a term
+            k = int(count) if isinstance(count, (int, sp.Integer)) else _read(count)
+            out = ("diff", out, str(var), k)
         return out
+    if isinstance(e, sp.Integral):
+        if len(e.limits) != 1 or len(e.limits[0]) != 3:
+            raise Unsupported("an integral that is not definite in one variable")
+        var, lo, hi = e.limits[0]
+        return ("int", _read(e.function), str(var), _read(lo), _read(hi))
     raise Unsupported(f"the kernel does not read {name} ({e})")
 
 
@@ -174,7 +180,7 @@ def from_json(j: Any) -> Any:
 
 _ARITY = {"num": 1, "sym": 1, "pt": 2, "add": 1, "mul": 1, "pow": 2, "fact": 1, "binom": 2,
           "sbinom": 2, "bern": 3, "delta": 2, "diff": 3, "sum": 4, "prod": 4, "dpow": 3,
-          "at": 3}
+          "at": 3, "int": 4, "ibern": 4}
 
 
 def validate(t: Any) -> Term:
@@ -204,9 +210,15 @@ def validate(t: Any) -> Term:
         for a in (t[1], t[3], t[4]):
             validate(a)
     elif tag == "diff":
-        if not isinstance(t[2], str) or not isinstance(t[3], int) or t[3] < 0:
+        if not isinstance(t[2], str) or not (isinstance(t[3], int) and t[3] >= 0
+                                             or isinstance(t[3], tuple) and validate(t[3])):
             raise Unsupported("malformed derivative")
         validate(t[1])
+    elif tag == "int":
+        if not isinstance(t[2], str):
+            raise Unsupported("malformed integral")
+        for a in (t[1], t[3], t[4]):
+            validate(a)
     elif tag == "at":
         if not isinstance(t[2], str):
             raise Unsupported("malformed substitution")
@@ -232,7 +244,9 @@ def free(t: Term, bound: frozenset[str] = frozenset()) -> set[str]:
     if tag in ("sum", "prod"):
         return free(t[1], bound | {t[2]}) | free(t[3], bound) | free(t[4], bound)
     if tag == "diff":
-        return free(t[1], bound) | {t[2]}
+        return free(t[1], bound) | {t[2]} | (free(t[3], bound) if isinstance(t[3], tuple) else set())
+    if tag == "int":
+        return free(t[1], bound | {t[2]}) | free(t[3], bound) | free(t[4], bound)
     if tag == "at":
         return free(t[1], bound) | {t[2]} | free(t[3], bound)
     return set().union(*(free(a, bound) for a in t[1:]))
@@ -255,7 +269,10 @@ def show(t: Term) -> str:
     if tag in ("sum", "prod"):
         return f"{tag}({show(t[1])}, {t[2]} = {show(t[3])}..{show(t[4])})"
     if tag == "diff":
-        return f"d^{t[3]}/d{t[2]}^{t[3]}({show(t[1])})"
+        k = t[3] if isinstance(t[3], int) else f"({show(t[3])})"
+        return f"d^{k}/d{t[2]}^{k}({show(t[1])})"
+    if tag == "int":
+        return f"int({show(t[1])}, {t[2]} = {show(t[3])}..{show(t[4])})"
     if tag == "at":
         return f"({show(t[1])})|{t[2]}={show(t[3])}"
     return f"{tag}({', '.join(map(show, t[1:]))})"

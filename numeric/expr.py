@@ -186,6 +186,69 @@ def evaluate_with_magnitude(node: Any, env: dict[str, Value],
     return value, mag
 
 
+def _coords(node: Any, env: dict[str, Value], point: Any) -> int | None:
+    """The dimension of a point-valued formula at ``env``, or None for a number."""
+    v = _eval(node, env, point, False)[0]
+    return len(v) if _is_vec(v) else None
+
+
+def _derivative(node: Any, env: dict[str, Value], point: Any, track: bool) -> tuple[Value, Any]:
+    """A derivative by mpmath's numerical differentiation (at raised working precision) of the
+    formula, coordinate by coordinate for a point; orders of one variable add up."""
+    orders: dict[str, int] = {}
+    for var, order in node.wrt:
+        k = _int(_eval(order, env, point, False)[0], "the order of a derivative")
+        if k < 0:
+            raise Undefined("a derivative of negative order")
+        orders[var.name] = orders.get(var.name, 0) + k
+    names = [x for x, k in orders.items() if k]
+    if not names:
+        return _eval(node.body, env, point, track)
+    dim = _coords(node.body, env, point)
+
+    def at(c: int | None) -> Callable[..., Any]:
+        def f(*xs: Any) -> Any:
+            v = _eval(node.body, {**env, **dict(zip(names, xs, strict=True))}, point, False)[0]
+            return to_mpf(v[c] if c is not None else v)
+        return f
+
+    x0 = [to_mpf(env[x]) for x in names]
+    ns = [orders[x] for x in names]
+
+    def d(c: int | None) -> mpmath.mpf:
+        if len(names) == 1:
+            return mpmath.diff(at(c), x0[0], ns[0])
+        return mpmath.diff(at(c), tuple(x0), tuple(ns))
+
+    out: Value = tuple(d(c) for c in range(dim)) if dim is not None else d(None)
+    if not track:
+        return out, None
+    _, mb = _eval(node.body, env, point, True)
+    return out, _abs(out) + mb * (1 + sum(ns))
+
+
+def _integral(node: Any, env: dict[str, Value], point: Any, track: bool) -> tuple[Value, Any]:
+    """A definite integral by mpmath's quadrature (tanh-sinh), coordinate by coordinate."""
+    lo = to_mpf(_eval(node.lo, env, point, False)[0])
+    hi = to_mpf(_eval(node.hi, env, point, False)[0])
+    name = node.var.name
+    dim = _coords(node.body, {**env, name: (lo + hi) / 2}, point)
+
+    def at(c: int | None) -> Callable[[Any], Any]:
+        def f(x: Any) -> Any:
+            v = _eval(node.body, {**env, name: x}, point, False)[0]
+            return to_mpf(v[c] if c is not None else v)
+        return f
+
+    out: Value = (tuple(mpmath.quad(at(c), [lo, hi]) for c in range(dim)) if dim is not None
+                  else mpmath.quad(at(None), [lo, hi]))
+    if not track:
+        return out, None
+    nodes = [lo + (hi - lo) * mpmath.mpf(k) / 4 for k in range(5)]
+    mb = max(_eval(node.body, {**env, name: x}, point, True)[1] for x in nodes)
+    return out, _abs(out) + abs(hi - lo) * mb
+
+
 def _abs(v: Value) -> mpmath.mpf:
     """|v| as an mpf; a point: its largest absolute coordinate."""
     if _is_vec(v):
@@ -282,6 +345,17 @@ def _eval(node: Any, env: dict[str, Value],
                 raise Undefined("factorial of a negative integer")
             out = math.factorial(k)
             return out, (_abs(out) if track else None)
+        if node.name == "delta":
+            out = int(_int(args[0], "KroneckerDelta") == _int(args[1], "KroneckerDelta"))
+            return out, (_abs(out) if track else None)
+        if node.name in ("rf", "ff"):  # x (x +- 1) ... (x +- (k - 1)); the empty product 1
+            k, sign = _int(args[1], "the number of factors"), 1 if node.name == "rf" else -1
+            out, mag = 1, mpmath.mpf(1)
+            for j in range(k):
+                out = _mul(out, _add(args[0], sign * j))
+                if track:
+                    mag *= pairs[0][1] + j
+            return out, (mag if track else None)
         if node.name == "bernstein":
             k, m = _int(args[0], "Bernstein index"), _int(args[1], "Bernstein degree")
             out = bernstein(k, m, to_mpf(args[2]))
@@ -316,15 +390,20 @@ def _eval(node: Any, env: dict[str, Value],
         idx = tuple(_int(_eval(s, env, point, False)[0], "a subscript") for s in node.subscripts)
         out = point(node.base.name, idx)
         return out, (_abs(out) if track else None)
-    if kind == "Sum":
+    if kind in ("Sum", "Product"):
         lo = _int(_eval(node.lo, env, point, False)[0], "a summation bound")
         hi = _int(_eval(node.hi, env, point, False)[0], "a summation bound")
-        total: Value = 0  # an empty sum (hi < lo) is 0, never SymPy's Karr convention
-        mag = mpmath.mpf(0) if track else None
+        # an empty sum (hi < lo) is 0 and an empty product 1, never SymPy's Karr convention
+        total: Value = 0 if kind == "Sum" else 1
+        mag = mpmath.mpf(0 if kind == "Sum" else 1) if track else None
         for k in range(lo, hi + 1):
             v, m = _eval(node.body, {**env, node.var.name: k}, point, track)
-            total = _add(total, v)
+            total = _add(total, v) if kind == "Sum" else _mul(total, v)
             if track:
-                mag += m
+                mag = mag + m if kind == "Sum" else mag * m
         return total, mag
+    if kind == "Diff":
+        return _derivative(node, env, point, track)
+    if kind == "Integral":
+        return _integral(node, env, point, track)
     raise TypeError(f"not a formula node: {kind}")

@@ -189,7 +189,7 @@ ERRORS = [
      "note)"),
     (HEAD + "[[claim]]\nid = \"a\"\nlhs = \"t\"\nrhs = \"t\"\nproof = \"obvious\"\n",
      "x.claims.toml:12:1: unknown key 'proof' in [[claim]] #1 (expected one of: id, title, source, "
-     "lhs, rhs, latex, expect, note, where)"),
+     "lhs, rhs, relation, latex, expect, note, where)"),
     ("[document]\nkey = \"m\"\n[lemma]\n",
      "x.claims.toml:3:2: unknown key 'lemma' in the file (expected one of: document, symbols, claim, "
      "derivation)"),

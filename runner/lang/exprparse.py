@@ -28,6 +28,7 @@ convention independently (an exact zero binomial annihilates its product).
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from fractions import Fraction
 from functools import cache
@@ -40,6 +41,7 @@ from casteljau.symbolic.functions import bern, binom
 
 __all__ = [
     "ParseError", "Num", "Sym", "Add", "Mul", "Div", "Neg", "Pow", "Call", "Index", "Sum",
+    "Product", "Diff", "Integral", "resolve",
     "FUNCTIONS", "parse_sympy_like", "parse_latex", "parse_latex_equation", "parse_any",
     "free_names", "index_names", "to_sympy", "fold_bernstein", "integer_slots", "non_integer",
 ]
@@ -49,7 +51,13 @@ FUNCTIONS: dict[str, tuple[str, int]] = {
     "binomial": ("binomial", 2), "binom": ("binomial", 2), "factorial": ("factorial", 1),
     "sqrt": ("sqrt", 1), "sin": ("sin", 1), "cos": ("cos", 1), "exp": ("exp", 1),
     "log": ("log", 1), "ln": ("log", 1), "B": ("bernstein", 3),
+    "KroneckerDelta": ("delta", 2), "delta": ("delta", 2), "rf": ("rf", 2),
+    "RisingFactorial": ("rf", 2), "ff": ("ff", 2), "FallingFactorial": ("ff", 2),
 }
+#: calls with a bound variable or a variable list, read by their own rules
+SPECIAL = {"Sum": "Sum", "sum": "Sum", "Product": "Product", "product": "Product",
+           "diff": "diff", "Derivative": "diff", "Integral": "Integral",
+           "integrate": "Integral"}
 GREEK = ("alpha", "beta", "gamma", "delta", "lambda", "mu", "nu", "xi", "rho", "sigma", "tau",
          "phi", "psi", "omega", "theta", "eta", "zeta", "kappa", "epsilon")
 
@@ -123,6 +131,39 @@ class Sum:
     hi: Any
 
 
+@dataclass(frozen=True)
+class Product:
+    """``prod_{var = lo}^{hi} body`` (an empty product is 1)."""
+
+    body: Any
+    var: Sym
+    lo: Any
+    hi: Any
+
+
+@dataclass(frozen=True)
+class Diff:
+    """A derivative of ``body``: ``wrt`` holds ``(variable, order)`` pairs, outermost last.
+    Before :func:`resolve` an order may be ``None`` (``diff(f, u, v)``: ``v`` is a second
+    variable or the order of ``u``, which the declarations decide); ``dpos`` is the offset of a
+    plain ``d`` of a LaTeX ``\\frac{d}{dt}`` (ambiguous where ``d`` is a declared symbol)."""
+
+    body: Any
+    wrt: tuple[tuple[Any, Any], ...]
+    dpos: int | None = field(default=None, compare=False)
+
+
+@dataclass(frozen=True)
+class Integral:
+    """``int_{lo}^{hi} body d var`` (a definite integral over a declared real symbol)."""
+
+    body: Any
+    var: Sym
+    lo: Any
+    hi: Any
+    dpos: int | None = field(default=None, compare=False)
+
+
 def show(node: Any) -> str:
     """A plain text of the AST (SymPy-like, for messages and tests)."""
     match node:
@@ -146,6 +187,14 @@ def show(node: Any) -> str:
             return f"{b.name}[" + ", ".join(map(show, ss)) + "]"
         case Sum(body=body, var=v, lo=lo, hi=hi):
             return f"Sum({show(body)}, {v.name}, {show(lo)}, {show(hi)})"
+        case Product(body=body, var=v, lo=lo, hi=hi):
+            return f"Product({show(body)}, {v.name}, {show(lo)}, {show(hi)})"
+        case Diff(body=body, wrt=wrt):
+            return "diff(" + ", ".join([show(body), *(
+                show(v) if o is None or o == Num(Fraction(1)) else f"({show(v)}, {show(o)})"
+                for v, o in wrt)]) + ")"
+        case Integral(body=body, var=v, lo=lo, hi=hi):
+            return f"Integral({show(body)}, ({v.name}, {show(lo)}, {show(hi)}))"
     raise TypeError(f"not an AST node: {node!r}")
 
 
@@ -154,7 +203,7 @@ def _paren(node: Any) -> str:
     return f"({text})" if isinstance(node, (Add, Neg, Div)) and not text.startswith("(") else text
 
 
-for _cls in (Num, Sym, Add, Mul, Div, Neg, Pow, Call, Index, Sum):
+for _cls in (Num, Sym, Add, Mul, Div, Neg, Pow, Call, Index, Sum, Product, Diff, Integral):
     _cls.show = show  # type: ignore[attr-defined]
 
 
@@ -179,7 +228,7 @@ SYMPY_GRAMMAR = r"""
      | NAME                     -> sym
      | NAME "(" arglist ")"     -> call
      | "(" expr ")"
-     | "(" expr "," expr ("," expr)+ ")" -> tuple
+     | "(" expr ("," expr)+ ")" -> tuple
 arglist: expr ("," expr)*
 POWOP: "**" | "^"
 NAME: /[A-Za-z_][A-Za-z0-9_]*/
@@ -187,9 +236,16 @@ NUMBER: /[0-9]+(\.[0-9]+)?/
 %ignore /[ \t\r\n]+/
 """
 
+#: ``\frac{d}{dt}``, ``\frac{d^2}{dt^2}``, ``\frac{\partial^2}{\partial u \partial v}``, with
+#: ``d``, ``\mathrm{d}`` or ``\partial``: one token, read by :func:`_derivative_operator`
+_D = r"(?:\\mathrm\{d\}|\\partial|d)"
+_ORD = r"(?:\^\s*(?:\{[^{}]*\}|[0-9A-Za-z]))"
+DOP_RE = (r"\\[dt]?frac\s*\{\s*" + _D + r"\s*" + _ORD + r"?\s*\}\s*\{\s*(?:" + _D
+          + r"\s*[A-Za-z]\s*" + _ORD + r"?(?:\s|\\[,;!])*)+\}")
+
 LATEX_GRAMMAR = r"""
 ?start: expr
-equation: expr "=" expr
+equation: expr REL expr
 ?expr: term
      | expr "+" term            -> add
      | expr "-" term            -> sub
@@ -198,17 +254,28 @@ equation: expr "=" expr
      | term "/" signed          -> div
      | term factor              -> mul
      | term bigsum              -> mul
+     | term bigprod             -> mul
+     | term bigint              -> mul
+     | term dop                 -> mul
 ?signed: factor
        | "-" signed             -> neg
        | "+" signed
        | bigsum
+       | bigprod
+       | bigint
+       | dop
 bigsum: SUM "_" "{" LETTER "=" expr "}" "^" script term
+bigprod: PROD "_" "{" LETTER "=" expr "}" "^" script term
+bigint: INT "_" script "^" script term
+dop: DOP term
 ?factor: base
        | base "^" script        -> pow
        | base "!"               -> fact
        | LETTER "_" script      -> index
        | LETTER "_" script "^" script -> index_pow
+       | GREEK "_" script       -> greek_index
 ?base: NUMBER                   -> num
+     | MATHRMD                  -> dmark
      | LETTER                   -> sym
      | GREEK                    -> greek
      | "(" expr ")"
@@ -216,7 +283,8 @@ bigsum: SUM "_" "{" LETTER "=" expr "}" "^" script term
      | "[" expr "]"
      | "\\left[" expr "\\right]"
      | "{" expr "}"
-     | FRAC "{" expr "}" "{" expr "}"   -> frac
+     | FRAC farg farg           -> frac
+     | FRAC2                    -> frac2
      | "\\binom" "{" expr "}" "{" expr "}"  -> binom
      | "\\sqrt" "{" expr "}"    -> sqrt
      | FUNC "(" expr ")"        -> func
@@ -224,16 +292,25 @@ bigsum: SUM "_" "{" LETTER "=" expr "}" "^" script term
      | FUNC "{" expr "}"        -> func
 ?script: "{" expr ("," expr)* "}" -> group
        | LETTER                 -> sym
-       | NUMBER                 -> num
+       | NUMBER                 -> script_num
+?farg: "{" expr "}"
+     | LETTER                   -> sym
+     | NUMBER                   -> script_num
 MULOP: "*" | "\\cdot" | "\\times"
+REL: /<=|>=|!=|<|>|=|\\(?:leq|le|geq|ge|neq|ne)(?![A-Za-z])/
 FRAC: "\\frac" | "\\dfrac" | "\\tfrac"
+FRAC2.2: /\\[dt]?frac\s*[0-9A-Za-z]\s*[0-9A-Za-z]/
+DOP.3: /@DOP@/
+MATHRMD.2: "\\mathrm{d}"
 SUM: "\\sum"
+PROD: "\\prod"
+INT: "\\int"
 FUNC: "\\sin" | "\\cos" | "\\exp" | "\\log" | "\\ln"
 GREEK: /\\(@GREEK@)(?![A-Za-z])/
 LETTER: /[A-Za-z]/
 NUMBER: /[0-9]+(\.[0-9]+)?/
 %ignore /[ \t\r\n]+|\\[,;! ]|\\quad/
-""".replace("@GREEK@", "|".join(GREEK))
+""".replace("@GREEK@", "|".join(GREEK)).replace("@DOP@", DOP_RE)
 
 
 @cache
@@ -309,25 +386,59 @@ class _SympyLike(lark.Transformer):
     def call(self, a):
         tok, args = a[0], a[1]
         name = _check_name(tok)
-        if name in ("Sum", "sum"):
-            return _make_sum(args, _pos(tok))
+        if SPECIAL.get(name) in ("Sum", "Product"):
+            return _make_sum(args, _pos(tok), Product if SPECIAL[name] == "Product" else Sum)
+        if SPECIAL.get(name) == "diff":
+            return _make_diff(args, _pos(tok))
+        if SPECIAL.get(name) == "Integral":
+            return _make_integral(args, _pos(tok))
         if name not in FUNCTIONS:
             raise ParseError(f"unknown function {name!r} (allowed: "
-                             f"{', '.join(sorted({*FUNCTIONS, 'Sum'}))})", _pos(tok))
+                             f"{', '.join(sorted({*FUNCTIONS, *SPECIAL}))})", _pos(tok))
         canon, arity = FUNCTIONS[name]
         if len(args) != arity or any(_split_tuple(x) is not None for x in args):
             raise ParseError(f"{name} takes {arity} argument(s)", _pos(tok))
         return Call(canon, tuple(args))
 
 
-def _make_sum(args: list[Any], pos: int) -> Sum:
+def _make_sum(args: list[Any], pos: int, cls: type = Sum) -> Any:
     if len(args) == 2 and _split_tuple(args[1]) is not None:
         limits = _split_tuple(args[1])
         args = [args[0], *limits]
     if len(args) != 4 or not isinstance(args[1], Sym) or any(_split_tuple(x) is not None
                                                              for x in args):
-        raise ParseError("Sum takes (body, (var, lo, hi)) or (body, var, lo, hi)", pos)
-    return Sum(args[0], args[1], args[2], args[3])
+        raise ParseError(f"{cls.__name__} takes (body, (var, lo, hi)) or (body, var, lo, hi)",
+                         pos)
+    return cls(args[0], args[1], args[2], args[3])
+
+
+def _make_diff(args: list[Any], pos: int) -> Diff:
+    """``diff(f, t)``, ``diff(f, t, k)``, ``diff(f, u, v)``, ``diff(f, (t, k))``: a variable
+    followed by an integer is its order (as in SymPy); a symbol after a variable is decided by
+    :func:`resolve` (a real symbol is a second variable, an integer one an order)."""
+    if len(args) < 2:
+        raise ParseError("diff takes (f, t), (f, t, k), (f, u, v) or (f, (t, k))", pos)
+    wrt: list[tuple[Any, Any]] = []
+    for a in args[1:]:
+        pair = _split_tuple(a)
+        if pair is not None:
+            if len(pair) != 2 or not isinstance(pair[0], Sym):
+                raise ParseError("a derivative's (variable, order) pair", pos)
+            wrt.append((pair[0], pair[1]))
+        elif isinstance(a, Sym):
+            wrt.append((a, None))
+        elif wrt and wrt[-1][1] is None:
+            wrt[-1] = (wrt[-1][0], a)
+        else:
+            raise ParseError("in diff(f, ...) an order must follow a variable", pos)
+    return Diff(args[0], tuple(wrt))
+
+
+def _make_integral(args: list[Any], pos: int) -> Integral:
+    lim = _split_tuple(args[1]) if len(args) == 2 else None
+    if lim is None or len(lim) != 3 or not isinstance(lim[0], Sym):
+        raise ParseError("Integral takes (f, (t, a, b)): a definite integral", pos)
+    return Integral(args[0], lim[0], lim[1], lim[2])
 
 
 class _Latex(lark.Transformer):
@@ -387,8 +498,100 @@ class _Latex(lark.Transformer):
         _, var, lo, hi, body = a
         return Sum(body, Sym(str(var), _pos(var)), lo, _one(hi))
 
+    def bigprod(self, a):
+        _, var, lo, hi, body = a
+        return Product(body, Sym(str(var), _pos(var)), lo, _one(hi))
+
+    def bigint(self, a):
+        tok, lo, hi, body = a
+        factors = _flat_mul(body)
+        if len(factors) < 2 or not isinstance(factors[-1], Sym) or not (
+                factors[-2] == Sym("d") or factors[-2] == Sym("\\mathrm{d}")):
+            raise ParseError("an integral \\int_a^b ... ends with its differential: "
+                             "\\,dt or \\,\\mathrm{d}t", _pos(tok))
+        rest = factors[:-2]
+        body = rest[0] if len(rest) == 1 else Mul(tuple(rest)) if rest else Num(Fraction(1))
+        dpos = factors[-2].pos if factors[-2].name == "d" else None
+        return Integral(body, factors[-1], _one(lo), _one(hi), dpos)
+
+    def dop(self, a):
+        tok, body = a
+        wrt, dpos = _derivative_operator(str(tok), _pos(tok))
+        return Diff(body, wrt, dpos)
+
+    def dmark(self, a):
+        return Sym("\\mathrm{d}", _pos(a[0]))
+
+    def frac2(self, a):
+        tok = a[0]
+        x, y = str(tok).split("frac", 1)[1].split()  if " " in str(tok).split("frac", 1)[1].strip() \
+            else tuple(str(tok).split("frac", 1)[1].strip())
+        return Div(*(Num(Fraction(c), _pos(tok)) if c.isdigit() else Sym(c, _pos(tok))
+                     for c in (x, y)))
+
+    def script_num(self, a):
+        tok = a[0]
+        text = str(tok)
+        if len(text) > 1:
+            raise ParseError(f"TeX gives a script or \\frac argument without braces one token, so "
+                             f"'{text}' here reads as {{{text[0]}}} followed by {text[1:]}, "
+                             f"surely not {{{text}}}: write {{{text}}} if that is meant, or "
+                             f"{{{text[0]}}} {text[1:]}", _pos(tok))
+        return _number(tok)
+
+    def greek_index(self, a):
+        name = str(a[0])[1:]
+        subs = _subs(a[1])
+        if name != "delta":
+            return Index(Sym(name, _pos(a[0])), subs)
+        if len(subs) == 1 and isinstance(subs[0], Mul) and len(_flat_mul(subs[0])) == 2:
+            subs = tuple(_flat_mul(subs[0]))  # \delta_{ij}
+        if len(subs) != 2:
+            raise ParseError("the Kronecker delta takes two indices: \\delta_{ij} or "
+                             "\\delta_{i,j}", _pos(a[0]))
+        return Call("delta", subs)
+
     def equation(self, a):
-        return ("equation", a[0], a[1])
+        return ("equation", a[0], a[2], a[1])
+
+
+def _flat_mul(x: Any) -> list[Any]:
+    """The factors of a product, nested products flattened (in text order)."""
+    return [g for f in x.factors for g in _flat_mul(f)] if isinstance(x, Mul) else [x]
+
+
+def _derivative_operator(text: str, pos: int) -> tuple[tuple[tuple[Any, Any], ...], int | None]:
+    """The ``(variable, order)`` pairs of a LaTeX derivative operator (the token ``DOP``) and
+    the offset of a plain ``d`` in it (None for ``\\partial`` and ``\\mathrm{d}``)."""
+    d, order = r"(\\mathrm\{d\}|\\partial|d)", r"(?:\^\s*(\{[^{}]*\}|[0-9A-Za-z]))?"
+    head = re.match(r"\\[dt]?frac\s*\{\s*" + d + r"\s*" + order + r"\s*\}\s*\{(.*)\}$", text, re.S)
+    if head is None:
+        raise ParseError("cannot read the derivative operator", pos)
+
+    def read_order(o: str | None) -> Any:
+        if o is None:
+            return Num(Fraction(1), pos)
+        inner = o[1:-1] if o.startswith("{") else o
+        try:
+            return parse_latex(inner)
+        except ParseError:
+            raise ParseError(f"cannot read the order {inner!r} of a derivative", pos) from None
+
+    plain = head.group(1) == "d"
+    total = read_order(head.group(2))
+    wrt = []
+    for m in re.finditer(d + r"\s*([A-Za-z])\s*" + order, head.group(3)):
+        plain = plain or m.group(1) == "d"
+        wrt.append((Sym(m.group(2), pos), read_order(m.group(3))))
+    orders = [o for _, o in wrt]
+    if all(isinstance(o, Num) for o in (total, *orders)):
+        ok = total.value == sum(o.value for o in orders)
+    else:
+        ok = len(orders) == 1 and show(orders[0]) == show(total)
+    if not ok:
+        raise ParseError(f"the orders of the derivative operator do not add up: "
+                         f"{show(total)} on top, {' + '.join(map(show, orders))} below", pos)
+    return tuple(wrt), (pos if plain else None)
 
 
 def _subs(x: Any) -> tuple[Any, ...]:
@@ -447,10 +650,26 @@ def parse_latex(text: str) -> Any:
     return _run("latex", text)
 
 
+#: the relations of a claim, as written in LaTeX or SymPy-like text -> their canonical form
+RELATIONS = {"=": "=", "==": "=", "<=": "<=", "\\le": "<=", "\\leq": "<=", ">=": ">=",
+             "\\ge": ">=", "\\geq": ">=", "<": "<", ">": ">", "!=": "!=", "\\ne": "!=",
+             "\\neq": "!="}
+
+
+def parse_latex_relation(text: str) -> tuple[Any, str, Any, int, int]:
+    """Parse a LaTeX claim ``lhs REL rhs`` (``=``, ``\\le``, ``<``, ``\\neq`` ...): both sides, the
+    canonical relation (:data:`RELATIONS`), and the offset and length of the relation sign."""
+    out = _run("latex", text, start="equation")
+    tok = out[3]
+    return out[1], RELATIONS[str(tok)], out[2], tok.start_pos or 0, len(str(tok))
+
+
 def parse_latex_equation(text: str) -> tuple[Any, Any]:
     """Parse a LaTeX equation ``lhs = rhs``; returns both sides."""
-    out = _run("latex", text, start="equation")
-    return out[1], out[2]
+    lhs, rel, rhs, pos, _ = parse_latex_relation(text)
+    if rel != "=":
+        raise ParseError(f"an equation is expected here, not a relation {rel}", pos)
+    return lhs, rhs
 
 
 def looks_like_latex(text: str) -> bool:
@@ -458,11 +677,89 @@ def looks_like_latex(text: str) -> bool:
 
 
 def parse_any(text: str) -> Any:
-    """A derivation step: LaTeX if it looks like LaTeX (backslash, braces), else SymPy-like."""
-    return parse_latex(text) if looks_like_latex(text) else parse_sympy_like(text)
+    """A derivation step: LaTeX if it looks like LaTeX (backslash, braces), else SymPy-like,
+    and LaTeX where SymPy-like syntax cannot read it (``2t(1-t)``: implicit products)."""
+    if looks_like_latex(text):
+        return parse_latex(text)
+    try:
+        return parse_sympy_like(text)
+    except ParseError as exc:
+        try:
+            return parse_latex(text)
+        except ParseError:
+            raise exc from None
 
 
 # -- walking the AST ----------------------------------------------------------------------------
+def rebuild(node: Any, fn: Any) -> Any:
+    """``node`` with ``fn`` applied bottom-up to every sub-formula."""
+    match node:
+        case Add(terms=ts):
+            return fn(Add(tuple(rebuild(a, fn) for a in ts)))
+        case Mul(factors=fs):
+            return fn(Mul(tuple(rebuild(a, fn) for a in fs)))
+        case Div(num=a, den=b):
+            return fn(Div(rebuild(a, fn), rebuild(b, fn)))
+        case Pow(base=a, exp=b):
+            return fn(Pow(rebuild(a, fn), rebuild(b, fn)))
+        case Neg(arg=a):
+            return fn(Neg(rebuild(a, fn)))
+        case Call(name=f, args=args):
+            return fn(Call(f, tuple(rebuild(a, fn) for a in args)))
+        case Index(base=b, subscripts=ss):
+            return fn(Index(b, tuple(rebuild(a, fn) for a in ss)))
+        case Sum() | Product() | Integral():
+            return fn(type(node)(*(rebuild(getattr(node, k), fn) if k != "var" else node.var
+                                   for k in ("body", "var", "lo", "hi")),
+                                 **({"dpos": node.dpos} if isinstance(node, Integral) else {})))
+        case Diff(body=body, wrt=wrt, dpos=dpos):
+            return fn(Diff(rebuild(body, fn), tuple((v, None if o is None else rebuild(o, fn))
+                                                    for v, o in wrt), dpos))
+    return fn(node)
+
+
+def resolve(node: Any, is_integer: Any, bernstein_b: bool = True) -> Any:
+    """The AST with every derivative's orders decided: in ``diff(f, u, v)`` a symbol ``v``
+    after a variable is its order when ``is_integer(v)`` (a declared integer), else a second
+    variable; an order not given is 1.  With ``bernstein_b`` (no symbol ``B`` declared) the
+    LaTeX ``B_i^n(t)`` -- read as ``B[i]**n`` times ``t`` -- is the Bernstein polynomial."""
+
+    def bern_factor(f: Any) -> Any:
+        if isinstance(f, Pow) and isinstance(f.base, Index) and f.base.base.name == "B" \
+                and len(f.base.subscripts) == 1:
+            return f.base.subscripts[0], f.exp
+        return None
+
+    def one(x: Any) -> Any:
+        if bernstein_b and isinstance(x, Mul) and any(bern_factor(f) for f in _flat_mul(x)):
+            fs = _flat_mul(x)
+            out: list[Any] = []
+            k = 0
+            while k < len(fs):
+                hit = bern_factor(fs[k])
+                if hit is not None and k + 1 < len(fs):
+                    out.append(Call("bernstein", (hit[0], hit[1], fs[k + 1])))
+                    k += 2
+                    continue
+                out.append(fs[k])
+                k += 1
+            return out[0] if len(out) == 1 else Mul(tuple(out))
+        if not isinstance(x, Diff):
+            return x
+        wrt: list[tuple[Any, Any]] = []
+        implicit = False
+        for v, o in x.wrt:
+            if o is None and is_integer(v.name) and wrt and implicit:
+                wrt[-1] = (wrt[-1][0], v)
+                implicit = False
+                continue
+            implicit = o is None
+            wrt.append((v, Num(Fraction(1), v.pos) if o is None else o))
+        return Diff(x.body, tuple(wrt), x.dpos)
+
+    return rebuild(node, one)
+
+
 def children(node: Any) -> tuple[Any, ...]:
     match node:
         case Add(terms=ts):
@@ -477,8 +774,12 @@ def children(node: Any) -> tuple[Any, ...]:
             return args
         case Index(base=b, subscripts=ss):
             return (b, *ss)
-        case Sum(body=body, var=v, lo=lo, hi=hi):
+        case Sum(body=body, var=v, lo=lo, hi=hi) | Product(body=body, var=v, lo=lo, hi=hi):
             return (body, v, lo, hi)
+        case Integral(body=body, var=v, lo=lo, hi=hi):
+            return (body, v, lo, hi)
+        case Diff(body=body, wrt=wrt):
+            return (body, *(x for pair in wrt for x in pair if x is not None))
     return ()
 
 
@@ -493,9 +794,11 @@ def free_names(node: Any, bound: frozenset[str] = frozenset()) -> list[Sym]:
     match node:
         case Sym(name=s):
             return [] if s in bound else [node]
-        case Sum(body=body, var=v, lo=lo, hi=hi):
+        case Sum(body=body, var=v, lo=lo, hi=hi) | Product(body=body, var=v, lo=lo, hi=hi):
             return (free_names(lo, bound) + free_names(hi, bound)
                     + free_names(body, bound | {v.name}))
+        case Integral(body=body, var=v, lo=lo, hi=hi):  # the variable is a declared real
+            return [v, *free_names(lo, bound), *free_names(hi, bound), *free_names(body, bound)]
     out: list[Sym] = []
     for c in children(node):
         out += free_names(c, bound)
@@ -508,7 +811,8 @@ def index_names(node: Any) -> set[str]:
 
 
 def sum_vars(node: Any) -> list[Sym]:
-    return [n.var for n in walk(node) if isinstance(n, Sum)]
+    """The bound index variables (of sums and products)."""
+    return [n.var for n in walk(node) if isinstance(n, (Sum, Product))]
 
 
 def first_pos(node: Any) -> int:
@@ -533,10 +837,19 @@ def integer_slots(node: Any, bound: frozenset[str] = frozenset()):
         case Call(name="bernstein", args=(k, m, _)):
             yield "the index of B(i, n, t)", k, bound
             yield "the degree of B(i, n, t)", m, bound
+        case Call(name="delta", args=args):
+            for a in args:
+                yield "an argument of KroneckerDelta", a, bound
+        case Call(name="rf" | "ff", args=(_, k)):
+            yield "the number of factors of rf/ff", k, bound
+        case Diff(wrt=wrt):
+            for _, o in wrt:
+                if o is not None:
+                    yield "the order of a derivative", o, bound
         case Index(subscripts=ss):
             for x in ss:
                 yield "a subscript", x, bound
-        case Sum(body=body, var=v, lo=lo, hi=hi):
+        case Sum(body=body, var=v, lo=lo, hi=hi) | Product(body=body, var=v, lo=lo, hi=hi):
             yield "a summation bound", lo, bound
             yield "a summation bound", hi, bound
             yield from integer_slots(lo, bound)
@@ -572,9 +885,11 @@ def non_integer(node: Any, is_integer: Any, bound: frozenset[str] = frozenset())
             return None
         case Div(num=a, den=b):
             return non_integer(a, is_integer, bound) or non_integer(b, is_integer, bound) or node
-        case Call(name="binomial" | "factorial"):
+        case Call(name="binomial" | "factorial" | "delta"):
             return None  # an integer; its arguments are integer slots of their own
-        case Sum(body=body, var=v):
+        case Call(name="rf" | "ff", args=(x, _)):
+            return non_integer(x, is_integer, bound)
+        case Sum(body=body, var=v) | Product(body=body, var=v):
             return non_integer(body, is_integer, bound | {v.name})
     return node  # a point, sqrt/sin/cos/exp/log, B(i, n, t)
 
@@ -626,10 +941,23 @@ def to_sympy(node: Any, table: dict[str, Any], bound: dict[str, sp.Symbol] | Non
                 if not isinstance(base, sp.IndexedBase):
                     raise ParseError(f"{b.name!r} is not a family of points", b.pos)
                 return base[tuple(rec(s) for s in ss)] if len(ss) > 1 else base[rec(ss[0])]
-            case Sum(body=body, var=v, lo=lo, hi=hi):
+            case Sum(body=body, var=v, lo=lo, hi=hi) | Product(body=body, var=v, lo=lo, hi=hi):
                 var = sp.Symbol(_bound_name(v.name, table, bound), integer=True)
                 inner = to_sympy(body, table, {**bound, v.name: var}, fold=False)
-                return sp.Sum(inner, (var, rec(lo), rec(hi)))
+                return (sp.Sum if isinstance(x, Sum) else sp.Product)(inner, (var, rec(lo),
+                                                                             rec(hi)))
+            case Call(name="delta", args=(a, b)):
+                return sp.KroneckerDelta(rec(a), rec(b))
+            case Call(name="rf" | "ff", args=(a, k)):  # x (x +- 1) ... (x +- (k - 1)); 1 if k <= 0
+                j = sp.Symbol(_bound_name("j", table, bound), integer=True)
+                return sp.Product(rec(a) + (j if x.name == "rf" else -j), (j, 0, rec(k) - 1))
+            case Diff(body=body, wrt=wrt):  # unevaluated: the kernel differentiates
+                if any(o is None for _, o in wrt):
+                    raise ParseError("a derivative whose orders are not resolved", 0)
+                return sp.Derivative(to_sympy(body, table, bound),
+                                     *[(rec(v), rec(o)) for v, o in wrt])
+            case Integral(body=body, var=v, lo=lo, hi=hi):
+                return sp.Integral(to_sympy(body, table, bound), (rec(v), rec(lo), rec(hi)))
         raise ParseError(f"cannot translate {x!r}", 0)
 
     out = rec(node)

@@ -33,6 +33,7 @@ import random
 import re
 import tomllib
 from dataclasses import dataclass, field
+from fractions import Fraction
 from pathlib import Path
 from typing import Any
 
@@ -56,7 +57,9 @@ from casteljau.model.outcome import FAILED, PROVED, REFUTED, NumericOutcome, Out
 from casteljau.numeric import expr as nexpr
 from casteljau.runner.lang import exprparse as ep
 from casteljau.strategies import numcheck
+from casteljau.strategies.bernstein import NonnegProduct
 from casteljau.strategies.core import PolyIdentity, SumIdentity, TermIdentity, index_points
+from casteljau.strategies.rational import Sign
 from casteljau.symbolic.exact import NotExact
 from casteljau.symbolic.linear import LinearDomain
 
@@ -66,7 +69,8 @@ __all__ = ["ClaimFileError", "Document", "load", "loads", "finish_record", "loca
 TOP_KEYS = ("document", "symbols", "claim", "derivation")
 DOC_KEYS = ("key", "title", "source", "note")
 SYMBOL_KEYS = ("type", "min", "max", "dim")
-CLAIM_KEYS = ("id", "title", "source", "lhs", "rhs", "latex", "expect", "note", "where")
+CLAIM_KEYS = ("id", "title", "source", "lhs", "rhs", "relation", "latex", "expect", "note",
+              "where")
 DERIV_KEYS = ("id", "title", "source", "steps", "expect", "note", "where")
 TYPES = ("real", "integer", "positive", "points")
 EXPECT: dict[str, tuple[Verdict, tuple[str, ...]]] = {
@@ -226,6 +230,7 @@ class Statement:
     step: tuple[int, int] | None = None
     title: str = ""
     line: int = 1
+    rel: str = "="  #: the claim's relation: = <= < >= > !=
 
 
 @dataclass
@@ -508,28 +513,36 @@ class _Builder:
         if latex is not None and has_lr:
             raise self.fail(self.loc.key(*path, "latex"), f"{what}: give lhs and rhs, or latex, "
                                                           "not both")
+        if latex is not None and "relation" in item:
+            raise self.fail(self.loc.key(*path, "relation"), f"{what}: the relation of a latex "
+                                                              "claim is written in it")
+        rel = "="
         if latex is not None:
             try:
-                lhs, rhs = ep.parse_latex_equation(latex)
+                lhs, rel, rhs, at, width = ep.parse_latex_relation(latex)
             except ep.ParseError as exc:
                 raise self.fail(self.loc.string((*path, "latex"), 0, exc.pos),
                                 f"unparsable expression: {exc.message}") from None
-            eq = latex.find("=")
-            ltext, rtext = latex[:eq].strip(), latex[eq + 1:].strip()
+            ltext, rtext = latex[:at].strip(), latex[at + width:].strip()
             spans = [((*path, "latex"), 0, lhs), ((*path, "latex"), 0, rhs)]
         else:
+            text = self._str(item, "relation", path, what, required=False)
+            if text is not None:
+                if text not in ep.RELATIONS:
+                    raise self.fail(self.loc.value(*path, "relation"), f"bad relation {text!r} "
+                                    f"(one of: {', '.join(ep.RELATIONS)})")
+                rel = ep.RELATIONS[text]
             for k in ("lhs", "rhs"):
                 self._str(item, k, path, what)
             ltext, rtext = item["lhs"], item["rhs"]
             lhs = self._parse(ltext, (*path, "lhs"), 0, False)
             rhs = self._parse(rtext, (*path, "rhs"), 0, False)
             spans = [((*path, "lhs"), 0, lhs), ((*path, "rhs"), 0, rhs)]
-        for p, k, ast in spans:
-            self._check_names(ast, p, k)
+        lhs, rhs = (self._check_names(ast, p, k) for p, k, ast in spans)
         return Statement(f"{key}:{cid}", cid, item.get("source", "") or "", lhs, rhs, ltext, rtext,
                          self._expect(item, path, what), item.get("note", "") or "", latex,
                          self._where(item, path), title=item.get("title", "") or "",
-                         line=self.loc.key(*path, "id")[0])
+                         line=self.loc.key(*path, "id")[0], rel=rel)
 
     def _derivation(self, key: str, item: dict[str, Any], path: tuple, what: str) -> list[Statement]:
         did = item["id"]
@@ -542,8 +555,7 @@ class _Builder:
         asts = []
         for k, s in enumerate(steps):
             a = self._parse(s, (*path, "steps"), k, None)
-            self._check_names(a, (*path, "steps"), k)
-            asts.append(a)
+            asts.append(self._check_names(a, (*path, "steps"), k))
         expect = self._expect(item, path, what)
         where = self._where(item, path)
         out = []
@@ -557,9 +569,39 @@ class _Builder:
                                  line=self.loc.string((*path, "steps"), k)[0]))
         return out
 
-    def _check_names(self, ast: Any, path: tuple, k: int) -> None:
+    def _check_names(self, ast: Any, path: tuple, k: int) -> Any:
+        """Every name declared and used as declared; returns the AST with its derivatives'
+        orders decided (:func:`exprparse.resolve`)."""
         def at(node: ep.Sym) -> tuple[int, int]:
             return self.loc.string(path, k, node.pos)
+
+        def kind(name: str) -> str | None:
+            decl = self.symbols.get(name)
+            return decl.type if decl is not None else None
+
+        ast = ep.resolve(ast, lambda name: kind(name) == "integer", bernstein_b=kind("B") is None)
+        for x in ep.walk(ast):
+            if isinstance(x, (ep.Diff, ep.Integral)) and x.dpos is not None and kind("d"):
+                what = ("the derivative d/dt or the fraction d/(d*t)" if isinstance(x, ep.Diff)
+                        else "the differential dt or the product d*t")
+                raise self.fail(self.loc.string(path, k, x.dpos),
+                                f"ambiguous 'd': with the symbol d declared ({kind('d')}) this "
+                                f"reads as {what}; write \\mathrm{{d}} for the differential, "
+                                "or rename the symbol d")
+            pairs = ([(v, "a derivative") for v, _ in x.wrt] if isinstance(x, ep.Diff) else
+                     [(x.var, "an integral")] if isinstance(x, ep.Integral) else [])
+            for v, what in pairs:
+                if kind(v.name) not in ("real", "positive"):
+                    why = (f"declared {kind(v.name)}" if kind(v.name) else "not declared") if \
+                        v.name not in {s.name for s in ep.sum_vars(ast)} else "a summation variable"
+                    raise self.fail(at(v), f"{what} must be taken with respect to a real symbol, "
+                                           f"but '{v.name}' is {why}")
+            if isinstance(x, ep.Integral):
+                for bnd in (x.lo, x.hi):
+                    if any(s.name == x.var.name for s in ep.free_names(bnd)):
+                        raise self.fail(self.loc.string(path, k, ep.first_pos(bnd)),
+                                        f"an integration bound uses the variable '{x.var.name}' "
+                                        "of its own integral")
 
         bases = {id(x.base) for x in ep.walk(ast) if isinstance(x, ep.Index)}
         for var in ep.sum_vars(ast):
@@ -604,6 +646,7 @@ class _Builder:
             raise self.fail(self.loc.string(path, k, ep.first_pos(bad)),
                             f"{what} must be an integer (integer symbols, summation variables, "
                             f"integer numbers, + - * and powers), but {why}")
+        return ast
 
     # -- engine claims -----------------------------------------------------------------------
     def _engine_claim(self, key: str, st: Statement) -> Claim:
@@ -632,6 +675,9 @@ class _Builder:
             dom = domains[s]
             cons += [s - dom.lo] if isinstance(dom, Natural) else [s - dom.lo, dom.hi - s]
         lin = LinearDomain(ints, cons)
+        dims = {n: self.symbols[n].spec.get("dim", 3) for n in points}
+        if st.rel != "=":
+            return self._relation_claim(key, st, table, domains, lin, cont, points, dims)
         if points:
             strategy: Any = UserSumIdentity(lhs, rhs, cont, params=ints, param_domain=lin)
         elif ints:
@@ -642,7 +688,6 @@ class _Builder:
         # nothing (a pole, an undefined value) is cancelled before the kernel sees it
         with sp.evaluate(False):
             strategy.kernel_sides = (ep.to_sympy(st.lhs, table), ep.to_sympy(st.rhs, table))
-        dims = {n: self.symbols[n].spec.get("dim", 3) for n in points}
         statement = sp.Eq(lhs, rhs, evaluate=False)
         title = st.title or (f"{st.derivation}: step {st.step[0]} -> {st.step[1]}" if st.step
                              else st.label)
@@ -657,6 +702,58 @@ class _Builder:
                       extra={"expect": st.expect, "derivation": st.derivation, "step": st.step,
                              "lhs_text": st.lhs_text, "rhs_text": st.rhs_text, "file": self.file})
         return claim
+
+    def _relation_claim(self, key: str, st: Statement, table: dict[str, Any],
+                        domains: dict[Any, Any], lin: LinearDomain, cont: tuple[Any, ...],
+                        points: list[str], dims: dict[str, int]) -> Claim:
+        """A claim ``lhs REL rhs``: ``d >= 0`` (``> 0``, ``!= 0``) for the difference ``d`` of
+        the sides, written without SymPy's evaluation (nothing cancelled before the kernel sees
+        it).  Proved by a Bernstein sign certificate (no indices; one real symbol in [0, 1], the
+        others positive) or, with indices, as a product of factors each ``>= 0``; else numeric
+        evidence only."""
+        if points:
+            raise self.fail(self.loc.key("claim"), f"{st.label}: a relation {st.rel} between "
+                                                   "points is not a claim (compare numbers)")
+        with sp.evaluate(False):
+            lhs, rhs = ep.to_sympy(st.lhs, table), ep.to_sympy(st.rhs, table)
+            big, small = (rhs, lhs) if st.rel in ("<=", "<") else (lhs, rhs)
+            zero = isinstance(st.rhs if big is lhs else st.lhs, ep.Num) and (
+                st.rhs if big is lhs else st.lhs).value == 0
+            d = big if zero else sp.Add(big, sp.Mul(-1, small))
+        strict = st.rel in ("<", ">", "!=")
+        unit = [c for c in cont if domains[c] == Interval(0, 1)]
+        others = [c for c in cont if c not in unit]
+        strategy: Any
+        if len(unit) == 1 and all(isinstance(domains[c], Positive) for c in others) and not \
+                lin.variables:
+            if st.rel == "!=":  # the sign the difference has at an inner point, if any
+                probe = sp.sympify(d).subs({unit[0]: sp.Rational(1, 2),
+                                            **{c: 1 for c in others}})
+                try:
+                    if probe.is_number and sp.nsimplify(probe) < 0:
+                        d = sp.Mul(-1, d, evaluate=False)
+                except TypeError:
+                    pass
+            strategy = UserSign(d, unit[0], tuple(others), strict=strict)
+        elif len(unit) == 1 and not others and not strict:
+            strategy = UserNonneg(d, lin, unit[0])
+        else:
+            strategy = UserNumericOnly(d, strict, "no sign certificate applies: it needs one real symbol in "
+                                       "[0, 1] (the others positive), and with indices a "
+                                       "non-strict relation")
+        statement = {"<=": sp.Le, "<": sp.Lt, ">=": sp.Ge, ">": sp.Gt, "!=": sp.Ne}[st.rel](
+            lhs, rhs, evaluate=False)
+        title = st.title or st.label
+        where = f"{Path(self.file).name}:{st.line}"
+        return Claim(st.id, title, Source(key, "claims", st.source or st.label, where),
+                     Kind.INEQUALITY, statement, domains, strategy,
+                     _Encoding(st.lhs, st.rhs, dims, st.rel), expect=EXPECT[st.expect][0],
+                     latex=st.latex or (_tex(st.lhs_text, st.lhs, table) + _TEX_REL[st.rel]
+                                        + _tex(st.rhs_text, st.rhs, table)),
+                     note=st.note,
+                     extra={"expect": st.expect, "derivation": None, "step": None,
+                            "lhs_text": st.lhs_text, "rhs_text": st.rhs_text, "file": self.file,
+                            "relation": st.rel})
 
     def _close(self, names: list[str], specs: dict[str, dict[str, Any]]) -> list[str]:
         deps: dict[str, set[str]] = {}
@@ -690,6 +787,9 @@ class _Builder:
         for n in sorted(deps):
             visit(n)
         return order
+
+
+_TEX_REL = {"<=": r" \le ", "<": " < ", ">=": r" \ge ", ">": " > ", "!=": r" \neq "}
 
 
 def _tex(text: str, ast: Any, table: dict[str, Any]) -> str:
@@ -757,6 +857,79 @@ class UserPolyIdentity(_NumericMixin, PolyIdentity):
         return _guard(lambda: PolyIdentity.exact(self, claim, max_n, rng), "exact evaluation")
 
 
+def _relation_refuted(claim: Any, d: sp.Expr, strict: bool, seed: int) -> Outcome | None:
+    """REFUTED where the difference ``d`` of a relation's sides is exactly ``< 0`` (``<= 0``
+    if strict) at a sample point (exact rationals: the simple fractions ``0, 1, 1/2, 1/3 ...``
+    of each interval first, then seeded samples), else None."""
+    rng = random.Random(f"{seed}:{claim.id}")
+    envs = numcheck.samples(claim.symbols, rng, 40)
+    simple = (Fraction(1, 2), Fraction(1, 3), Fraction(2, 3), Fraction(1, 4), Fraction(3, 4),
+              Fraction(1, 5), Fraction(4, 5))
+    boxes = {str(s): dom for s, dom in claim.symbols.items() if isinstance(dom, Interval)}
+    firsts = [{**env, **{x: Fraction(str(dom.lo)) + q * (Fraction(str(dom.hi)) - Fraction(
+        str(dom.lo))) for x, dom in boxes.items()}} for env, q in zip(envs, simple, strict=False)]
+    for env in firsts + envs:
+        pt = {s: sp.Rational(str(env[str(s)])) for s in sp.sympify(d).free_symbols
+              if str(s) in env and not isinstance(env[str(s)], tuple)}
+        try:
+            val = _doit_numeric_sums(sp.sympify(d).subs(pt)).doit()
+        except (ValueError, TypeError, ZeroDivisionError):
+            continue
+        if val.is_Rational and (val < 0 or strict and val == 0):
+            return Outcome(REFUTED, "exact evaluation over Q at a sample point",
+                           f"the relation fails: the difference of the sides is {val}",
+                           counterexample={**{str(k): str(v) for k, v in pt.items()},
+                                           "difference": str(val)})
+    return None
+
+
+class _RelationMixin(_NumericMixin):
+    """A relation's exact check: a failing sample point refutes it; else the method's own."""
+
+    def exact(self, claim: Any, max_n: int, rng: random.Random) -> Outcome:
+        d = self.expression() if hasattr(self, "expression") else self.expr
+        out = _guard(lambda: _relation_refuted(claim, d, getattr(self, "strict", False),
+                                               rng.randrange(10**9)), "exact evaluation")
+        if out is not None:
+            return out
+        return _guard(lambda: super(_RelationMixin, self).exact(claim, max_n, rng),
+                      "exact evaluation")
+
+
+class UserSign(_RelationMixin, Sign):
+    """:class:`Sign` for a user's relation without indices (the difference of its sides)."""
+
+    def prove(self, claim: Any) -> Outcome:
+        return _guard(lambda: Sign.prove(self, claim), "Bernstein sign certificate")
+
+
+class UserNonneg(_RelationMixin, NonnegProduct):
+    """:class:`NonnegProduct` for a user's relation ``expr >= 0`` with indices."""
+
+    def prove(self, claim: Any) -> Outcome:
+        return _guard(lambda: NonnegProduct.prove(self, claim), "product of nonnegative factors")
+
+
+class _NoMethod:
+    def __init__(self, why: str) -> None:
+        self.why = why
+
+    def exact(self, claim: Any, max_n: int, rng: random.Random) -> Outcome:
+        return Outcome(FAILED, "no exact method", "", self.why)
+
+
+class UserNumericOnly(_RelationMixin, _NoMethod):
+    """No sign certificate applies to a user's relation: a failing sample point refutes it,
+    else numeric evidence only."""
+
+    def __init__(self, expr: Any, strict: bool, why: str) -> None:
+        super().__init__(why)
+        self.expr, self.strict = expr, strict
+
+    def prove(self, claim: Any) -> Outcome:
+        return Outcome(FAILED, "no sign certificate", "", self.why)
+
+
 class UserSumIdentity(_NumericMixin, SumIdentity):
     """:class:`SumIdentity` for a user's sum over control points; the exact check runs over
     every integer point of the index domain with coordinates ``<= max_n`` (each index on its
@@ -797,8 +970,8 @@ class UserSumIdentity(_NumericMixin, SumIdentity):
 class _Encoding:
     """``claim.numeric``: both sides by the mpmath evaluator, points from a seeded family."""
 
-    def __init__(self, lhs: Any, rhs: Any, dims: dict[str, int]) -> None:
-        self.asts, self.dim = (lhs, rhs), max(dims.values(), default=3)
+    def __init__(self, lhs: Any, rhs: Any, dims: dict[str, int], rel: str = "=") -> None:
+        self.asts, self.dim, self.rel = (lhs, rhs), max(dims.values(), default=3), rel
 
     def _env(self, ns: Any) -> tuple[dict[str, Any], nexpr.PointFamily]:
         env = {k: (v if isinstance(v, int) else nm.to_mpf(v)) for k, v in ns.exact.items()
@@ -811,9 +984,8 @@ class _Encoding:
         return nexpr.evaluate(self.asts[which], env, points)
 
     def __call__(self, ns: Any) -> tuple[Any, Any]:
-        env, points = self._env(ns)
-        a, b = (nexpr.evaluate(x, env, points) for x in self.asts)
-        return self._pad(a, b)
+        (a, _), (b, _) = self.with_magnitude(ns)
+        return a, b
 
     def with_magnitude(self, ns: Any) -> tuple[tuple[Any, Any], tuple[Any, Any]]:
         """``((lhs, M_lhs), (rhs, M_rhs))``: both sides with the magnitude of their terms
@@ -821,7 +993,24 @@ class _Encoding:
         env, points = self._env(ns)
         (a, ma), (b, mb) = (nexpr.evaluate_with_magnitude(x, env, points) for x in self.asts)
         a, b = self._pad(a, b)
-        return (a, ma), (b, mb)
+        if self.rel == "=":
+            return (a, ma), (b, mb)
+        return (self._violation(a, b, max(mpmath.mpf(ma), mpmath.mpf(mb))), ma), (0, mb)
+
+    def _violation(self, a: Any, b: Any, scale: Any) -> Any:
+        """How far the relation fails at a point (0 where it holds): for ``<=`` the excess
+        ``a - b``; a strict relation fails where the sides are within the rounding of the
+        working precision (``tol * scale``); ``!=`` fails where they are that close."""
+        if isinstance(a, tuple) or isinstance(b, tuple):
+            raise TypeError("a relation between points")
+        room = numcheck.tolerance(mpmath.mp.dps) * max(mpmath.mpf(1), scale)
+        gap = nm.to_mpf(b) - nm.to_mpf(a) if self.rel in ("<=", "<") else \
+            nm.to_mpf(a) - nm.to_mpf(b)
+        if self.rel == "!=":
+            return 0 if abs(gap) > room else 1
+        if self.rel in ("<", ">"):
+            return 0 if gap > room else max(mpmath.mpf(1), -gap)
+        return 0 if gap >= 0 else -gap
 
     @staticmethod
     def _pad(a: Any, b: Any) -> tuple[Any, Any]:
