@@ -85,6 +85,12 @@ def ival(t: Term, env: dict[str, int]) -> Fraction:
     raise Unsupported(f"{tag} is not an index-level term")
 
 
+def holds(c: Term, env: dict[str, int]) -> bool:
+    """A condition ``("ge0" | "gt0" | "eq0" | "ne0", f)`` at an index point."""
+    v = ival(c[1], env)
+    return {"ge0": v >= 0, "gt0": v > 0, "eq0": v == 0, "ne0": v != 0}[c[0]]
+
+
 def _int(x: Fraction, what: str) -> int:
     if x.denominator != 1:
         raise Undefined(f"{what} of the non-integer {x}")
@@ -311,6 +317,9 @@ class Evaluator:
                 self.atoms(a, env, out)
         elif tag in ("pow", "diff", "dpow"):
             self.atoms(t[1], env, out)
+        elif tag == "if":
+            self.atoms(t[2], env, out)
+            self.atoms(t[3], env, out)
         elif tag == "int":  # its variable is bound: a generator of the ring, not a symbol
             self.ivars.add(t[2])
             for a in (t[1], t[3], t[4]):
@@ -436,6 +445,10 @@ class Evaluator:
                 v = RF(v.num.derivative(var) * v.den - v.num * v.den.derivative(var), v.den * v.den)
                 v = self._reduce(v)
             return v
+        if tag == "if":
+            return self.val(t[2] if holds(t[1], env) else t[3], env)
+        if tag == "undef":
+            raise Undefined("no case of a case distinction applies")
         if tag == "int":  # a polynomial in var, integrated exactly, between two polynomials
             f, a, b = self.val(t[1], env), self.val(t[3], env), self.val(t[4], env)
             var = t[2]

@@ -309,6 +309,11 @@ class Normalizer:
             if not self.cell.implies(top) and not self.cell.implies(P.add(P.scale(top, -1), P.lin(const=-1))):
                 raise NeedSplit(top, "the order of a derivative against the exponent")
             raise NeedSplit(e, "a derivative of a power with an exponent of unknown sign")
+        if tag == "if":  # the case the cell decides, else a cut on its condition
+            self.walk(t[2] if self._holds(t[1]) else t[3], m)
+            return
+        if tag == "undef":
+            raise LeafFail("no case of a case distinction applies")
         if tag == "ibern":  # int_0^1 B_k^m(x) x^a (1-x)^b dx (the Beta integral)
             k, mm, a, b = (affine(z, self.ints) for z in t[1:])
             mk = P.add(mm, P.scale(k, -1))
@@ -339,6 +344,22 @@ class Normalizer:
                 return
             self.sign(d, "Kronecker delta")  # raises a split request
         raise LeafFail(f"{tag} is not a factor of a hypergeometric term")
+
+    def _holds(self, c: Term) -> bool:
+        """Whether a condition holds on the whole cell (False: fails on the whole cell); a
+        condition the cell does not decide raises a split request on its form."""
+        g = P.integral(affine(c[1], self.ints))  # integer-valued, the same sign
+        if c[0] == "ge0":
+            if self.cell.implies(g) or self.cell.implies(P.add(P.scale(g, -1), P.lin(const=-1))):
+                return self.cell.implies(g)
+            raise NeedSplit(g, "a case condition")
+        if c[0] == "gt0":
+            return self._holds(("ge0", _lin_term(P.add(g, P.lin(const=-1)))))
+        if self.cell.implies_eq(g):
+            return c[0] == "eq0"
+        if self.sign(g, "a case condition"):  # a split request unless g >= 1 or g <= -1
+            return c[0] == "ne0"
+        raise LeafFail("a case condition")
 
     def _power(self, base: Term, e: P.Lin) -> None:
         nt = self.nt

@@ -10,6 +10,10 @@ A term is a nested tuple, JSON-serialisable as nested lists::
     ("at", f, var, value)        ``f`` with the real symbol ``var`` replaced by ``value``
     ("int", f, var, a, b)        the definite integral of ``f`` over ``var`` from ``a`` to ``b``
     ("ibern", k, m, a, b)        ``int_0^1 B_k^m(x) x^a (1-x)^b dx`` (made by the kernel only)
+    ("if", c, a, b)              ``a`` where the condition ``c`` holds, else ``b``; a condition is
+                                 ("ge0", f), ("gt0", f), ("eq0", f), ("ne0", f): ``f >= 0``,
+                                 ``f > 0``, ``f = 0``, ``f != 0``
+    ("undef",)                   no value (a case distinction none of whose cases applies)
     ("dpow", base, e, k)         the k-th derivative of ``x**e`` at ``x = base``:
                                  ``e (e-1) ... (e-k+1) base**(e-k)``, and 0 when ``0 <= e < k``
 
@@ -141,12 +145,32 @@ def _read(e: Any) -> Term:
             k = int(count) if isinstance(count, (int, sp.Integer)) else _read(count)
             out = ("diff", out, str(var), k)
         return out
+    if isinstance(e, sp.Piecewise):  # (value, condition) pairs, the first that holds
+        out: Term = ("undef",)
+        for value, cond in reversed(e.args):
+            out = _read(value) if cond is sp.true else ("if", _condition(cond), _read(value), out)
+        return out
     if isinstance(e, sp.Integral):
         if len(e.limits) != 1 or len(e.limits[0]) != 3:
             raise Unsupported("an integral that is not definite in one variable")
         var, lo, hi = e.limits[0]
         return ("int", _read(e.function), str(var), _read(lo), _read(hi))
     raise Unsupported(f"the kernel does not read {name} ({e})")
+
+
+def _condition(c: Any) -> Term:
+    """A case's condition as ``f >= 0``, ``f > 0``, ``f = 0`` or ``f != 0``."""
+    import sympy as sp
+
+    d = {sp.GreaterThan: ("ge0", 1), sp.StrictGreaterThan: ("gt0", 1), sp.LessThan: ("ge0", -1),
+         sp.StrictLessThan: ("gt0", -1), sp.Equality: ("eq0", 1)}
+    if type(c) in d:
+        tag, sign = d[type(c)]
+        f = add(_read(c.args[0]), neg(_read(c.args[1])))
+        return (tag, f if sign == 1 else neg(f))
+    if isinstance(c, sp.Unequality):
+        return ("ne0", add(_read(c.args[0]), neg(_read(c.args[1]))))
+    raise Unsupported(f"a condition the kernel does not read: {c}")
 
 
 def sqrt_relation(name: str) -> Term | None:
@@ -180,7 +204,8 @@ def from_json(j: Any) -> Any:
 
 _ARITY = {"num": 1, "sym": 1, "pt": 2, "add": 1, "mul": 1, "pow": 2, "fact": 1, "binom": 2,
           "sbinom": 2, "bern": 3, "delta": 2, "diff": 3, "sum": 4, "prod": 4, "dpow": 3,
-          "at": 3, "int": 4, "ibern": 4}
+          "at": 3, "int": 4, "ibern": 4, "if": 3, "ge0": 1, "gt0": 1, "eq0": 1, "ne0": 1,
+          "undef": 0}
 
 
 def validate(t: Any) -> Term:

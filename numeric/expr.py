@@ -186,6 +186,15 @@ def evaluate_with_magnitude(node: Any, env: dict[str, Value],
     return value, mag
 
 
+def _holds(cond: Any, env: dict[str, Value], point: Any) -> bool:
+    a = _eval(cond.lhs, env, point, False)[0]
+    b = _eval(cond.rhs, env, point, False)[0]
+    if _is_vec(a) or _is_vec(b):
+        raise TypeError("a condition on points")
+    d = a - b if _exact(a) and _exact(b) else to_mpf(a) - to_mpf(b)
+    return {"=": d == 0, "!=": d != 0, "<=": d <= 0, "<": d < 0, ">=": d >= 0, ">": d > 0}[cond.op]
+
+
 def _coords(node: Any, env: dict[str, Value], point: Any) -> int | None:
     """The dimension of a point-valued formula at ``env``, or None for a number."""
     v = _eval(node, env, point, False)[0]
@@ -404,6 +413,11 @@ def _eval(node: Any, env: dict[str, Value],
         return total, mag
     if kind == "Diff":
         return _derivative(node, env, point, track)
+    if kind == "Piecewise":  # the first case whose condition holds; none: undefined
+        for value, cond in node.cases:
+            if cond is None or _holds(cond, env, point):
+                return _eval(value, env, point, track)
+        raise Undefined("no case of a case distinction applies")
     if kind == "Integral":
         return _integral(node, env, point, track)
     raise TypeError(f"not a formula node: {kind}")

@@ -53,11 +53,14 @@ FUNCTIONS: dict[str, tuple[str, int]] = {
     "log": ("log", 1), "ln": ("log", 1), "B": ("bernstein", 3),
     "KroneckerDelta": ("delta", 2), "delta": ("delta", 2), "rf": ("rf", 2),
     "RisingFactorial": ("rf", 2), "ff": ("ff", 2), "FallingFactorial": ("ff", 2),
+    # the CAGD vocabulary (:func:`expand_vocabulary`): b a family of points
+    "bezier": ("bezier", 3), "casteljau": ("casteljau", 4), "hodograph": ("hodograph", 3),
+    "elevate": ("elevate", 3), "Btri": ("Btri", 6),
 }
 #: calls with a bound variable or a variable list, read by their own rules
 SPECIAL = {"Sum": "Sum", "sum": "Sum", "Product": "Product", "product": "Product",
            "diff": "diff", "Derivative": "diff", "Integral": "Integral",
-           "integrate": "Integral"}
+           "integrate": "Integral", "blossom": "blossom"}
 GREEK = ("alpha", "beta", "gamma", "delta", "lambda", "mu", "nu", "xi", "rho", "sigma", "tau",
          "phi", "psi", "omega", "theta", "eta", "zeta", "kappa", "epsilon")
 
@@ -142,6 +145,23 @@ class Product:
 
 
 @dataclass(frozen=True)
+class Rel:
+    """A condition ``lhs op rhs`` (``op`` one of ``= != <= < >= >``)."""
+
+    lhs: Any
+    op: str
+    rhs: Any
+
+
+@dataclass(frozen=True)
+class Piecewise:
+    """Cases ``(value, condition)``, the first whose condition holds; ``None``: otherwise.
+    Where no case applies the value is undefined."""
+
+    cases: tuple[tuple[Any, Any], ...]
+
+
+@dataclass(frozen=True)
 class Diff:
     """A derivative of ``body``: ``wrt`` holds ``(variable, order)`` pairs, outermost last.
     Before :func:`resolve` an order may be ``None`` (``diff(f, u, v)``: ``v`` is a second
@@ -195,6 +215,11 @@ def show(node: Any) -> str:
                 for v, o in wrt)]) + ")"
         case Integral(body=body, var=v, lo=lo, hi=hi):
             return f"Integral({show(body)}, ({v.name}, {show(lo)}, {show(hi)}))"
+        case Rel(lhs=a, op=op, rhs=b):
+            return f"{show(a)} {'==' if op == '=' else op} {show(b)}"
+        case Piecewise(cases=cs):
+            return "Piecewise(" + ", ".join(f"({show(v)}, {'True' if c is None else show(c)})"
+                                            for v, c in cs) + ")"
     raise TypeError(f"not an AST node: {node!r}")
 
 
@@ -203,7 +228,8 @@ def _paren(node: Any) -> str:
     return f"({text})" if isinstance(node, (Add, Neg, Div)) and not text.startswith("(") else text
 
 
-for _cls in (Num, Sym, Add, Mul, Div, Neg, Pow, Call, Index, Sum, Product, Diff, Integral):
+for _cls in (Num, Sym, Add, Mul, Div, Neg, Pow, Call, Index, Sum, Product, Diff, Integral, Rel,
+             Piecewise):
     _cls.show = show  # type: ignore[attr-defined]
 
 
@@ -228,9 +254,12 @@ SYMPY_GRAMMAR = r"""
      | NAME                     -> sym
      | NAME "(" arglist ")"     -> call
      | "(" expr ")"
-     | "(" expr ("," expr)+ ")" -> tuple
+     | "(" titem ("," titem)+ ")" -> tuple
+?titem: expr
+      | expr RELOP expr         -> rel
 arglist: expr ("," expr)*
 POWOP: "**" | "^"
+RELOP: "==" | "!=" | "<=" | ">=" | "<" | ">"
 NAME: /[A-Za-z_][A-Za-z0-9_]*/
 NUMBER: /[0-9]+(\.[0-9]+)?/
 %ignore /[ \t\r\n]+/
@@ -276,6 +305,7 @@ dop: DOP term
        | GREEK "_" script       -> greek_index
 ?base: NUMBER                   -> num
      | MATHRMD                  -> dmark
+     | BEGINCASES caserow (ROWSEP caserow)* ROWSEP? ENDCASES -> cases
      | LETTER                   -> sym
      | GREEK                    -> greek
      | "(" expr ")"
@@ -288,11 +318,16 @@ dop: DOP term
      | "\\binom" "{" expr "}" "{" expr "}"  -> binom
      | "\\sqrt" "{" expr "}"    -> sqrt
      | FUNC "(" expr ")"        -> func
+     | OPNAME "(" titem ("," titem)* ")" -> opcall
      | FUNC "\\left(" expr "\\right)" -> func
      | FUNC "{" expr "}"        -> func
 ?script: "{" expr ("," expr)* "}" -> group
        | LETTER                 -> sym
        | NUMBER                 -> script_num
+?titem: expr
+      | "(" expr "," expr ")"   -> pair
+caserow: expr "&" IFTEXT? expr REL expr
+       | expr "&" OTHERWISE     -> otherwise_row
 ?farg: "{" expr "}"
      | LETTER                   -> sym
      | NUMBER                   -> script_num
@@ -302,6 +337,12 @@ FRAC: "\\frac" | "\\dfrac" | "\\tfrac"
 FRAC2.2: /\\[dt]?frac\s*[0-9A-Za-z]\s*[0-9A-Za-z]/
 DOP.3: /@DOP@/
 MATHRMD.2: "\\mathrm{d}"
+OPNAME.2: /\\(?:operatorname|mathrm|text)\s*\{[A-Za-z]+\}/
+BEGINCASES: /\\begin\s*\{cases\}/
+ENDCASES: /\\end\s*\{cases\}/
+ROWSEP: "\\\\"
+OTHERWISE.2: /\\(?:text|mathrm)\s*\{\s*(?:otherwise|else)\s*\}/
+IFTEXT.2: /\\(?:text|mathrm)\s*\{\s*if\s*\}/
 SUM: "\\sum"
 PROD: "\\prod"
 INT: "\\int"
@@ -348,6 +389,9 @@ class _SympyLike(lark.Transformer):
     def num(self, a):
         return _number(a[0])
 
+    def rel(self, a):
+        return Rel(a[0], RELATIONS[str(a[1])], a[2])
+
     def sym(self, a):
         return Sym(_check_name(a[0]), _pos(a[0]))
 
@@ -386,12 +430,19 @@ class _SympyLike(lark.Transformer):
     def call(self, a):
         tok, args = a[0], a[1]
         name = _check_name(tok)
+        if name != "Piecewise" and (any(isinstance(x, Rel) for x in args) or any(
+                isinstance(y, Rel) for x in args for y in (_split_tuple(x) or ()))):
+            raise ParseError("a condition is only allowed in a case of Piecewise", _pos(tok))
         if SPECIAL.get(name) in ("Sum", "Product"):
             return _make_sum(args, _pos(tok), Product if SPECIAL[name] == "Product" else Sum)
         if SPECIAL.get(name) == "diff":
             return _make_diff(args, _pos(tok))
         if SPECIAL.get(name) == "Integral":
             return _make_integral(args, _pos(tok))
+        if name == "Piecewise":
+            return _make_piecewise(args, _pos(tok))
+        if SPECIAL.get(name) == "blossom":
+            return _make_blossom(args, _pos(tok))
         if name not in FUNCTIONS:
             raise ParseError(f"unknown function {name!r} (allowed: "
                              f"{', '.join(sorted({*FUNCTIONS, *SPECIAL}))})", _pos(tok))
@@ -432,6 +483,41 @@ def _make_diff(args: list[Any], pos: int) -> Diff:
         else:
             raise ParseError("in diff(f, ...) an order must follow a variable", pos)
     return Diff(args[0], tuple(wrt))
+
+
+def _make_blossom(args: list[Any], pos: int) -> Call:
+    """``blossom(b, n, t1, (t2, k), ...)``: the arguments, each with its multiplicity (1 if not
+    given), as ``Call("blossom", (b, n, t1, 1, t2, k, ...))``."""
+    if len(args) < 3 or not isinstance(args[0], Sym):
+        raise ParseError("blossom takes (b, n, t1, (t2, k), ...): the points, the degree and "
+                         "the arguments, each with its multiplicity", pos)
+    flat: list[Any] = [args[0], args[1]]
+    for a in args[2:]:
+        pair = _split_tuple(a)
+        if pair is not None and len(pair) != 2:
+            raise ParseError("a blossom argument with a multiplicity is (t, k)", pos)
+        flat += list(pair) if pair is not None else [a, Num(Fraction(1), pos)]
+    return Call("blossom", tuple(flat))
+
+
+def _make_piecewise(args: list[Any], pos: int) -> Piecewise:
+    """``Piecewise((value, condition), ..., (value, True))``."""
+    cases = []
+    for a in args:
+        pair = _split_tuple(a)
+        if pair is None or len(pair) != 2:
+            raise ParseError("Piecewise takes (value, condition) pairs", pos)
+        value, cond = pair
+        if isinstance(cond, Sym) and cond.name == "True":
+            cond = None
+        elif not isinstance(cond, Rel):
+            raise ParseError("a case's condition is a relation (i == j, i < n, ...) or True", pos)
+        if isinstance(value, Rel):
+            raise ParseError("a case's value cannot be a relation", pos)
+        cases.append((value, cond))
+    if not cases:
+        raise ParseError("Piecewise needs at least one case", pos)
+    return Piecewise(tuple(cases))
 
 
 def _make_integral(args: list[Any], pos: int) -> Integral:
@@ -518,6 +604,31 @@ class _Latex(lark.Transformer):
         tok, body = a
         wrt, dpos = _derivative_operator(str(tok), _pos(tok))
         return Diff(body, wrt, dpos)
+
+    def pair(self, a):
+        return ("tuple", (a[0], a[1]))
+
+    def opcall(self, a):
+        tok, args = a[0], list(a[1:])
+        name = str(tok).split("{", 1)[1].rstrip("}").strip()
+        if name == "blossom":
+            return _make_blossom(args, _pos(tok))
+        if name not in FUNCTIONS:
+            raise ParseError(f"unknown function {name!r}", _pos(tok))
+        canon, arity = FUNCTIONS[name]
+        if len(args) != arity or any(_split_tuple(x) is not None for x in args):
+            raise ParseError(f"{name} takes {arity} argument(s)", _pos(tok))
+        return Call(canon, tuple(args))
+
+    def caserow(self, a):
+        a = [x for x in a if not (isinstance(x, lark.Token) and x.type == "IFTEXT")]
+        return (a[0], Rel(a[1], RELATIONS[str(a[2])], a[3]))
+
+    def otherwise_row(self, a):
+        return (a[0], None)
+
+    def cases(self, a):
+        return Piecewise(tuple(x for x in a if isinstance(x, tuple)))
 
     def dmark(self, a):
         return Sym("\\mathrm{d}", _pos(a[0]))
@@ -715,6 +826,11 @@ def rebuild(node: Any, fn: Any) -> Any:
         case Diff(body=body, wrt=wrt, dpos=dpos):
             return fn(Diff(rebuild(body, fn), tuple((v, None if o is None else rebuild(o, fn))
                                                     for v, o in wrt), dpos))
+        case Rel(lhs=a, op=op, rhs=b):
+            return fn(Rel(rebuild(a, fn), op, rebuild(b, fn)))
+        case Piecewise(cases=cs):
+            return fn(Piecewise(tuple((rebuild(v, fn), None if c is None else rebuild(c, fn))
+                                      for v, c in cs)))
     return fn(node)
 
 
@@ -760,6 +876,63 @@ def resolve(node: Any, is_integer: Any, bernstein_b: bool = True) -> Any:
     return rebuild(node, one)
 
 
+def expand_vocabulary(node: Any) -> Any:
+    """The CAGD vocabulary written out as sums (the definitions of jaklic2013 ch. 3):
+
+    * ``bezier(b, n, t)`` = ``sum_{j=0}^{n} b_j B_j^n(t)``;
+    * ``casteljau(b, r, i, t)`` = ``b_i^r(t)`` = ``sum_{j=0}^{r} b_{i+j} B_j^r(t)``;
+    * ``hodograph(b, n, t)`` = ``n sum_{j=0}^{n-1} (b_{j+1} - b_j) B_j^{n-1}(t)``;
+    * ``elevate(b, n, j)`` = ``j/(n+1) b_{j-1} + (1 - j/(n+1)) b_j`` (degree elevation);
+    * ``blossom(b, n, t1, (t2, k), ...)`` = ``sum b_{i1 + i2 + ...} B_{i1}^{1}(t1) B_{i2}^{k}(t2) ...``
+      (the multiplicities add up to ``n``);
+    * ``Btri(i, j, k, u, v, w)`` = ``binom(i+j+k, i) binom(j+k, j) u^i v^j w^k``.
+
+    Summation variables are fresh (``j'``, ``j''`` ...: names no formula can spell)."""
+    fresh = iter("j" + "'" * k for k in range(1, 10**6))
+    one, m1 = Num(Fraction(1)), Num(Fraction(-1))
+
+    def B(k: Any, m: Any, x: Any) -> Call:
+        return Call("bernstein", (k, m, x))
+
+    def one_call(x: Any) -> Any:
+        if not isinstance(x, Call) or x.name not in ("bezier", "casteljau", "hodograph",
+                                                     "elevate", "blossom", "Btri"):
+            return x
+        a = x.args
+        if x.name not in ("Btri",) and not isinstance(a[0], Sym):
+            raise ParseError(f"the first argument of {x.name} is a family of points", 0)
+        if x.name == "bezier":
+            j = Sym(next(fresh))
+            return Sum(Mul((Index(a[0], (j,)), B(j, a[1], a[2]))), j, Num(Fraction(0)), a[1])
+        if x.name == "casteljau":
+            j = Sym(next(fresh))
+            return Sum(Mul((Index(a[0], (Add((a[2], j)),)), B(j, a[1], a[3]))), j,
+                       Num(Fraction(0)), a[1])
+        if x.name == "hodograph":
+            j = Sym(next(fresh))
+            top = Add((a[1], m1))
+            diff_ = Add((Index(a[0], (Add((j, one)),)), Neg(Index(a[0], (j,)))))
+            return Mul((a[1], Sum(Mul((diff_, B(j, top, a[2]))), j, Num(Fraction(0)), top)))
+        if x.name == "elevate":
+            w = Div(a[2], Add((a[1], one)))
+            return Add((Mul((w, Index(a[0], (Add((a[2], m1)),)))),
+                        Mul((Add((one, Neg(w))), Index(a[0], (a[2],))))))
+        if x.name == "Btri":
+            i, j, k, u, v, w = a
+            return Mul((Call("binomial", (Add((i, j, k)), i)), Call("binomial", (Add((j, k)), j)),
+                        Pow(u, i), Pow(v, j), Pow(w, k)))
+        # blossom(b, n, t1, k1, t2, k2, ...)
+        pairs = list(zip(a[2::2], a[3::2], strict=True))
+        names = [Sym(next(fresh)) for _ in pairs]
+        body: Any = Mul((Index(a[0], (Add(tuple(names)) if len(names) > 1 else names[0],)),
+                         *(B(v, k, t) for v, (t, k) in zip(names, pairs, strict=True))))
+        for v, (_, k) in reversed(list(zip(names, pairs, strict=True))):
+            body = Sum(body, v, Num(Fraction(0)), k)
+        return body
+
+    return rebuild(node, one_call)
+
+
 def children(node: Any) -> tuple[Any, ...]:
     match node:
         case Add(terms=ts):
@@ -780,6 +953,10 @@ def children(node: Any) -> tuple[Any, ...]:
             return (body, v, lo, hi)
         case Diff(body=body, wrt=wrt):
             return (body, *(x for pair in wrt for x in pair if x is not None))
+        case Rel(lhs=a, rhs=b):
+            return (a, b)
+        case Piecewise(cases=cs):
+            return tuple(x for pair in cs for x in pair if x is not None)
     return ()
 
 
@@ -958,10 +1135,18 @@ def to_sympy(node: Any, table: dict[str, Any], bound: dict[str, sp.Symbol] | Non
                                      *[(rec(v), rec(o)) for v, o in wrt])
             case Integral(body=body, var=v, lo=lo, hi=hi):
                 return sp.Integral(to_sympy(body, table, bound), (rec(v), rec(lo), rec(hi)))
+            case Rel(lhs=a, op=op, rhs=b):
+                return _SP_RELATIONS[op](rec(a), rec(b))
+            case Piecewise(cases=cs):
+                return sp.Piecewise(*[(to_sympy(v, table, bound), sp.true if c is None else rec(c))
+                                      for v, c in cs])
         raise ParseError(f"cannot translate {x!r}", 0)
 
     out = rec(node)
     return fold_bernstein(out) if fold else out
+
+
+_SP_RELATIONS = {"=": sp.Eq, "!=": sp.Ne, "<=": sp.Le, "<": sp.Lt, ">=": sp.Ge, ">": sp.Gt}
 
 
 def _bound_name(name: str, table: dict[str, Any], bound: dict[str, sp.Symbol]) -> str:

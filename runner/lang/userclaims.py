@@ -581,6 +581,13 @@ class _Builder:
 
         ast = ep.resolve(ast, lambda name: kind(name) == "integer", bernstein_b=kind("B") is None)
         for x in ep.walk(ast):
+            if isinstance(x, ep.Call) and x.name == "blossom":
+                self._check_blossom(x, path, k)
+        try:
+            ast = ep.expand_vocabulary(ast)
+        except ep.ParseError as exc:
+            raise self.fail(self.loc.string(path, k, exc.pos), exc.message) from None
+        for x in ep.walk(ast):
             if isinstance(x, (ep.Diff, ep.Integral)) and x.dpos is not None and kind("d"):
                 what = ("the derivative d/dt or the fraction d/(d*t)" if isinstance(x, ep.Diff)
                         else "the differential dt or the product d*t")
@@ -647,6 +654,24 @@ class _Builder:
                             f"{what} must be an integer (integer symbols, summation variables, "
                             f"integer numbers, + - * and powers), but {why}")
         return ast
+
+    def _check_blossom(self, x: Any, path: tuple, k: int) -> None:
+        """The multiplicities of a blossom's arguments add up to its degree (as affine forms)."""
+        table = {n: d.obj for n, d in self.symbols.items() if d.type == "integer"}
+        ks = x.args[3::2]
+        try:
+            with sp.evaluate(True):
+                gap = sp.expand(sp.Add(*[ep.to_sympy(q, table) for q in ks])
+                                - ep.to_sympy(x.args[1], table))
+        except ep.ParseError as exc:
+            raise self.fail(self.loc.string(path, k, ep.first_pos(x.args[1])),
+                            f"blossom: degree and multiplicities must be integer expressions "
+                            f"({exc.message})") from None
+        if gap != 0:
+            raise self.fail(self.loc.string(path, k, ep.first_pos(x.args[1])),
+                            f"blossom(b, {ep.show(x.args[1])}, ...) takes arguments whose "
+                            f"multiplicities add up to {ep.show(x.args[1])}, not "
+                            f"{' + '.join(map(ep.show, ks))}")
 
     # -- engine claims -----------------------------------------------------------------------
     def _engine_claim(self, key: str, st: Statement) -> Claim:
