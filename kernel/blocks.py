@@ -80,6 +80,24 @@ def _derived(t: Term) -> Term:
     return inner
 
 
+def _no_diffs(t: Term) -> Term:
+    """``t`` with every derivative carried out (:func:`derive`)."""
+    tag = t[0]
+    if tag == "diff":
+        return _no_diffs(_derived(t))
+    if tag in ("add", "mul"):
+        return (tag, tuple(_no_diffs(a) for a in t[1]))
+    if tag in ("sum", "prod", "int"):
+        return (tag, _no_diffs(t[1]), *t[2:])
+    if tag == "if":
+        return (tag, t[1], _no_diffs(t[2]), _no_diffs(t[3]))
+    if tag == "at":
+        return subst(_no_diffs(t[1]), {t[2]: t[3]})
+    if tag == "pow":
+        return (tag, _no_diffs(t[1]), t[2])
+    return t
+
+
 def _beta(fs: list[Term], t: Term) -> list[Term]:
     """The factors of one piece of ``int_0^1 ... dx`` with the integral carried out: the
     factors without ``x`` stay, and ``B_k^m(x) x^a (1-x)^b`` (at most one Bernstein polynomial,
@@ -132,6 +150,8 @@ def pieces(t: Term) -> list[Piece]:
         return [([(v, t[3], t[4]), *u], f) for u, f in pieces(body)]
     if tag == "int":
         return [(u, _beta(fs, t)) for u, fs in pieces(t[1])]
+    if tag == "at":  # differentiate first, then substitute
+        return pieces(subst(_no_diffs(t[1]), {t[2]: t[3]}))
     if _has(t, {"sum", "pt"}) and tag != "pt":
         raise Unsupported(f"a sum or point inside {tag}")
     return [([], [t])]

@@ -145,6 +145,9 @@ def _read(e: Any) -> Term:
             k = int(count) if isinstance(count, (int, sp.Integer)) else _read(count)
             out = ("diff", out, str(var), k)
         return out
+    if isinstance(e, sp.Subs):  # f with a real symbol replaced by a value
+        (var,), (value,) = e.args[1], e.args[2]
+        return ("at", _read(e.args[0]), str(var), _read(value))
     if isinstance(e, sp.Piecewise):  # (value, condition) pairs, the first that holds
         out: Term = ("undef",)
         for value, cond in reversed(e.args):

@@ -413,6 +413,9 @@ def _eval(node: Any, env: dict[str, Value],
         return total, mag
     if kind == "Diff":
         return _derivative(node, env, point, track)
+    if kind == "At":
+        value = _eval(node.value, env, point, False)[0]
+        return _eval(node.body, {**env, node.var.name: value}, point, track)
     if kind == "Piecewise":  # the first case whose condition holds; none: undefined
         for value, cond in node.cases:
             if cond is None or _holds(cond, env, point):

@@ -90,9 +90,13 @@ class Notes:
     # -- statements ----------------------------------------------------------------------------
     def claim(self, id: str, lhs: str | None = None, rhs: str | None = None, *,  # noqa: A002
               latex: str | None = None, expect: str = "proved", source: str = "",
-              note: str = "", where: dict[str, dict[str, Any]] | None = None) -> None:
-        """``lhs == rhs`` (SymPy-like syntax), or one LaTeX equation ``latex``."""
+              note: str = "", where: dict[str, dict[str, Any]] | None = None,
+              relation: str | None = None) -> None:
+        """``lhs == rhs`` (SymPy-like syntax; ``relation``: ``<=``, ``<``, ``>=``, ``>`` or
+        ``!=`` instead of ``==``), or one LaTeX equation or relation ``latex``."""
         item: dict[str, Any] = {"id": id, "expect": expect}
+        if relation is not None:
+            item["relation"] = relation
         if latex is not None:
             item["latex"] = latex
         if lhs is not None:

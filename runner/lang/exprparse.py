@@ -60,7 +60,7 @@ FUNCTIONS: dict[str, tuple[str, int]] = {
 #: calls with a bound variable or a variable list, read by their own rules
 SPECIAL = {"Sum": "Sum", "sum": "Sum", "Product": "Product", "product": "Product",
            "diff": "diff", "Derivative": "diff", "Integral": "Integral",
-           "integrate": "Integral", "blossom": "blossom"}
+           "integrate": "Integral", "blossom": "blossom", "subs": "subs", "Subs": "subs"}
 GREEK = ("alpha", "beta", "gamma", "delta", "lambda", "mu", "nu", "xi", "rho", "sigma", "tau",
          "phi", "psi", "omega", "theta", "eta", "zeta", "kappa", "epsilon")
 
@@ -145,6 +145,15 @@ class Product:
 
 
 @dataclass(frozen=True)
+class At:
+    """``body`` with the real symbol ``var`` replaced by ``value`` (``f(t)|_{t=a}``)."""
+
+    body: Any
+    var: Sym
+    value: Any
+
+
+@dataclass(frozen=True)
 class Rel:
     """A condition ``lhs op rhs`` (``op`` one of ``= != <= < >= >``)."""
 
@@ -217,6 +226,8 @@ def show(node: Any) -> str:
             return f"Integral({show(body)}, ({v.name}, {show(lo)}, {show(hi)}))"
         case Rel(lhs=a, op=op, rhs=b):
             return f"{show(a)} {'==' if op == '=' else op} {show(b)}"
+        case At(body=body, var=v, value=a):
+            return f"subs({show(body)}, {v.name}, {show(a)})"
         case Piecewise(cases=cs):
             return "Piecewise(" + ", ".join(f"({show(v)}, {'True' if c is None else show(c)})"
                                             for v, c in cs) + ")"
@@ -229,7 +240,7 @@ def _paren(node: Any) -> str:
 
 
 for _cls in (Num, Sym, Add, Mul, Div, Neg, Pow, Call, Index, Sum, Product, Diff, Integral, Rel,
-             Piecewise):
+             Piecewise, At):
     _cls.show = show  # type: ignore[attr-defined]
 
 
@@ -305,6 +316,7 @@ dop: DOP term
        | GREEK "_" script       -> greek_index
 ?base: NUMBER                   -> num
      | MATHRMD                  -> dmark
+     | LEFTDOT expr RIGHTBAR "_" "{" LETTER "=" expr "}" -> at
      | BEGINCASES caserow (ROWSEP caserow)* ROWSEP? ENDCASES -> cases
      | LETTER                   -> sym
      | GREEK                    -> greek
@@ -338,6 +350,8 @@ FRAC2.2: /\\[dt]?frac\s*[0-9A-Za-z]\s*[0-9A-Za-z]/
 DOP.3: /@DOP@/
 MATHRMD.2: "\\mathrm{d}"
 OPNAME.2: /\\(?:operatorname|mathrm|text)\s*\{[A-Za-z]+\}/
+LEFTDOT.2: "\\left."
+RIGHTBAR.2: "\\right|"
 BEGINCASES: /\\begin\s*\{cases\}/
 ENDCASES: /\\end\s*\{cases\}/
 ROWSEP: "\\\\"
@@ -443,6 +457,10 @@ class _SympyLike(lark.Transformer):
             return _make_piecewise(args, _pos(tok))
         if SPECIAL.get(name) == "blossom":
             return _make_blossom(args, _pos(tok))
+        if SPECIAL.get(name) == "subs":
+            if len(args) != 3 or not isinstance(args[1], Sym):
+                raise ParseError("subs takes (f, t, value)", _pos(tok))
+            return At(args[0], args[1], args[2])
         if name not in FUNCTIONS:
             raise ParseError(f"unknown function {name!r} (allowed: "
                              f"{', '.join(sorted({*FUNCTIONS, *SPECIAL}))})", _pos(tok))
@@ -604,6 +622,10 @@ class _Latex(lark.Transformer):
         tok, body = a
         wrt, dpos = _derivative_operator(str(tok), _pos(tok))
         return Diff(body, wrt, dpos)
+
+    def at(self, a):
+        _, body, _, var, value = a
+        return At(body, Sym(str(var), _pos(var)), value)
 
     def pair(self, a):
         return ("tuple", (a[0], a[1]))
@@ -828,6 +850,8 @@ def rebuild(node: Any, fn: Any) -> Any:
                                                     for v, o in wrt), dpos))
         case Rel(lhs=a, op=op, rhs=b):
             return fn(Rel(rebuild(a, fn), op, rebuild(b, fn)))
+        case At(body=body, var=v, value=a):
+            return fn(At(rebuild(body, fn), v, rebuild(a, fn)))
         case Piecewise(cases=cs):
             return fn(Piecewise(tuple((rebuild(v, fn), None if c is None else rebuild(c, fn))
                                       for v, c in cs)))
@@ -955,6 +979,8 @@ def children(node: Any) -> tuple[Any, ...]:
             return (body, *(x for pair in wrt for x in pair if x is not None))
         case Rel(lhs=a, rhs=b):
             return (a, b)
+        case At(body=body, var=v, value=a):
+            return (body, v, a)
         case Piecewise(cases=cs):
             return tuple(x for pair in cs for x in pair if x is not None)
     return ()
@@ -1137,6 +1163,8 @@ def to_sympy(node: Any, table: dict[str, Any], bound: dict[str, sp.Symbol] | Non
                 return sp.Integral(to_sympy(body, table, bound), (rec(v), rec(lo), rec(hi)))
             case Rel(lhs=a, op=op, rhs=b):
                 return _SP_RELATIONS[op](rec(a), rec(b))
+            case At(body=body, var=v, value=a):
+                return sp.Subs(to_sympy(body, table, bound), rec(v), rec(a))
             case Piecewise(cases=cs):
                 return sp.Piecewise(*[(to_sympy(v, table, bound), sp.true if c is None else rec(c))
                                       for v, c in cs])
@@ -1154,9 +1182,9 @@ def _bound_name(name: str, table: dict[str, Any], bound: dict[str, sp.Symbol]) -
     name that is also declared (``i`` an index of the claim) or already bound by an enclosing
     sum gets primes (``i'``, a name no formula can spell), so the bound variable is never the
     free symbol of the same name and the outer occurrences keep their meaning."""
-    if name not in table and name not in bound:
-        return name
     taken = set(table) | set(bound) | {str(s) for s in bound.values()}
+    if name not in taken:
+        return name
     fresh = name + "'"
     while fresh in taken:
         fresh += "'"

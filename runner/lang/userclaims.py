@@ -61,6 +61,7 @@ from casteljau.strategies.bernstein import NonnegProduct
 from casteljau.strategies.core import PolyIdentity, SumIdentity, TermIdentity, index_points
 from casteljau.strategies.rational import Sign
 from casteljau.symbolic.exact import NotExact
+from casteljau.symbolic.functions import unfold
 from casteljau.symbolic.linear import LinearDomain
 
 __all__ = ["ClaimFileError", "Document", "load", "loads", "finish_record", "localize",
@@ -596,12 +597,13 @@ class _Builder:
                                 f"reads as {what}; write \\mathrm{{d}} for the differential, "
                                 "or rename the symbol d")
             pairs = ([(v, "a derivative") for v, _ in x.wrt] if isinstance(x, ep.Diff) else
-                     [(x.var, "an integral")] if isinstance(x, ep.Integral) else [])
+                     [(x.var, "an integral")] if isinstance(x, ep.Integral) else
+                     [(x.var, "a substitution")] if isinstance(x, ep.At) else [])
             for v, what in pairs:
                 if kind(v.name) not in ("real", "positive"):
                     why = (f"declared {kind(v.name)}" if kind(v.name) else "not declared") if \
                         v.name not in {s.name for s in ep.sum_vars(ast)} else "a summation variable"
-                    raise self.fail(at(v), f"{what} must be taken with respect to a real symbol, "
+                    raise self.fail(at(v), f"{what} needs a real variable, "
                                            f"but '{v.name}' is {why}")
             if isinstance(x, ep.Integral):
                 for bnd in (x.lo, x.hi):
@@ -882,22 +884,28 @@ class UserPolyIdentity(_NumericMixin, PolyIdentity):
         return _guard(lambda: PolyIdentity.exact(self, claim, max_n, rng), "exact evaluation")
 
 
-def _relation_refuted(claim: Any, d: sp.Expr, strict: bool, seed: int) -> Outcome | None:
-    """REFUTED where the difference ``d`` of a relation's sides is exactly ``< 0`` (``<= 0``
-    if strict) at a sample point (exact rationals: the simple fractions ``0, 1, 1/2, 1/3 ...``
-    of each interval first, then seeded samples), else None."""
-    rng = random.Random(f"{seed}:{claim.id}")
-    envs = numcheck.samples(claim.symbols, rng, 40)
+def simple_points(claim: Any, envs: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Sample points with the simple fractions ``1/2, 1/3, 2/3 ...`` of each interval first
+    (where a relation is often tight), then ``envs``: the points both the exact search and the
+    numeric check of a relation visit."""
     simple = (Fraction(1, 2), Fraction(1, 3), Fraction(2, 3), Fraction(1, 4), Fraction(3, 4),
               Fraction(1, 5), Fraction(4, 5))
     boxes = {str(s): dom for s, dom in claim.symbols.items() if isinstance(dom, Interval)}
     firsts = [{**env, **{x: Fraction(str(dom.lo)) + q * (Fraction(str(dom.hi)) - Fraction(
         str(dom.lo))) for x, dom in boxes.items()}} for env, q in zip(envs, simple, strict=False)]
-    for env in firsts + envs:
+    return firsts + envs
+
+
+def _relation_refuted(claim: Any, d: sp.Expr, strict: bool, seed: int) -> Outcome | None:
+    """REFUTED where the difference ``d`` of a relation's sides is exactly ``< 0`` (``<= 0``
+    if strict) at a sample point (exact rationals: the simple fractions ``0, 1, 1/2, 1/3 ...``
+    of each interval first, then seeded samples), else None."""
+    rng = random.Random(f"{seed}:{claim.id}")
+    for env in simple_points(claim, numcheck.samples(claim.symbols, rng, 40)):
         pt = {s: sp.Rational(str(env[str(s)])) for s in sp.sympify(d).free_symbols
               if str(s) in env and not isinstance(env[str(s)], tuple)}
         try:
-            val = _doit_numeric_sums(sp.sympify(d).subs(pt)).doit()
+            val = sp.sympify(unfold(_doit_numeric_sums(sp.sympify(d).subs(pt)))).doit()
         except (ValueError, TypeError, ZeroDivisionError):
             continue
         if val.is_Rational and (val < 0 or strict and val == 0):
@@ -1056,7 +1064,10 @@ def numeric_check(claim: Any, digits: int, seed: int, count: int = 40) -> Numeri
     worst, worst_at, points, skipped, bad = mpmath.mpf(0), None, 0, 0, None
     with mpmath.workdps(digits):
         top = max([d.lo for d in claim.symbols.values() if isinstance(d, Natural)], default=0)
-        for env in numcheck.samples(claim.symbols, rng, count, max_n=max(8, top + 8)):
+        envs = numcheck.samples(claim.symbols, rng, count, max_n=max(8, top + 8))
+        if claim.extra.get("relation"):
+            envs = simple_points(claim, envs)
+        for env in envs:
             ns = numcheck.namespace(env, rng)
             exact_env = {k: str(v) for k, v in env.items() if not isinstance(v, tuple)}
             try:
@@ -1117,11 +1128,12 @@ def finish_record(claim: Claim, rec: dict[str, Any]) -> dict[str, Any]:
 def difference(claim: Claim, cex: dict[str, Any] | None) -> str | None:
     """``lhs - rhs`` where it is a simple term: symbolically, else at the counterexample's
     integer values (a display aid; it proves nothing)."""
-    from casteljau.symbolic.functions import unfold
-
     lhs, rhs = claim.statement.lhs, claim.statement.rhs
 
     def simple(e: sp.Expr) -> sp.Expr | None:
+        if e.has(sp.Integral, sp.Piecewise, sp.Product):
+            return None
+        e = e.replace(lambda z: isinstance(z, (sp.Derivative, sp.Subs)), lambda z: z.doit())
         ex = sp.expand(unfold(e))
         cands = [ex, sp.factor(ex), ep.fold_bernstein(ex)]
         best = min(cands, key=sp.count_ops)
@@ -1143,6 +1155,24 @@ def difference(claim: Claim, cex: dict[str, Any] | None) -> str | None:
     return None
 
 
+def domain_text(claim: Claim) -> str:
+    """The domain a claim was checked on, as the lecturer declared (and narrowed) it:
+    ``n >= 1, 1 <= i <= n - 1, t in [0, 1]``."""
+    parts = []
+    for sym, dom in claim.symbols.items():
+        if isinstance(dom, Natural):
+            parts.append(f"{sym} >= {dom.lo}")
+        elif isinstance(dom, IndexRange):
+            parts.append(f"{dom.lo} <= {sym} <= {dom.hi}")
+        elif isinstance(dom, Interval):
+            parts.append(f"{sym} in [{dom.lo}, {dom.hi}]")
+        elif isinstance(dom, Positive):
+            parts.append(f"{sym} > 0")
+        elif isinstance(dom, Real):
+            parts.append(f"{sym} real")
+    return ", ".join(parts)
+
+
 def localize(claim: Claim, rec: dict[str, Any]) -> str:
     """One line: where (``unity: step 2 -> 3``), the verdict, and for a failure the
     counterexample with both sides' values and the difference."""
@@ -1154,6 +1184,11 @@ def localize(claim: Claim, rec: dict[str, Any]) -> str:
     text = f"{where}: {rec['verdict']}"
     if not rec["ok"]:
         text += f" (expected {rec['expected_verdict']})"
+    if rec["verdict"] in ("PROVED_GENERAL", "PROVED_FIXED"):  # how, and on what domain
+        rng = rec.get("fixed_range") if rec["verdict"] == "PROVED_FIXED" else None
+        method = (rec.get("method") or "proved").split(", ")[0]
+        text += f"; {method}" + (f" ({', '.join(rng)})" if rng else "")
+        text += f"; on {domain_text(claim)}" if domain_text(claim) else ""
     cex = rec.get("counterexample")
     if cex:
         vals = ", ".join(f"{k} = {v}" for k, v in cex.items() if k not in ("lhs", "rhs"))
