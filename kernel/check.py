@@ -103,7 +103,8 @@ class Statement:
     real symbols in their domains at which every ``hyps`` term (each defined on the whole domain)
     is nonzero and every ``rels`` term is 0 (then only an ``ideal`` certificate applies);
     ``("region",)`` marks a real symbol whose true domain is a region the kernel does not model
-    (then no division by it is accepted and no point outside is used to refute)."""
+    (then no division by it is accepted and no point outside is used to refute);
+    ``("weights",)`` marks a family ``w`` whose entries ``w[j]`` are positive reals."""
 
     lhs: Term
     rhs: Term
@@ -146,7 +147,7 @@ class Statement:
                 raise Unsupported(f"a triangle domain for {n} without its partner")
             if d[:1] == ("triangle",):
                 continue
-            if not (d in (("real",), ("positive",), ("region",)) or (
+            if not (d in (("real",), ("positive",), ("region",), ("weights",)) or (
                     len(d) == 3 and d[0] == "interval" and isinstance(d[1], Fraction)
                     and isinstance(d[2], Fraction) and d[1] <= d[2])):
                 raise Unsupported(f"bad domain for {n}: {d}")

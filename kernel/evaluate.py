@@ -299,7 +299,11 @@ class Evaluator:
     """Evaluates terms of one statement; ``reals`` are the declared real symbols."""
 
     def __init__(self, reals: dict[str, RealDomain], hyps: tuple[Term, ...] = ()) -> None:
-        self.reals, self.hyps = reals, hyps
+        # a family of positive weights is not a symbol: its entries are atoms, each > 0
+        self.weights = {n for n, d in reals.items() if d == ("weights",)}
+        self.reals = {n: d for n, d in reals.items() if n not in self.weights}
+        self.hyps = hyps
+        self.domains: dict[str, RealDomain] = dict(self.reals)
         self.hyp_polys: tuple[flint.fmpq_mpoly, ...] = ()
         self.defined: dict[str, RF] = {}
         self.ivars: set[str] = set()  # the variables of integrals
@@ -347,6 +351,8 @@ class Evaluator:
         names = (tuple(sorted(self.reals)) + tuple(sorted(self.ivars - set(self.reals)))
                  + tuple(sorted(atoms))) or ("_",)
         self.names, self.ctx = names, _ctx(names)
+        self.domains = {**self.reals, **{a: ("positive",) for a in atoms
+                                         if a.split("[", 1)[0] in self.weights}}
         self.gens = dict(zip(names, self.ctx.gens(), strict=True))
         self.hyp_polys = ()
         hv = [self.val(h, env) for h in self.hyps]  # each defined on the whole domain
@@ -368,7 +374,7 @@ class Evaluator:
         return RF(self.ctx.constant(_q(q)), self.ctx.constant(1))
 
     def _div(self, a: RF, b: RF, what: str) -> RF:
-        nonzero_on(b.num, self.names, self.reals, what, self.hyp_polys)
+        nonzero_on(b.num, self.names, self.domains, what, self.hyp_polys)
         return RF(a.num * b.den, a.den * b.num)
 
     def val(self, t: Term, env: dict[str, int]) -> RF:
@@ -470,7 +476,7 @@ class Evaluator:
             if den_.is_zero():
                 raise Undefined(f"a pole at {t[2]} = {w.num / w.den}")
             if not den_.is_constant():
-                nonzero_on(den_, self.names, self.reals, "a denominator after substitution",
+                nonzero_on(den_, self.names, self.domains, "a denominator after substitution",
                            self.hyp_polys)
             return self._reduce(RF(num_, den_))
         raise Unsupported(f"cannot evaluate {tag}")

@@ -122,6 +122,14 @@ class Points:
 
 
 @dataclass(frozen=True)
+class Weights:
+    """Indexed weights ``w[j]``: independent positive reals (of a rational curve)."""
+
+    def __str__(self) -> str:
+        return "independent positive reals"
+
+
+@dataclass(frozen=True)
 class Triangle:
     """A pair ``(x, y)`` with ``x, y >= 0, x + y <= 1`` (the domain Delta)."""
 

@@ -135,18 +135,23 @@ _REAL = {"sqrt": mpmath.sqrt, "sin": mpmath.sin, "cos": mpmath.cos, "exp": mpmat
 
 
 class PointFamily:
-    """Independent random points ``name[index]`` of ``R^dim``, the same for the same index."""
+    """Independent random points ``name[index]`` of ``R^dim``, the same for the same index; a
+    family whose dimension in ``dims`` is 0 is a family of weights: positive numbers."""
 
-    def __init__(self, seed: str, dim: int) -> None:
-        self.seed, self.dim = seed, dim
-        self._cache: dict[tuple[str, tuple[int, ...]], tuple[mpmath.mpf, ...]] = {}
+    def __init__(self, seed: str, dim: int, dims: dict[str, int] | None = None) -> None:
+        self.seed, self.dim, self.dims = seed, dim, dims or {}
+        self._cache: dict[tuple[str, tuple[int, ...]], Any] = {}
 
-    def __call__(self, name: str, index: tuple[int, ...]) -> tuple[mpmath.mpf, ...]:
+    def __call__(self, name: str, index: tuple[int, ...]) -> Any:
         key = (name, index)
         if key not in self._cache:
             rng = random.Random(f"{self.seed}:{name}:{index}")
-            self._cache[key] = tuple(to_mpf(Fraction(rng.randint(-999, 999), rng.randint(1, 97)))
-                                     for _ in range(self.dim))
+            dim = self.dims.get(name, self.dim)
+            if dim == 0:
+                self._cache[key] = to_mpf(Fraction(rng.randint(1, 999), rng.randint(1, 97)))
+            else:
+                self._cache[key] = tuple(to_mpf(Fraction(rng.randint(-999, 999),
+                                                         rng.randint(1, 97))) for _ in range(dim))
         return self._cache[key]
 
 

@@ -21,7 +21,7 @@ from casteljau.kernel.blocks import Blocks
 from casteljau.kernel.check import lin_to_json
 from casteljau.kernel.normal import LeafFail, NeedSplit, terms_vanish
 from casteljau.kernel.terms import distinct_names
-from casteljau.model.claim import IndexRange, Interval, Natural, Positive, Real, Triangle
+from casteljau.model.claim import IndexRange, Interval, Natural, Positive, Real, Triangle, Weights
 
 MAX_LEAVES = 256
 MAX_DEPTH = 16
@@ -40,6 +40,8 @@ def _real_domain(dom: Any) -> tuple:
         return ("positive",)
     if isinstance(dom, Real):
         return ("real",)
+    if isinstance(dom, Weights):
+        return ("weights",)
     if isinstance(dom, tuple) and dom[:1] == ("triangle",):
         return dom
     return ("region",)
@@ -66,6 +68,20 @@ def _assumed_domain(sym: Any) -> tuple:
     if getattr(sym, "is_real", None) is True:
         return ("real",)
     return ("region",)
+
+
+def _families(*ts: Any) -> set[str]:
+    """The names of the point families a term indexes (``b`` of ``b[j]``)."""
+    out: set[str] = set()
+    for t in ts:
+        if t[0] == "pt":
+            out.add(t[1])
+        elif t[0] in ("add", "mul"):
+            out |= _families(*t[1])
+        else:
+            out |= _families(*(a for a in t[1:] if isinstance(a, tuple) and a
+                               and isinstance(a[0], str)))
+    return out
 
 
 def make_statement(lhs: Any, rhs: Any, ints: tuple, cons: list, symbols: dict[Any, Any],
@@ -105,6 +121,8 @@ def make_statement(lhs: Any, rhs: Any, ints: tuple, cons: list, symbols: dict[An
     for name in sorted(set().union(free(L), free(R), *map(free, H), *map(free, Rel)) - names):
         reals.append((name, _real_domain(by_name[name]) if name in by_name
                       else _assumed_domain(syms.get(name))))
+    families = {n for n, d in by_name.items() if isinstance(d, Weights)}
+    reals += [(n, ("weights",)) for n in sorted(families & _families(L, R, *H, *Rel))]
     return _pinned(Statement(L, R, tuple(str(s) for s in ints),
                              tuple(from_sympy(sp.sympify(c)) for c in cons), tuple(reals), H, Rel))
 

@@ -19,6 +19,7 @@ from casteljau.runner.api import check_document
 from casteljau.runner.engine import Config
 from casteljau.runner.lang import exprparse as ep
 from casteljau.runner.lang import userclaims as uc
+from casteljau.runner.lang import vocabulary as voc
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = ROOT / "examples"
@@ -75,7 +76,7 @@ SAME = [
 def test_both_syntaxes_read_the_same(sympy_like: str, latex: str) -> None:
     def norm(text: str, latex: bool) -> str:
         ast = ep.parse_latex(text) if latex else ep.parse_sympy_like(text)
-        return ep.show(ep.resolve(ast, lambda name: name in ("n", "i", "j", "k")))
+        return ep.show(voc.resolve(ast, lambda name: name in ("n", "i", "j", "k")))
 
     assert norm(sympy_like, False) == norm(latex, True)
 
@@ -126,24 +127,26 @@ TRUE_AND_FALSE = [
 ]
 
 
-@pytest.mark.parametrize(("cid", "true", "false"), TRUE_AND_FALSE, ids=[c[0] for c in TRUE_AND_FALSE])
-def test_true_proved_false_refuted(cid: str, true: dict, false: dict) -> None:
-    k = "k" if cid != "blossom" else "k"
-    body = claim(f"{cid}-true", **true) + claim(f"{cid}-false", **false)
-    res = run(body.replace("(u, k)", f"(u, {k})"))
-    assert res[f"{cid}-true"].verdict.value in PROVED, res[f"{cid}-true"].message
-    assert res[f"{cid}-false"].verdict.value == "REFUTED", res[f"{cid}-false"].message
+@pytest.fixture(scope="module")
+def verdicts() -> dict[str, object]:
+    """Every true and every false claim of the table, checked once."""
+    return run("".join(claim(f"{c}-true", **t) + claim(f"{c}-false", **f)
+                       for c, t, f in TRUE_AND_FALSE))
+
+
+@pytest.mark.parametrize("cid", [c[0] for c in TRUE_AND_FALSE])
+def test_true_proved_false_refuted(cid: str, verdicts: dict) -> None:
+    assert verdicts[f"{cid}-true"].verdict.value in PROVED, verdicts[f"{cid}-true"].message
+    assert verdicts[f"{cid}-false"].verdict.value == "REFUTED", verdicts[f"{cid}-false"].message
 
 
 INDEX_GENERAL = ["derivative", "partial", "hodograph", "integral", "integral-curve", "beta", "delta",
                  "cases", "tangent", "blossom", "relation"]
 
 
-def test_index_general_constructs_are_proved_for_all_n() -> None:
-    body = "".join(claim(c, **t) for c, t, _ in TRUE_AND_FALSE if c in INDEX_GENERAL)
-    res = run(body)
-    assert {c: res[c].verdict.value for c in INDEX_GENERAL} == dict.fromkeys(INDEX_GENERAL,
-                                                                             "PROVED_GENERAL")
+def test_index_general_constructs_are_proved_for_all_n(verdicts: dict) -> None:
+    assert {c: verdicts[f"{c}-true"].verdict.value for c in INDEX_GENERAL} == dict.fromkeys(
+        INDEX_GENERAL, "PROVED_GENERAL")
 
 
 NEVER_PROVED = [
@@ -162,18 +165,49 @@ NEVER_PROVED = [
 ]
 
 
-@pytest.mark.parametrize("fields", NEVER_PROVED, ids=[str(i) for i in range(len(NEVER_PROVED))])
-def test_false_or_undefined_never_proved(fields: dict) -> None:
-    (r,) = run(claim("c", **fields)).values()
-    assert r.verdict.value not in PROVED, r.message
+def test_false_or_undefined_never_proved() -> None:
+    res = run("".join(claim(f"c{k}", **fields) for k, fields in enumerate(NEVER_PROVED)))
+    for r in res.values():
+        assert r.verdict.value not in PROVED, r.message
 
 
-def test_kernel_decides_the_new_constructs() -> None:
+def test_kernel_decides_the_new_constructs(verdicts: dict) -> None:
     """A PROVED verdict of each construct rests on a kernel judgement."""
-    body = "".join(claim(c, **t) for c, t, _ in TRUE_AND_FALSE if c in INDEX_GENERAL)
-    doc = uc.loads(HEAD + body, "x.claims.toml")
-    for r in check_document(doc, CFG):
-        assert r.record.get("kernel_checked"), r.id
+    for c, _, _ in TRUE_AND_FALSE:
+        assert verdicts[f"{c}-true"].record.get("kernel_checked"), c
+
+
+def test_rational_curve_with_weights() -> None:
+    """Weights are positive: the kernel may divide by sum w_j B_j^n(t) on [0, 1]."""
+    head = HEAD + 'w = { type = "weights" }\n'
+    rat = "Sum(w[j]*b[j]*B(j, n, t), (j, 0, n))/Sum(w[j]*B(j, n, t), (j, 0, n))"
+    res = run(claim("start", lhs=f"subs({rat}, t, 0)", rhs="b[0]")
+              + claim("wrong", lhs=f"subs({rat}, t, 0)", rhs="b[1]")
+              + claim("unit", lhs=rat, rhs="bezier(b, n, t)")
+              + claim("latex", latex=r"\left. \frac{\sum_{j=0}^{n} w_j b_j B_j^n(t)}{\sum_{j=0}^{n} "
+                      r"w_j B_j^n(t)} \right|_{t=1} = b_n"), head)
+    assert res["start"].verdict.value in PROVED and res["latex"].verdict.value in PROVED
+    assert res["wrong"].verdict.value == res["unit"].verdict.value == "REFUTED"
+    with pytest.raises(uc.ClaimFileError, match="weights are positive reals, without bounds"):
+        uc.loads(HEAD + 'w = { type = "weights", min = "1" }\n', "x.claims.toml")
+
+
+def test_certificates_recheck_from_json(verdicts: dict) -> None:
+    """Each record's certificate (integrals, cases, substitutions ...), through JSON, is accepted
+    by the kernel alone again; a tampered statement is not."""
+    import json
+
+    from casteljau.kernel.recheck import recheck
+
+    records = [json.loads(json.dumps(r.record, default=str)) for r in verdicts.values()]
+    lines, count = recheck(records)
+    assert lines == [] and count >= len(TRUE_AND_FALSE)
+    rec = json.loads(json.dumps(verdicts["integral-true"].record, default=str))
+    rhs = rec["kernel"]["statement"]["rhs"]  # 1/(n+1) -> 1/(n+2)
+    assert rhs[0] == "pow" and rhs[1][0] == "add"
+    rhs[1][1][1] = ["num", {"q": "2"}]
+    lines, _ = recheck([rec])
+    assert len(lines) == 1 and "integral" in lines[0]
 
 
 # -- the numeric back end on its own ------------------------------------------------------------

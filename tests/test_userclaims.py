@@ -204,7 +204,8 @@ ERRORS = [
     (HEAD + "x = { type = \"real\", min = \"1\", max = \"0\" }\n",
      "x.claims.toml:8:39: bad domain for 'x': empty interval [1, 0]"),
     (HEAD + "x = { type = \"complex\" }\n",
-     "x.claims.toml:8:14: bad domain for 'x': unknown type 'complex' (real, integer, positive, points)"),
+     "x.claims.toml:8:14: bad domain for 'x': unknown type 'complex' (real, integer, positive, points, "
+     "weights)"),
     (HEAD + "k = { type = \"integer\", min = \"0\", max = \"m\" }\n",
      "x.claims.toml:8:43: bad domain for 'k': undeclared symbol 'm' in max"),
     (HEAD + "k = { type = \"integer\", min = \"0\", max = \"n*n\" }\n",
