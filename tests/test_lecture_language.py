@@ -69,6 +69,13 @@ SAME = [
     ("bezier(b, n, t)", r"\operatorname{bezier}(b, n, t)"),
     ("1/2", r"\frac12"),
     ("1/n", r"\frac1n"),
+    # common notations of lecture notes
+    ("binomial(n, i)*t**i", r"{n \choose i} t^i"),
+    ("binomial(n, i)", r"\dbinom{n}{i}"),
+    ("b[j] + b[j + 1]", r"\mathbf{b}_j + \vec{b}_{j+1}"),
+    ("Sum(B(j, n, t), (j, 0, n))", r"\sum\limits_{j=0}^{n} \displaystyle B_{j,n}(t)"),
+    ("(t + 1)*2", r"\Big( t + 1 \Big) \qquad 2"),
+    ("Rational(1, 2)*t", r"\tfrac{1}{2} t"),
 ]
 
 

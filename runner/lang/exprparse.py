@@ -283,6 +283,10 @@ _ORD = r"(?:\^\s*(?:\{[^{}]*\}|[0-9A-Za-z]))"
 DOP_RE = (r"\\[dt]?frac\s*\{\s*" + _D + r"\s*" + _ORD + r"?\s*\}\s*\{\s*(?:" + _D
           + r"\s*[A-Za-z]\s*" + _ORD + r"?(?:\s|\\[,;!])*)+\}")
 
+#: spacing and sizing commands, read as nothing
+_IGNORE = (r"[ \t\r\n]+|\\[,;! ]|\\(?:quad|qquad|limits|nolimits|displaystyle|textstyle"
+           r"|[bB]igg?[lr]?)(?![A-Za-z])")
+
 LATEX_GRAMMAR = r"""
 ?start: expr
 equation: expr REL expr
@@ -325,9 +329,10 @@ dop: DOP term
      | "[" expr "]"
      | "\\left[" expr "\\right]"
      | "{" expr "}"
+     | "{" expr CHOOSE expr "}" -> choose
      | FRAC farg farg           -> frac
      | FRAC2                    -> frac2
-     | "\\binom" "{" expr "}" "{" expr "}"  -> binom
+     | BINOM "{" expr "}" "{" expr "}"  -> binom
      | "\\sqrt" "{" expr "}"    -> sqrt
      | FUNC "(" expr ")"        -> func
      | OPNAME "(" titem ("," titem)* ")" -> opcall
@@ -346,6 +351,8 @@ caserow: expr "&" IFTEXT? expr REL expr
 MULOP: "*" | "\\cdot" | "\\times"
 REL: /<=|>=|!=|<|>|=|\\(?:leq|le|geq|ge|neq|ne)(?![A-Za-z])/
 FRAC: "\\frac" | "\\dfrac" | "\\tfrac"
+BINOM: "\\binom" | "\\dbinom" | "\\tbinom"
+CHOOSE: "\\choose"
 FRAC2.2: /\\[dt]?frac\s*[0-9A-Za-z]\s*[0-9A-Za-z]/
 DOP.3: /@DOP@/
 MATHRMD.2: "\\mathrm{d}"
@@ -362,10 +369,10 @@ PROD: "\\prod"
 INT: "\\int"
 FUNC: "\\sin" | "\\cos" | "\\exp" | "\\log" | "\\ln"
 GREEK: /\\(@GREEK@)(?![A-Za-z])/
-LETTER: /[A-Za-z]/
+LETTER: /\\(?:mathbf|boldsymbol|bm|vec|mathit)\s*\{\s*[A-Za-z]\s*\}|[A-Za-z]/
 NUMBER: /[0-9]+(\.[0-9]+)?/
-%ignore /[ \t\r\n]+|\\[,;! ]|\\quad/
-""".replace("@GREEK@", "|".join(GREEK)).replace("@DOP@", DOP_RE)
+%ignore /@IGNORE@/
+""".replace("@GREEK@", "|".join(GREEK)).replace("@DOP@", DOP_RE).replace("@IGNORE@", _IGNORE)
 
 
 @cache
@@ -457,6 +464,8 @@ class _SympyLike(lark.Transformer):
             return _make_piecewise(args, _pos(tok))
         if SPECIAL.get(name) == "blossom":
             return _make_blossom(args, _pos(tok))
+        if name == "Rational" and len(args) == 2:
+            return Div(args[0], args[1])
         if SPECIAL.get(name) == "subs":
             if len(args) != 3 or not isinstance(args[1], Sym):
                 raise ParseError("subs takes (f, t, value)", _pos(tok))
@@ -546,8 +555,14 @@ def _make_integral(args: list[Any], pos: int) -> Integral:
 
 
 class _Latex(lark.Transformer):
+    def LETTER(self, tok):  # noqa: N802 - the terminal's name: \mathbf{b} is the symbol b
+        return tok.update(value=[c for c in str(tok) if c.isalpha()][-1]) if len(tok) > 1 else tok
+
     def num(self, a):
         return _number(a[0])
+
+    def choose(self, a):
+        return Call("binomial", (a[0], a[-1]))
 
     def sym(self, a):
         return Sym(str(a[0]), _pos(a[0]))
@@ -589,7 +604,7 @@ class _Latex(lark.Transformer):
         return Pow(Index(Sym(str(a[0]), _pos(a[0])), _subs(a[1])), _one(a[2]))
 
     def binom(self, a):
-        return Call("binomial", (a[0], a[1]))
+        return Call("binomial", (a[-2], a[-1]))
 
     def sqrt(self, a):
         return Call("sqrt", (a[0],))

@@ -33,12 +33,15 @@ def resolve(node: Any, is_integer: Any, bernstein_b: bool = True) -> Any:
     """The AST with every derivative's orders decided: in ``diff(f, u, v)`` a symbol ``v``
     after a variable is its order when ``is_integer(v)`` (a declared integer), else a second
     variable; an order not given is 1.  With ``bernstein_b`` (no symbol ``B`` declared) the
-    LaTeX ``B_i^n(t)`` -- read as ``B[i]**n`` times ``t`` -- is the Bernstein polynomial."""
+    LaTeX ``B_i^n(t)`` -- read as ``B[i]**n`` times ``t`` -- is the Bernstein polynomial, and so
+    is ``B_{i,n}(t)``."""
 
-    def bern_factor(f: Any) -> Any:
+    def bern_factor(f: Any) -> Any:  # B_i^n or B_{i,n}
         if isinstance(f, Pow) and isinstance(f.base, Index) and f.base.base.name == "B" \
                 and len(f.base.subscripts) == 1:
             return f.base.subscripts[0], f.exp
+        if isinstance(f, Index) and f.base.name == "B" and len(f.subscripts) == 2:
+            return f.subscripts
         return None
 
     def one(x: Any) -> Any:
