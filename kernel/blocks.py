@@ -100,16 +100,16 @@ def _no_diffs(t: Term) -> Term:
 
 def _beta(fs: list[Term], t: Term) -> list[Term]:
     """The factors of one piece of ``int_0^1 ... dx`` with the integral carried out: the
-    factors without ``x`` stay, and ``B_k^m(x) x^a (1-x)^b`` (at most one Bernstein polynomial,
-    ``a``, ``b`` free of ``x``) becomes the Beta integral ``("ibern", k, m, a, b)``."""
+    factors without ``x`` stay, and ``x^a (1-x)^b B_k1^m1(x) ...`` (``a``, ``b`` and the
+    indices free of ``x``) becomes the Beta integral ``("ibern", a, b, k1, m1, ...)``."""
     x = t[2]
     if t[3] != ("num", Fraction(0)) or t[4] != ("num", Fraction(1)):
         raise Unsupported("an integral with symbolic bounds or not over [0, 1]")
     one_minus = {("add", (("num", Fraction(1)), ("mul", (("num", Fraction(-1)), ("sym", x))))),
                  ("add", (("mul", (("num", Fraction(-1)), ("sym", x))), ("num", Fraction(1))))}
     zero, one = ("num", Fraction(0)), ("num", Fraction(1))
-    k = m = a = b = zero
-    berns = 0
+    a = b = zero
+    berns: list[Term] = []
     rest = []
     for f in fs:
         if x not in free(f):
@@ -122,12 +122,12 @@ def _beta(fs: list[Term], t: Term) -> list[Term]:
             a = ("add", (a, e))
         elif base in one_minus:
             b = ("add", (b, e))
-        elif base[0] == "bern" and e == one and base[3] == ("sym", x) and berns == 0 \
-                and x not in free(base[1]) | free(base[2]):
-            k, m, berns = base[1], base[2], 1
+        elif base[0] == "bern" and e[0] == "num" and e[1].denominator == 1 and 1 <= e[1] <= 4 \
+                and base[3] == ("sym", x) and x not in free(base[1]) | free(base[2]):
+            berns += [base[1], base[2]] * int(e[1])
         else:
-            raise Unsupported("an integrand other than B_k^m(x) x^a (1-x)^b times constants")
-    return [*rest, ("ibern", k, m, a, b)]
+            raise Unsupported("an integrand other than x^a (1-x)^b B_k^m(x) ... times constants")
+    return [*rest, ("ibern", a, b, *berns)]
 
 
 def pieces(t: Term) -> list[Piece]:

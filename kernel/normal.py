@@ -314,24 +314,32 @@ class Normalizer:
             return
         if tag == "undef":
             raise LeafFail("no case of a case distinction applies")
-        if tag == "ibern":  # int_0^1 B_k^m(x) x^a (1-x)^b dx (the Beta integral)
-            k, mm, a, b = (affine(z, self.ints) for z in t[1:])
-            mk = P.add(mm, P.scale(k, -1))
+        if tag == "ibern":  # int_0^1 x^a (1-x)^b B_k1^m1(x) ... dx (the Beta integral)
+            a, b, *km = (affine(z, self.ints) for z in t[1:])
             if m != 1:
                 raise LeafFail("an integral in a denominator")
-            if self.cell.implies(k) and self.cell.implies(mk):
-                ka, mkb = P.add(k, a), P.add(mk, b)
-                self.ge0(ka, f"the integral of x^({P.show(ka)}) needs {P.show(ka)} >= 0")
-                self.ge0(mkb, f"the integral of (1-x)^({P.show(mkb)}) needs {P.show(mkb)} >= 0")
-                top = P.add(P.add(ka, mkb), P.lin(const=1))
-                for f, e in ((mm, 1), (k, -1), (mk, -1), (ka, 1), (mkb, 1), (top, -1)):
+            pairs = [(k, P.add(mm, P.scale(k, -1)), mm) for k, mm in zip(km[0::2], km[1::2],
+                                                                        strict=True)]
+            for k, mk, _ in pairs:  # B_k^m = 0 where k <= -1 or m - k <= -1: the integral is 0
+                if self.cell.implies(P.add(P.scale(k, -1), P.lin(const=-1))) or self.cell.implies(
+                        P.add(P.scale(mk, -1), P.lin(const=-1))):
+                    nt.zero = True
+                    return
+            for k, mk, _ in pairs:
+                if not (self.cell.implies(k) and self.cell.implies(mk)):
+                    raise NeedSplit(k if not self.cell.implies(k) else mk, "the range of B_k^m")
+            ka, mkb = a, b  # the exponents of x and 1 - x in the whole integrand
+            for k, mk, _ in pairs:
+                ka, mkb = P.add(ka, k), P.add(mkb, mk)
+            self.ge0(ka, f"the integral of x^({P.show(ka)}) needs {P.show(ka)} >= 0")
+            self.ge0(mkb, f"the integral of (1-x)^({P.show(mkb)}) needs {P.show(mkb)} >= 0")
+            top = P.add(P.add(ka, mkb), P.lin(const=1))
+            for k, mk, mm in pairs:  # the binomials binom(m, k) = m!/(k! (m-k)!)
+                for f, e in ((mm, 1), (k, -1), (mk, -1)):
                     self.walk(("fact", _lin_term(f)), e)
-                return
-            if self.cell.implies(P.add(P.scale(k, -1), P.lin(const=-1))) or self.cell.implies(
-                    P.add(P.scale(mk, -1), P.lin(const=-1))):
-                nt.zero = True
-                return
-            raise NeedSplit(k if not self.cell.implies(k) else mk, "the range of B_k^m")
+            for f, e in ((ka, 1), (mkb, 1), (top, -1)):
+                self.walk(("fact", _lin_term(f)), e)
+            return
         if tag == "delta":
             d = affine(("add", (t[1], ("mul", (("num", Fraction(-1)), t[2])))), self.ints)
             if self.cell.implies_eq(d):

@@ -9,7 +9,7 @@ A term is a nested tuple, JSON-serialisable as nested lists::
     ("sum", body, var, lo, hi)   ("prod", body, var, lo, hi)
     ("at", f, var, value)        ``f`` with the real symbol ``var`` replaced by ``value``
     ("int", f, var, a, b)        the definite integral of ``f`` over ``var`` from ``a`` to ``b``
-    ("ibern", k, m, a, b)        ``int_0^1 B_k^m(x) x^a (1-x)^b dx`` (made by the kernel only)
+    ("ibern", a, b, k1, m1, ...) ``int_0^1 x^a (1-x)^b B_k1^m1(x) ... dx`` (made by the kernel only)
     ("if", c, a, b)              ``a`` where the condition ``c`` holds, else ``b``; a condition is
                                  ("ge0", f), ("gt0", f), ("eq0", f), ("ne0", f): ``f >= 0``,
                                  ``f > 0``, ``f = 0``, ``f != 0``
@@ -207,13 +207,14 @@ def from_json(j: Any) -> Any:
 
 _ARITY = {"num": 1, "sym": 1, "pt": 2, "add": 1, "mul": 1, "pow": 2, "fact": 1, "binom": 2,
           "sbinom": 2, "bern": 3, "delta": 2, "diff": 3, "sum": 4, "prod": 4, "dpow": 3,
-          "at": 3, "int": 4, "ibern": 4, "if": 3, "ge0": 1, "gt0": 1, "eq0": 1, "ne0": 1,
+          "at": 3, "int": 4, "ibern": -1, "if": 3, "ge0": 1, "gt0": 1, "eq0": 1, "ne0": 1,
           "undef": 0}
 
 
 def validate(t: Any) -> Term:
     """``t`` is a well-formed term (certificates from a file are checked before use)."""
-    if not isinstance(t, tuple) or not t or t[0] not in _ARITY or len(t) != _ARITY[t[0]] + 1:
+    if not isinstance(t, tuple) or not t or t[0] not in _ARITY or (
+            len(t) != _ARITY[t[0]] + 1 if _ARITY[t[0]] >= 0 else len(t) < 3 or len(t) % 2 == 0):
         raise Unsupported(f"malformed term {t!r:.80}")
     tag = t[0]
     if tag == "num":

@@ -76,6 +76,17 @@ SAME = [
     ("Sum(B(j, n, t), (j, 0, n))", r"\sum\limits_{j=0}^{n} \displaystyle B_{j,n}(t)"),
     ("(t + 1)*2", r"\Big( t + 1 \Big) \qquad 2"),
     ("Rational(1, 2)*t", r"\tfrac{1}{2} t"),
+    ("B(i, n, t)", r"B^n_i(t)"),
+    ("B(i, n, t)", r"\mathrm{B}_i^n(t)"),
+    ("binomial(n, i)", r"\binom n i"),
+    ("b[j] + b[0]", r"\mathbf b_j + \vec b_0"),
+    ("diff(t**2, t)", r"\frac{\mathrm d}{\mathrm dt} t^2"),
+    ("subs(diff(B(i, n, t), t), t, 0)", r"\frac{d}{dt} B_i^n(t)\Big|_{t=0}"),
+    ("subs(t**2, t, 1)", r"\left. t^2 \right\vert_{t=1}"),
+    ("Piecewise((1, i == 0), (0, True))",
+     r"\begin{cases} 1, & i = 0, \\ 0, & \text{otherwise}. \end{cases}"),
+    ("Piecewise((1, i == 0), (0, True))",
+     r"\begin{cases} 1 & \text{for } i = 0 \\ 0 & \text{else} \end{cases}"),
 ]
 
 
@@ -125,6 +136,12 @@ TRUE_AND_FALSE = [
      dict(lhs="blossom(b, n, (u, k), (v, n - k))",
           rhs="Sum(casteljau(b, k, j, v)*B(j, n - k, u), (j, 0, n - k))")),
     ("relation", dict(latex=r"B_i^n(t) \ge 0"), dict(latex=r"B_i^n(t) > 0")),
+    ("beta-product", dict(lhs="Integral(B(i, n, t)*B(j, n, t), (t, 0, 1))",
+                          rhs="binomial(n, i)*binomial(n, j)/((2*n + 1)*binomial(2*n, i + j))"),
+     dict(lhs="Integral(B(i, n, t)*B(j, n, t), (t, 0, 1))",
+          rhs="binomial(n, i)*binomial(n, j)/((2*n)*binomial(2*n, i + j))")),
+    ("relation-square", dict(latex=r"t (1 - t) \le \frac14"),
+     dict(latex=r"(t - \frac{7}{23})^2 \ge \frac{1}{10^6}")),
     ("relation-unit", dict(lhs="t**2 + 1", relation="!=", rhs="0"),
      dict(lhs="t*(1 - t)", relation="<", rhs="1/4")),
     ("product", dict(lhs="Product(j, (j, 1, n))", rhs="factorial(n)"),
@@ -148,7 +165,7 @@ def test_true_proved_false_refuted(cid: str, verdicts: dict) -> None:
 
 
 INDEX_GENERAL = ["derivative", "partial", "hodograph", "integral", "integral-curve", "beta", "delta",
-                 "cases", "tangent", "blossom", "relation"]
+                 "cases", "tangent", "blossom", "relation", "beta-product", "relation-square"]
 
 
 def test_index_general_constructs_are_proved_for_all_n(verdicts: dict) -> None:
@@ -254,6 +271,9 @@ ERRORS = [
     (claim("a", lhs="Sum(t, (j, 0, n < 1))", rhs="0"), "", "a condition is only allowed in a case"),
     (claim("a", lhs="t", relation="=<", rhs="1"), "", "bad relation '=<'"),
     (claim("a", latex=r"\frac{d}{dt^2} t = 1"), "", "the orders of the derivative operator do not add up"),
+    (claim("a", lhs="bezier(b, n, t)", rhs="1"), "", "the left side is a point and the right side a number"),
+    (claim("a", lhs="b[0]*b[1]", rhs="b[1]*b[0]"), "", "a product of two points"),
+    (claim("a", lhs="sqrt(b[0])", rhs="b[0]"), "", "a point inside sqrt"),
 ]
 
 

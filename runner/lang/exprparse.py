@@ -278,7 +278,7 @@ NUMBER: /[0-9]+(\.[0-9]+)?/
 
 #: ``\frac{d}{dt}``, ``\frac{d^2}{dt^2}``, ``\frac{\partial^2}{\partial u \partial v}``, with
 #: ``d``, ``\mathrm{d}`` or ``\partial``: one token, read by :func:`_derivative_operator`
-_D = r"(?:\\mathrm\{d\}|\\partial|d)"
+_D = r"(?:\\mathrm\s*\{d\}|\\mathrm\s*d|\\partial|d)"
 _ORD = r"(?:\^\s*(?:\{[^{}]*\}|[0-9A-Za-z]))"
 DOP_RE = (r"\\[dt]?frac\s*\{\s*" + _D + r"\s*" + _ORD + r"?\s*\}\s*\{\s*(?:" + _D
           + r"\s*[A-Za-z]\s*" + _ORD + r"?(?:\s|\\[,;!])*)+\}")
@@ -293,6 +293,7 @@ equation: expr REL expr
 ?expr: term
      | expr "+" term            -> add
      | expr "-" term            -> sub
+     | expr BAR "_" "{" LETTER "=" expr "}" -> at_post
 ?term: signed
      | term MULOP signed        -> mul
      | term "/" signed          -> div
@@ -317,6 +318,7 @@ dop: DOP term
        | base "!"               -> fact
        | LETTER "_" script      -> index
        | LETTER "_" script "^" script -> index_pow
+       | base "^" script "_" script -> pow_index
        | GREEK "_" script       -> greek_index
 ?base: NUMBER                   -> num
      | MATHRMD                  -> dmark
@@ -332,7 +334,7 @@ dop: DOP term
      | "{" expr CHOOSE expr "}" -> choose
      | FRAC farg farg           -> frac
      | FRAC2                    -> frac2
-     | BINOM "{" expr "}" "{" expr "}"  -> binom
+     | BINOM farg farg          -> binom
      | "\\sqrt" "{" expr "}"    -> sqrt
      | FUNC "(" expr ")"        -> func
      | OPNAME "(" titem ("," titem)* ")" -> opcall
@@ -343,33 +345,34 @@ dop: DOP term
        | NUMBER                 -> script_num
 ?titem: expr
       | "(" expr "," expr ")"   -> pair
-caserow: expr "&" IFTEXT? expr REL expr
-       | expr "&" OTHERWISE     -> otherwise_row
+caserow: expr ","? "&" IFTEXT? expr REL expr ","? "."?
+       | expr ","? "&" OTHERWISE "."? -> otherwise_row
 ?farg: "{" expr "}"
      | LETTER                   -> sym
      | NUMBER                   -> script_num
 MULOP: "*" | "\\cdot" | "\\times"
-REL: /<=|>=|!=|<|>|=|\\(?:leq|le|geq|ge|neq|ne)(?![A-Za-z])/
+REL: /<=|>=|!=|<|>|=|\\(?:leqslant|geqslant|leq|le|geq|ge|neq|ne)(?![A-Za-z])/
 FRAC: "\\frac" | "\\dfrac" | "\\tfrac"
 BINOM: "\\binom" | "\\dbinom" | "\\tbinom"
 CHOOSE: "\\choose"
 FRAC2.2: /\\[dt]?frac\s*[0-9A-Za-z]\s*[0-9A-Za-z]/
 DOP.3: /@DOP@/
-MATHRMD.2: "\\mathrm{d}"
-OPNAME.2: /\\(?:operatorname|mathrm|text)\s*\{[A-Za-z]+\}/
+MATHRMD.3: /\\mathrm\s*(?:\{\s*d\s*\}|d(?![A-Za-z]))/
+OPNAME.2: /\\(?:operatorname|mathrm|text)\s*\{[A-Za-z][A-Za-z]+\}/
 LEFTDOT.2: "\\left."
-RIGHTBAR.2: "\\right|"
+RIGHTBAR.2: /\\right\s*(?:\||\\vert(?![A-Za-z]))/
+BAR: /\||\\vert(?![A-Za-z])|\\rvert(?![A-Za-z])/
 BEGINCASES: /\\begin\s*\{cases\}/
 ENDCASES: /\\end\s*\{cases\}/
 ROWSEP: "\\\\"
-OTHERWISE.2: /\\(?:text|mathrm)\s*\{\s*(?:otherwise|else)\s*\}/
-IFTEXT.2: /\\(?:text|mathrm)\s*\{\s*if\s*\}/
+OTHERWISE.3: /\\(?:text|mathrm)\s*\{\s*(?:otherwise|else)\s*\}/
+IFTEXT.3: /\\(?:text|mathrm)\s*\{\s*(?:if|for|when)\s*\}/
 SUM: "\\sum"
 PROD: "\\prod"
 INT: "\\int"
 FUNC: "\\sin" | "\\cos" | "\\exp" | "\\log" | "\\ln"
 GREEK: /\\(@GREEK@)(?![A-Za-z])/
-LETTER: /\\(?:mathbf|boldsymbol|bm|vec|mathit)\s*\{\s*[A-Za-z]\s*\}|[A-Za-z]/
+LETTER: /\\(?:mathbf|boldsymbol|bm|vec|mathit|mathrm)\s*(?:\{\s*[A-Za-z]\s*\}|[A-Za-z](?![A-Za-z]))|[A-Za-z]/
 NUMBER: /[0-9]+(\.[0-9]+)?/
 %ignore /@IGNORE@/
 """.replace("@GREEK@", "|".join(GREEK)).replace("@DOP@", DOP_RE).replace("@IGNORE@", _IGNORE)
@@ -603,6 +606,11 @@ class _Latex(lark.Transformer):
     def index_pow(self, a):
         return Pow(Index(Sym(str(a[0]), _pos(a[0])), _subs(a[1])), _one(a[2]))
 
+    def pow_index(self, a):  # B^n_i typesets as B_i^n
+        if not isinstance(a[0], Sym):
+            raise ParseError("only a letter takes a subscript", 0)
+        return Pow(Index(a[0], _subs(a[2])), _one(a[1]))
+
     def binom(self, a):
         return Call("binomial", (a[-2], a[-1]))
 
@@ -661,6 +669,10 @@ class _Latex(lark.Transformer):
         a = [x for x in a if not (isinstance(x, lark.Token) and x.type == "IFTEXT")]
         return (a[0], Rel(a[1], RELATIONS[str(a[2])], a[3]))
 
+    def at_post(self, a):
+        body, _, var, value = a
+        return At(body, Sym(str(var), _pos(var)), value)
+
     def otherwise_row(self, a):
         return (a[0], None)
 
@@ -711,7 +723,7 @@ def flat_mul(x: Any) -> list[Any]:
 def _derivative_operator(text: str, pos: int) -> tuple[tuple[tuple[Any, Any], ...], int | None]:
     """The ``(variable, order)`` pairs of a LaTeX derivative operator (the token ``DOP``) and
     the offset of a plain ``d`` in it (None for ``\\partial`` and ``\\mathrm{d}``)."""
-    d, order = r"(\\mathrm\{d\}|\\partial|d)", r"(?:\^\s*(\{[^{}]*\}|[0-9A-Za-z]))?"
+    d, order = r"(\\mathrm\s*\{d\}|\\mathrm\s*d|\\partial|d)", r"(?:\^\s*(\{[^{}]*\}|[0-9A-Za-z]))?"
     head = re.match(r"\\[dt]?frac\s*\{\s*" + d + r"\s*" + order + r"\s*\}\s*\{(.*)\}$", text, re.S)
     if head is None:
         raise ParseError("cannot read the derivative operator", pos)
@@ -801,7 +813,7 @@ def parse_latex(text: str) -> Any:
 #: the relations of a claim, as written in LaTeX or SymPy-like text -> their canonical form
 RELATIONS = {"=": "=", "==": "=", "<=": "<=", "\\le": "<=", "\\leq": "<=", ">=": ">=",
              "\\ge": ">=", "\\geq": ">=", "<": "<", ">": ">", "!=": "!=", "\\ne": "!=",
-             "\\neq": "!="}
+             "\\neq": "!=", "\\leqslant": "<=", "\\geqslant": ">="}
 
 
 def parse_latex_relation(text: str) -> tuple[Any, str, Any, int, int]:

@@ -87,11 +87,13 @@ class _Encoding:
         return a, b
 
 
-def numeric_check(claim: Any, digits: int, seed: int, count: int = 40) -> NumericOutcome | None:
+def numeric_check(claim: Any, digits: int, seed: int, count: int = 40,
+                  at: tuple[dict[str, Any], ...] = ()) -> NumericOutcome | None:
     """:func:`numcheck.check` for a user's claim: a sample point where both sides are undefined
     (``1/t`` at ``t = 0``) is skipped; one where only one side is undefined is a disagreement.
     Differences are relative to the magnitude of the terms (:func:`numcheck.error`); a check
-    that evaluated no point is ``ok=False`` with the reason (never a vacuous agreement)."""
+    that evaluated no point is ``ok=False`` with the reason (never a vacuous agreement).  The
+    points ``at`` (values by name, e.g. an exact search's counterexample) are evaluated too."""
     rng = random.Random(f"{seed}:{claim.id}")
     tol = numcheck.tolerance(digits)
     worst, worst_at, points, skipped, bad = mpmath.mpf(0), None, 0, 0, None
@@ -100,6 +102,9 @@ def numeric_check(claim: Any, digits: int, seed: int, count: int = 40) -> Numeri
         envs = numcheck.samples(claim.symbols, rng, count, max_n=max(8, top + 8))
         if claim.extra.get("relation"):
             envs = simple_points(claim, envs)
+        if at and envs:
+            envs = [{**envs[0], **{k: int(v) if isinstance(envs[0].get(k), int) else Fraction(v)
+                                   for k, v in p.items() if k in envs[0]}} for p in at] + envs
         for env in envs:
             ns = numcheck.namespace(env, rng)
             exact_env = {k: str(v) for k, v in env.items() if not isinstance(v, tuple)}

@@ -58,7 +58,7 @@ from casteljau.runner.lang.numeric_side import _Encoding, numeric_check, simple_
 from casteljau.strategies import numcheck
 from casteljau.strategies.bernstein import NonnegProduct
 from casteljau.strategies.core import PolyIdentity, SumIdentity, TermIdentity, index_points
-from casteljau.strategies.rational import Sign
+from casteljau.strategies.rational import Sign, Squares
 from casteljau.symbolic.exact import NotExact
 from casteljau.symbolic.functions import unfold
 from casteljau.symbolic.linear import LinearDomain
@@ -545,6 +545,7 @@ class _Builder:
             rhs = self._parse(rtext, (*path, "rhs"), 0, False)
             spans = [((*path, "lhs"), 0, lhs), ((*path, "rhs"), 0, rhs)]
         lhs, rhs = (self._check_names(ast, p, k) for p, k, ast in spans)
+        self._check_sides(lhs, rhs, self.loc.string(spans[1][0], 0, ep.first_pos(rhs)))
         return Statement(f"{key}:{cid}", cid, item.get("source", "") or "", lhs, rhs, ltext, rtext,
                          self._expect(item, path, what), item.get("note", "") or "", latex,
                          self._where(item, path), title=item.get("title", "") or "",
@@ -562,6 +563,8 @@ class _Builder:
         for k, s in enumerate(steps):
             a = self._parse(s, (*path, "steps"), k, None)
             asts.append(self._check_names(a, (*path, "steps"), k))
+            if k:
+                self._check_sides(asts[k - 1], asts[k], self.loc.string((*path, "steps"), k))
         expect = self._expect(item, path, what)
         where = self._where(item, path)
         out = []
@@ -640,6 +643,8 @@ class _Builder:
             if decl.type in ("points", "weights"):
                 raise self.fail(at(s), f"'{s.name}' is a family of points: index it, {s.name}[j]")
 
+        self._check_kinds(ast, path, k)
+
         # binomial/factorial arguments, B(i, n, t)'s index and degree, subscripts and summation
         # bounds must be integer expressions: a real symbol there is a file error, not an ERROR
         def is_integer(name: str) -> bool:
@@ -661,6 +666,45 @@ class _Builder:
                             f"{what} must be an integer (integer symbols, summation variables, "
                             f"integer numbers, + - * and powers), but {why}")
         return ast
+
+    def _is_point(self, x: Any, min_dim: int = 1) -> bool:
+        """Whether a sub-formula is point-valued (contains a control point of a points family
+        of dimension ``>= min_dim``)."""
+        return any(isinstance(y, ep.Index) and self.symbols.get(y.base.name) is not None
+                   and self.symbols[y.base.name].type == "points"
+                   and self.symbols[y.base.name].spec.get("dim", 3) >= min_dim
+                   for y in ep.walk(x))
+
+    def _check_kinds(self, ast: Any, path: tuple, k: int) -> None:
+        """Points are combined linearly: a product or quotient of two points, a power, a function
+        or a condition of a point is a file error (never an ERROR at check time); points of
+        dimension 1 multiply as numbers."""
+        for x in ep.walk(ast):
+            bad = None
+            if isinstance(x, ep.Mul) and sum(self._is_point(f) for f in x.factors) > 1 and any(
+                    self._is_point(f, 2) for f in x.factors):
+                bad = "a product of two points"
+            elif isinstance(x, ep.Div) and self._is_point(x.den):
+                bad = "a division by a point"
+            elif isinstance(x, ep.Pow) and (self._is_point(x.base) or self._is_point(x.exp)):
+                bad = "a power of a point"
+            elif isinstance(x, ep.Call) and x.name not in ("bernstein", "delta") and any(
+                    self._is_point(a) for a in x.args):
+                bad = f"a point inside {x.name}"
+            elif isinstance(x, ep.Rel) and (self._is_point(x.lhs) or self._is_point(x.rhs)):
+                bad = "a condition on a point"
+            if bad:
+                raise self.fail(self.loc.string(path, k, ep.first_pos(x)),
+                                f"{bad}: control points combine linearly (sums of numbers times "
+                                "points)")
+
+    def _check_sides(self, st_lhs: Any, st_rhs: Any, where: tuple[int, int]) -> None:
+        """An equation of a point and a number (other than 0) is a file error."""
+        lp, rp = self._is_point(st_lhs), self._is_point(st_rhs)
+        other = st_rhs if lp else st_lhs
+        if lp != rp and not (isinstance(other, ep.Num) and other.value == 0):
+            raise self.fail(where, f"the {'left' if lp else 'right'} side is a point and the "
+                                   f"{'right' if lp else 'left'} side a number")
 
     def _check_blossom(self, x: Any, path: tuple, k: int) -> None:
         """The multiplicities of a blossom's arguments add up to its degree (as affine forms)."""
@@ -768,13 +812,16 @@ class _Builder:
                         d = sp.Mul(-1, d, evaluate=False)
                 except TypeError:
                     pass
-            strategy = UserSign(d, unit[0], tuple(others), strict=strict)
+            square = None if strict or others else _as_square(d)
+            strategy = (UserSquares(d, (square,), (), sign=1, strict=False) if square else
+                        UserSign(d, unit[0], tuple(others), strict=strict))
         elif len(unit) == 1 and not others and not strict:
             strategy = UserNonneg(d, lin, unit[0])
         else:
             strategy = UserNumericOnly(d, strict, "no sign certificate applies: it needs one real symbol in "
                                        "[0, 1] (the others positive), and with indices a "
                                        "non-strict relation")
+        strategy.sides = (lhs, rhs)
         statement = {"<=": sp.Le, "<": sp.Lt, ">=": sp.Ge, ">": sp.Gt, "!=": sp.Ne}[st.rel](
             lhs, rhs, evaluate=False)
         title = st.title or st.label
@@ -866,7 +913,9 @@ def _guard(fn, what: str) -> Outcome:
 
 class _NumericMixin:
     def numeric(self, claim: Any, digits: int, seed: int) -> NumericOutcome | None:
-        return numeric_check(claim, digits, seed)
+        # a relation's exact counterexample (a point where it fails) is evaluated numerically
+        # too: the mpmath evaluator must confirm the failure there, independently
+        return numeric_check(claim, digits, seed, at=tuple(getattr(self, "refuting", ())))
 
 
 class UserTermIdentity(_NumericMixin, TermIdentity):
@@ -891,23 +940,62 @@ class UserPolyIdentity(_NumericMixin, PolyIdentity):
         return _guard(lambda: PolyIdentity.exact(self, claim, max_n, rng), "exact evaluation")
 
 
-def _relation_refuted(claim: Any, d: sp.Expr, strict: bool, seed: int) -> Outcome | None:
+def _near_minima(claim: Any, d: sp.Expr, env: dict[str, Any]) -> list[dict[str, Any]]:
+    """Rational points near the interior minima of ``d`` in its one interval variable (the
+    other symbols at ``env``): roots of the derivative, rounded to 2, 4, ... 16 digits."""
+    out: list[dict[str, Any]] = []
+    boxes = {s: dom for s, dom in claim.symbols.items() if isinstance(dom, Interval)}
+    if len(boxes) != 1:
+        return out
+    (x, dom), = boxes.items()
+    fixed = {s: sp.Rational(str(env[str(s)])) for s in sp.sympify(d).free_symbols
+             if s != x and str(s) in env and not isinstance(env[str(s)], tuple)}
+    try:
+        num = sp.numer(sp.together(unfold(_doit_numeric_sums(sp.sympify(d).subs(fixed))).doit()))
+        roots = sp.Poly(sp.diff(num, x), x).real_roots() if num.has(x) else []
+    except (sp.PolynomialError, ValueError, TypeError, NotImplementedError):
+        return out
+    lo, hi = sp.Rational(str(dom.lo)), sp.Rational(str(dom.hi))
+    for r in roots[:12]:
+        for digits in (2, 4, 8, 16):
+            q = sp.Rational(round(sp.Float(r.evalf(digits + 5)) * 10**digits), 10**digits)
+            if lo <= q <= hi:
+                out.append({**env, str(x): q})
+    return out
+
+
+def _relation_refuted(claim: Any, d: sp.Expr, strict: bool, seed: int,
+                      sides: tuple[Any, Any] | None = None) -> Outcome | None:
     """REFUTED where the difference ``d`` of a relation's sides is exactly ``< 0`` (``<= 0``
     if strict) at a sample point (exact rationals: the simple fractions ``0, 1, 1/2, 1/3 ...``
-    of each interval first, then seeded samples), else None."""
+    of each interval first, then seeded samples, then points near the minima of ``d`` in the
+    interval variable), else None.  The counterexample gives both sides' values."""
     rng = random.Random(f"{seed}:{claim.id}")
-    for env in simple_points(claim, numcheck.samples(claim.symbols, rng, 40)):
+    envs = simple_points(claim, numcheck.samples(claim.symbols, rng, 40))
+    envs += [p for env in envs[:3] for p in _near_minima(claim, d, env)]
+
+    def value(e: Any, pt: dict[Any, Any]) -> Any:
+        return sp.sympify(unfold(_doit_numeric_sums(sp.sympify(e).subs(pt)))).doit()
+
+    for env in envs:
         pt = {s: sp.Rational(str(env[str(s)])) for s in sp.sympify(d).free_symbols
               if str(s) in env and not isinstance(env[str(s)], tuple)}
         try:
-            val = sp.sympify(unfold(_doit_numeric_sums(sp.sympify(d).subs(pt)))).doit()
+            val = value(d, pt)
         except (ValueError, TypeError, ZeroDivisionError):
             continue
         if val.is_Rational and (val < 0 or strict and val == 0):
+            cex: dict[str, Any] = {str(k): str(v) for k, v in pt.items()}
+            try:
+                a, b = (value(s, pt) for s in sides) if sides else (None, None)
+            except (ValueError, TypeError, ZeroDivisionError):
+                a = b = None
+            if a is not None and a.is_Rational and b.is_Rational:
+                cex.update({"lhs": str(a), "rhs": str(b)})
+            else:
+                cex["difference"] = str(val)
             return Outcome(REFUTED, "exact evaluation over Q at a sample point",
-                           f"the relation fails: the difference of the sides is {val}",
-                           counterexample={**{str(k): str(v) for k, v in pt.items()},
-                                           "difference": str(val)})
+                           "the relation fails there", counterexample=cex)
     return None
 
 
@@ -917,8 +1005,12 @@ class _RelationMixin(_NumericMixin):
     def exact(self, claim: Any, max_n: int, rng: random.Random) -> Outcome:
         d = self.expression() if hasattr(self, "expression") else self.expr
         out = _guard(lambda: _relation_refuted(claim, d, getattr(self, "strict", False),
-                                               rng.randrange(10**9)), "exact evaluation")
+                                               rng.randrange(10**9), getattr(self, "sides", None)),
+                     "exact evaluation")
         if out is not None:
+            if out.status == REFUTED:
+                self.refuting = ({k: v for k, v in (out.counterexample or {}).items()
+                                  if k not in ("lhs", "rhs", "difference")},)
             return out
         return _guard(lambda: super(_RelationMixin, self).exact(claim, max_n, rng),
                       "exact evaluation")
@@ -929,6 +1021,27 @@ class UserSign(_RelationMixin, Sign):
 
     def prove(self, claim: Any) -> Outcome:
         return _guard(lambda: Sign.prove(self, claim), "Bernstein sign certificate")
+
+
+class UserSquares(_RelationMixin, Squares):
+    """:class:`Squares` for a user's relation whose difference is a constant times a square."""
+
+    def prove(self, claim: Any) -> Outcome:
+        return _guard(lambda: Squares.prove(self, claim), "sum of squares")
+
+
+def _as_square(d: sp.Expr) -> tuple[sp.Expr, sp.Expr] | None:
+    """``(c, q)`` with ``d = c q^2``, ``c > 0`` a number and ``q`` a polynomial, else None (the
+    search's guess; the kernel checks the identity)."""
+    try:
+        c, factors = sp.factor_list(sp.expand(unfold(d)))
+    except (sp.PolynomialError, ValueError, TypeError):
+        return None
+    if not (c.is_Rational and c > 0 and factors and all(e % 2 == 0 for _, e in factors)):
+        return None
+    if not all(f.is_polynomial() for f, _ in factors):
+        return None
+    return c, sp.Mul(*[f ** (e // 2) for f, e in factors])
 
 
 class UserNonneg(_RelationMixin, NonnegProduct):
@@ -1007,7 +1120,9 @@ def finish_record(claim: Claim, rec: dict[str, Any]) -> dict[str, Any]:
         rec["derivation"] = claim.extra["derivation"]
         rec["step"] = list(claim.extra["step"])
     if rec["verdict"] in ("REFUTED", "CONFLICT", "UNKNOWN"):
-        rec["difference"] = difference(claim, rec.get("counterexample"))
+        # where a side is undefined, a difference of the sides means nothing
+        undefined = "undefined" in (rec.get("counterexample") or {})
+        rec["difference"] = None if undefined else difference(claim, rec.get("counterexample"))
     rec["localized"] = localize(claim, rec)
     return rec
 
@@ -1073,7 +1188,7 @@ def localize(claim: Claim, rec: dict[str, Any]) -> str:
         text += f" (expected {rec['expected_verdict']})"
     if rec["verdict"] in ("PROVED_GENERAL", "PROVED_FIXED"):  # how, and on what domain
         rng = rec.get("fixed_range") if rec["verdict"] == "PROVED_FIXED" else None
-        method = (rec.get("method") or "proved").split(", ")[0]
+        method = (rec.get("method") or "proved").split(", ")[0].replace(" ( > 0)", "")
         text += f"; {method}" + (f" ({', '.join(rng)})" if rng else "")
         text += f"; on {domain_text(claim)}" if domain_text(claim) else ""
     cex = rec.get("counterexample")
