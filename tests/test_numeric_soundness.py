@@ -23,6 +23,7 @@ from casteljau.runner.certify import _Evaluator, certify
 from casteljau.runner.cli import main
 from casteljau.runner.engine import Config, run_claim
 from casteljau.runner.lang import exprparse as ep
+from casteljau.runner.lang import methods, numeric_side
 from casteljau.runner.lang import userclaims as uc
 from casteljau.strategies import numcheck
 from casteljau.strategies.core import TermIdentity
@@ -81,7 +82,7 @@ def test_false_identity_far_above_the_bound_still_disagrees():
     with mpmath.workdps(50):
         lhs, rhs, scale = numcheck.sides(claim.numeric, ns_at({"x": Fraction(187, 3), "n": 6}))
         assert numcheck.error(lhs, rhs, scale) > tol  # 1e-20 against 1e-40 * ~1e16
-    out = uc.numeric_check(claim, 50, 7)
+    out = numeric_side.numeric_check(claim, 50, 7)
     assert out is not None and out.ok is False
     res = results(VARIANCE_SYMBOLS, body)["variance"]
     assert res.verdict.value not in PROVED_VERDICTS
@@ -186,7 +187,7 @@ def test_no_sample_point_is_not_an_agreement():
 def test_user_claim_undefined_everywhere_has_no_numeric_agreement():
     claim = doc('t = { type = "real", min = "0", max = "1" }',
                 '[[claim]]\nid = "u"\nlhs = "1/(t - t)"\nrhs = "2/(t - t)"\n').claims[0]
-    out = uc.numeric_check(claim, 50, 7)
+    out = numeric_side.numeric_check(claim, 50, 7)
     assert out is not None and out.ok is False and out.points == 0
     assert "no sample point" in out.reason
 
@@ -195,10 +196,10 @@ def test_user_claim_undefined_everywhere_has_no_numeric_agreement():
 def test_empty_sums_are_zero_in_the_symbolic_expansion():
     j, k = sp.symbols("j k", integer=True)
     x = sp.Symbol("x", real=True)
-    assert uc._doit_numeric_sums(sp.Sum(x**j, (j, 3, 0))) == 0  # Karr: -x - x**2
+    assert methods._doit_numeric_sums(sp.Sum(x**j, (j, 3, 0))) == 0  # Karr: -x - x**2
     # an inner range that is empty for some values of the outer variable
-    assert sp.expand(uc._doit_numeric_sums(sp.Sum(sp.Sum(x**k, (k, j, 1)), (j, 0, 3)))) == 1 + 2 * x
-    assert sp.expand(uc._doit_numeric_sums(sp.Sum(x**j * k, (j, 0, 1), (k, 0, 2)))) == 3 + 3 * x
+    assert sp.expand(methods._doit_numeric_sums(sp.Sum(sp.Sum(x**k, (k, j, 1)), (j, 0, 3)))) == 1 + 2 * x
+    assert sp.expand(methods._doit_numeric_sums(sp.Sum(x**j * k, (j, 0, 1), (k, 0, 2)))) == 3 + 3 * x
 
 
 def test_empty_sum_claims_in_continuous_symbols():
@@ -314,9 +315,12 @@ def test_integer_positions_in_latex_and_derivations_are_checked():
 
 
 def test_integer_expressions_remain_accepted():
+    # the integer expressions in a number claim, the summation bound in a point claim (a point
+    # equal to a number is a file error of its own)
     d = doc(SYMS5, '[[claim]]\nid = "c"\nlhs = "binomial(2*n, n) + factorial(n**2) + binomial(n, 4/2)'
-                   ' + Sum(b[j + 1], (j, 0, Sum(k, (k, 0, n))))"\nrhs = "1"\n')
-    assert len(d.claims) == 1
+                   '"\nrhs = "1"\n[[claim]]\nid = "p"\nlhs = "Sum(b[j + 1], (j, 0, Sum(k, (k, 0, n))))"'
+                   '\nrhs = "b[0]"\n')
+    assert len(d.claims) == 2
 
 
 SHADOW_SYMBOLS = ('t = { type = "real", min = "0", max = "1" }\nn = { type = "integer", min = "1" }\n'
@@ -355,4 +359,4 @@ def test_nested_sums_over_the_same_name_shadow():
     e = ep.to_sympy(ast, {"n": n})
     assert len({v for s in e.atoms(sp.Sum) for v in s.variables}) == 2
     assert nexpr.evaluate(ast, {"n": 3}) == 0 + 1 + 3 + 6
-    assert uc._doit_numeric_sums(e.subs(n, 3)) == 10
+    assert methods._doit_numeric_sums(e.subs(n, 3)) == 10
