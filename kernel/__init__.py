@@ -12,8 +12,22 @@ Layers, each testable alone: :mod:`.terms` (the language), :mod:`.polytope` (int
 cell), :mod:`.blocks` (sums over control points), :mod:`.check` (certificates).
 """
 
-from .check import FIXED, GENERAL, NONE, REFUTED, Judgement, Statement, check, peeled, reduced, telescoped
+from .check import (
+    FIXED,
+    GENERAL,
+    NONE,
+    REFUTED,
+    Judgement,
+    Statement,
+    check,
+    inducted,
+    merged,
+    peeled,
+    reduced,
+    telescoped,
+)
 from .terms import Undefined, Unsupported, from_json, from_sympy
 
-__all__ = ["check", "peeled", "reduced", "telescoped", "Judgement", "Statement", "from_json",
-           "from_sympy", "Undefined", "Unsupported", "GENERAL", "FIXED", "REFUTED", "NONE"]
+__all__ = ["check", "inducted", "merged", "peeled", "reduced", "telescoped", "Judgement",
+           "Statement", "from_json", "from_sympy", "Undefined", "Unsupported", "GENERAL", "FIXED",
+           "REFUTED", "NONE"]

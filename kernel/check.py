@@ -27,6 +27,17 @@ The kernel checks, with exact arithmetic only, a certificate of one of these kin
     a definition ``lhs`` (``rhs`` is 1): at every integer point with unbounded integers ``<= N``
     it is linear in the control points with no point-free part, its weights sum to 1, and the
     points it uses are exactly the listed net of that point (an index shift is refuted).
+``{"kind": "peel", "ends": ["first" | "last" | "none", ...], "then": cert}``
+    the sums (pre-order) with their first or last term split off (each certified nonempty).
+``{"kind": "telescope", "G": term, "step": cert, "ends": cert}``
+    ``sum_{v=lo}^{hi} body = rhs`` with ``hi >= lo - 1``: ``body = G(v) - G(v+1)`` on the range
+    and ``G(lo) - G(hi+1) = rhs``; or, when ``lhs`` is not one sum, the sums of ``lhs - rhs`` over
+    one range merged (:func:`merged`: coefficients defined everywhere) and ``G(lo) - G(hi+1) + rest
+    = 0``.
+``{"kind": "induction", "var": n, "from": a, "p"?: term, "q"?: term, "base": cert, "step": cert}``
+    with ``f = lhs - rhs``: ``f = 0`` at ``n = a`` and ``p f(n+1) = q f(n)`` for ``n >= a``, where
+    the domain is ``n >= a`` over the constraints without ``n``, ``p >= 1`` is affine and ``q``
+    defined everywhere (:func:`inducted`); both parts proved for all values.
 ``{"kind": "all", "parts": [...]}``
     a conjunction: the weakest part decides.
 ``{"kind": "instances", "range": text, "parts": [{"at": {...}, "statement": ..., "cert"?}]}``
@@ -349,13 +360,108 @@ def peeled(st: Statement, ends: Any) -> tuple[Statement, list[str]]:
     return out, used
 
 
+def _total(t: Term, cell: P.Cell) -> bool:
+    """A term defined at every point of ``cell``: numbers, symbols, sums and products of such,
+    powers to an integer-valued index form that the cell certifies ``>= 0`` or of a nonzero
+    number, and binomials and Bernstein polynomials of integer-valued index forms (0 outside
+    their range)."""
+    ints = frozenset(cell.variables)
+
+    def whole(f: Term) -> P.Lin | None:
+        try:
+            a = affine(f, ints)
+        except LeafFail:
+            return None
+        return a if all(c.denominator == 1 for c in (*a[0].values(), a[1])) else None
+
+    tag = t[0]
+    if tag in ("num", "sym"):
+        return True
+    if tag in ("add", "mul"):
+        return all(_total(a, cell) for a in t[1])
+    if tag == "pow":
+        e = whole(t[2])
+        if e is None:
+            return False
+        if t[1][0] == "num" and t[1][1] != 0:
+            return True
+        return cell.implies(e) and _total(t[1], cell)
+    if tag == "binom":
+        return whole(t[1]) is not None and whole(t[2]) is not None
+    if tag == "bern":
+        return whole(t[1]) is not None and whole(t[2]) is not None and _total(t[3], cell)
+    return False
+
+
+def merged(st: Statement) -> tuple[str, Term, Term, Term, Term]:
+    """``lhs - rhs`` as ``sum_{v=lo}^{hi} body + rest``: every top-level sum over the bounds of the
+    first one (equal as affine forms) merged summand by summand, each times its coefficient (a
+    term outside the sum defined everywhere, :func:`_total`, naming no summation variable); the other
+    sums and terms are the rest.  Returns ``(v, lo, hi, body, rest)``."""
+    ints = frozenset(st.ints)
+    parts: list[tuple[Term, Term]] = []
+
+    def outer(u: Term) -> bool:  # a sum reached through additions and products
+        return u[0] == "sum" or u[0] in ("add", "mul") and any(outer(a) for a in u[1])
+
+    def split(t: Term, c: Term) -> None:
+        if t[0] == "add":
+            for a in t[1]:
+                split(a, c)
+            return
+        at = [k for k, a in enumerate(t[1]) if outer(a)] if t[0] == "mul" else []
+        if len(at) == 1:  # c * (other factors) * (a sum, or terms with sums: distributed)
+            c = mul(c, *(a for k, a in enumerate(t[1]) if k != at[0]))
+            if t[1][at[0]][0] in ("add", "mul"):
+                split(t[1][at[0]], c)
+            else:
+                parts.append((c, t[1][at[0]]))
+        else:
+            parts.append((c, t))
+
+    split(st.lhs, num(1))
+    split(st.rhs, num(-1))
+    cell = st.cell()
+    first = next((t for c, t in parts if t[0] == "sum" and _total(c, cell)), None)
+    if first is None:
+        raise Unsupported("no sum to merge")
+    v = first[2]
+    try:
+        span = (affine(first[3], ints), affine(first[4], ints))
+    except LeafFail as exc:
+        raise Unsupported("a summation bound that is not affine") from exc
+    body: list[Term] = []
+    rest: list[Term] = []
+    for c, t in parts:
+        same = t[0] == "sum" and _total(c, cell) and not free(c) & {v, t[2]}
+        if same:
+            try:
+                same = (affine(t[3], ints), affine(t[4], ints)) == span
+            except LeafFail:
+                same = False
+        if same and t[2] != v and v in free(t[1]) | bound(t[1]):  # renaming must not capture
+            same = False
+        if same:
+            body.append(mul(c, t[1] if t[2] == v else subst(t[1], {t[2]: ("sym", v)})))
+        else:
+            rest.append(mul(c, t))
+    return v, first[3], first[4], add(*body), add(*rest)
+
+
 def telescoped(st: Statement, G: Term) -> tuple[Statement, Statement]:
     """The two statements of ``sum_{v=lo}^{hi} body = rhs`` by telescoping with ``G``: the step
     ``body = G(v) - G(v+1)`` for ``lo <= v <= hi`` and the ends ``G(lo) - G(hi+1) = rhs``; the
-    domain must give ``hi >= lo - 1`` (an empty sum is 0 = G(lo) - G(lo))."""
-    if st.rels or st.lets or st.lhs[0] != "sum":
-        raise Unsupported("a telescoping certificate needs lhs = one sum (no relations)")
-    _, body, v, lo, hi = st.lhs
+    domain must give ``hi >= lo - 1`` (an empty sum is 0 = G(lo) - G(lo)).  When ``lhs`` is not
+    one sum, the sums of ``lhs - rhs`` over one range are merged first (:func:`merged`): the step
+    is then their merged summand, and the ends ``G(lo) - G(hi+1) + rest = 0``."""
+    if st.rels or st.lets:
+        raise Unsupported("a telescoping certificate needs a statement without relations")
+    if st.lhs[0] == "sum":
+        _, body, v, lo, hi = st.lhs
+        rest, rhs = None, st.rhs
+    else:
+        v, lo, hi, body, rest = merged(st)
+        rhs = num(0)
     if v in st.ints or v in dict(st.reals) or bound(G) & (free(lo) | free(hi) | {v}):
         raise Unsupported(f"the summation variable '{v}' clashes with a name of the statement")
     ints = frozenset(st.ints)
@@ -368,9 +474,51 @@ def telescoped(st: Statement, G: Term) -> tuple[Statement, Statement]:
     V = ("sym", v)
     step = Statement(body, add(G, neg(subst(G, {v: add(V, num(1))}))), (*st.ints, v),
                      (*st.cons, add(V, neg(lo)), add(hi, neg(V))), st.reals, st.hyps)
-    ends = Statement(add(subst(G, {v: lo}), neg(subst(G, {v: add(hi, num(1))}))), st.rhs,
-                     st.ints, st.cons, st.reals, st.hyps)
+    ends = add(subst(G, {v: lo}), neg(subst(G, {v: add(hi, num(1))})))
+    ends = Statement(ends if rest is None else add(ends, rest), rhs, st.ints, st.cons, st.reals,
+                     st.hyps)
     return step, ends
+
+
+def inducted(st: Statement, var: str, start: Term, p: Term = ("num", Fraction(1)),
+             q: Term = ("num", Fraction(1))) -> tuple[Statement, Statement]:
+    """The base and the step of an induction on the integer ``var`` from ``start`` (affine in the
+    other integers, integer-valued): with ``f = lhs - rhs``, the base ``f = 0`` at ``var = start``
+    and the step ``p f(var + 1) = q f(var)`` for ``var >= start``, written
+    ``p lhs(var+1) + q rhs = p rhs(var+1) + q lhs``.  ``p`` is affine in the integers and ``>= 1``
+    on the domain, ``q`` defined everywhere (:func:`_total`), so ``f(start) = 0`` gives
+    ``f = 0`` for every ``var >= start``.  The domain must be ``var >= start`` over the
+    constraints without ``var`` (each other constraint on ``var`` implied by these)."""
+    if st.rels or st.lets:
+        raise Unsupported("an induction needs a statement without relations or definitions")
+    ints = frozenset(st.ints)
+    names = bound(st.lhs) | bound(st.rhs)
+    if var not in ints or var in names or free(start) & names:
+        raise Unsupported(f"'{var}' is not a free index of the statement (or would be captured)")
+    if any(var in free(h) for h in st.hyps) or free(q) & names or free(p) & names:
+        raise Unsupported("a hypothesis on the induction variable, or a bad multiplier")
+    try:
+        a = affine(start, ints - {var})
+        pf = affine(p, ints)
+    except LeafFail as exc:
+        raise Unsupported("a start or a multiplier p that is not affine in the integers") from exc
+    if any(c.denominator != 1 for c in (*a[0].values(), a[1])):
+        raise Unsupported("a start that is not integer-valued")
+    cell = st.cell()
+    low = P.add(P.lin({var: 1}), P.scale(a, -1))
+    keep = [c for c, f in zip(st.cons, cell.ineqs, strict=True) if not f[0].get(var)]
+    dom = P.Cell(st.ints, tuple(f for f in cell.ineqs if not f[0].get(var)) + (low,))
+    if not cell.implies(low) or not all(dom.implies(f) for f in cell.ineqs):
+        raise Unsupported(f"the domain is not {var} >= {show(start)} over the other constraints")
+    if not dom.implies(P.add(pf, P.lin(const=-1))) or not _total(q, dom):
+        raise Unsupported("the multiplier p is not shown >= 1, or q defined, on the domain")
+    up = {var: add(("sym", var), num(1))}
+    base = Statement(subst(st.lhs, {var: start}), subst(st.rhs, {var: start}),
+                     tuple(x for x in st.ints if x != var), tuple(keep), st.reals, st.hyps)
+    step = Statement(add(mul(p, subst(st.lhs, up)), mul(q, st.rhs)),
+                     add(mul(p, subst(st.rhs, up)), mul(q, st.lhs)), st.ints,
+                     (*keep, add(("sym", var), neg(start))), st.reals, st.hyps)
+    return base, step
 
 
 def bound(t: Term) -> set[str]:
@@ -785,6 +933,8 @@ def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] |
         if st is not None and st.lets and kind != "exact":
             return fail("definitions (lets) only in an exact identity")
         if kind == "all":
+            if st is not None and any(p.get("statement") is not None for p in cert["parts"]):
+                return fail("a conjunction for a given statement whose parts bring their own")
             parts = [check(st if p.get("statement") is None else Statement.from_json(p["statement"]),
                            p["cert"], premises) for p in cert["parts"]]
             if not parts:
@@ -828,6 +978,20 @@ def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] |
             low = min(js, key=lambda x: _RANK.get(x.level, 0))
             return _j(low.level, "telescoping: the step and the ends, each by its certificate",
                       checked=low.checked)
+        if kind == "induction":
+            if st is None:
+                return fail("an induction certificate needs a statement")
+            one = to_json(num(1))
+            start = validate(from_json(cert["from"]))
+            base, step = inducted(st, str(cert["var"]), start,
+                                  validate(from_json(cert.get("p", one))),
+                                  validate(from_json(cert.get("q", one))))
+            js = [check(base, cert.get("base"), premises), check(step, cert.get("step"), premises)]
+            if not all(x.level == GENERAL for x in js):
+                return fail("induction: " + "; ".join(f"{w}: {x.detail}" for w, x in zip(
+                    ("base", "step"), js, strict=True) if x.level != GENERAL))
+            return _j(GENERAL, f"induction on {cert['var']} from {show(start)}: the base "
+                      "and the step, each by its certificate", checked=js[1].checked)
         if kind == "instances":
             parts = cert.get("parts") or []
             if not parts:
@@ -882,4 +1046,5 @@ def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] |
         return fail(f"certificate rejected: {type(exc).__name__}: {exc}")
 
 
-__all__ = ["Judgement", "Statement", "check", "reduced", "GENERAL", "FIXED", "REFUTED", "NONE", "show"]
+__all__ = ["Judgement", "Statement", "check", "inducted", "merged", "reduced", "GENERAL", "FIXED",
+           "REFUTED", "NONE", "show"]

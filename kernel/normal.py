@@ -202,9 +202,7 @@ class Normalizer:
         tag = t[0]
         if tag == "num":
             if t[1] == 0:
-                if m < 0:
-                    raise LeafFail("division by 0")
-                nt.zero = True
+                self._vanishes(m, "division by 0")
             else:
                 nt.coeff *= t[1] ** m
             return
@@ -283,9 +281,7 @@ class Normalizer:
             zero = self.cell.implies(below) or (self.cell.implies(above) and (
                 tag != "sbinom" or self.cell.implies(a)))
             if zero:
-                if m < 0:
-                    raise LeafFail("division by a binomial that is 0")
-                nt.zero = True
+                self._vanishes(m, "division by a binomial that is 0")
                 return
             if not self.cell.implies(b) and not self.cell.implies(below):
                 raise NeedSplit(b, f"{tag} lower index {P.show(b)} may be negative")
@@ -346,12 +342,18 @@ class Normalizer:
                 return
             if self.cell.implies(P.add(d, P.lin(const=-1))) or self.cell.implies(
                     P.add(P.scale(d, -1), P.lin(const=-1))):
-                if m < 0:
-                    raise LeafFail("division by a Kronecker delta that is 0")
-                nt.zero = True
+                self._vanishes(m, "division by a Kronecker delta that is 0")
                 return
             self.sign(d, "Kronecker delta")  # raises a split request
         raise LeafFail(f"{tag} is not a factor of a hypergeometric term")
+
+    def _vanishes(self, m: int, why: str) -> None:
+        """A factor whose value is 0, to the power ``m``: 0 for ``m >= 1``, 1 for ``m = 0``
+        (``0^0 = 1``), undefined (a failure) for ``m < 0``."""
+        if m < 0:
+            raise LeafFail(why)
+        if m > 0:
+            self.nt.zero = True
 
     def _holds(self, c: Term) -> bool:
         """Whether a condition holds on the whole cell (False: fails on the whole cell); a
@@ -495,6 +497,26 @@ def terms_vanish(terms: list[Term], cell: P.Cell, reals: dict[str, RealDomain],
     nts = [nt for nt in (nz.normal(t) for t in terms) if not nt.zero]
     if not nts:
         return "every term is 0"
+    # terms whose powers of a base differ by a non-constant exponent (t^0 beside t^(n+1)), or
+    # whose factorials of one class have different net multiplicities, are not written over one
+    # common factor: each such group must vanish alone (sufficient for the sum)
+    groups: dict[tuple, list[Normal]] = {}
+    keys = sorted(set().union(*(nt.powers.keys() for nt in nts)), key=repr)
+    for nt in nts:
+        exps = [nt.powers.get(key, (None, P.lin()))[1] for key in keys]
+        net: dict[tuple, int] = {}
+        for f, m in nt.facts:
+            net[_key(f)] = net.get(_key(f), 0) + m
+        sig = (tuple((tuple(sorted(e[0].items())), e[1] - math.floor(e[1])) for e in exps),
+               tuple(sorted((c, m) for c, m in net.items() if m)))
+        groups.setdefault(sig, []).append(nt)
+    for group in groups.values():
+        _vanish(nz, group)
+    return f"{len(nts)} term(s) cancel" + (f" in {len(groups)} groups" if len(groups) > 1 else "")
+
+
+def _vanish(nz: Normalizer, nts: list[Normal]) -> None:
+    """The normal terms ``nts`` (powers of a base differing by integers) sum to 0 over Q."""
     ctx, gens = nz.ctx, dict(zip(nz.names, nz.ctx.gens(), strict=True))
 
     def linpoly(f: P.Lin) -> flint.fmpq_mpoly:
@@ -560,7 +582,6 @@ def terms_vanish(terms: list[Term], cell: P.Cell, reals: dict[str, RealDomain],
         total += prod
     if not total.is_zero():
         raise LeafFail(f"the terms do not cancel: remainder {str(total)[:120]}")
-    return f"{len(nts)} term(s) cancel"
 
 
 def _has_point(t: object) -> bool:

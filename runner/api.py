@@ -15,7 +15,7 @@ without ``eval`` exactly as in a claim file), check them with the project's engi
 ...     print(r.id, r.verdict.value, r.ok)
 mynotes:pascal PROVED_GENERAL True
 mynotes:unity/step1->2 PROVED_GENERAL True
-mynotes:unity/step2->3 PROVED_FIXED True
+mynotes:unity/step2->3 PROVED_GENERAL True
 
 A mistake is a :class:`~casteljau.runner.lang.userclaims.ClaimFileError` when the claims are built
 (by :meth:`Notes.document` or :meth:`Notes.check`); a false step is a result with

@@ -130,7 +130,8 @@ def build_parser() -> argparse.ArgumentParser:
     st.add_argument("rest", nargs=argparse.REMAINDER)
 
     sub.add_parser("recheck", add_help=False,
-                   help="re-check every certificate of a results file with the kernel alone")
+                   help="re-check every certificate of a results file with the kernel alone "
+                        "(RESULTS.json [--jobs N], default: the number of CPUs)")
     show = sub.add_parser("show", help="run one claim and print its statement and evidence")
     show.add_argument("id", help="claim id")
     knobs(show)

@@ -412,6 +412,23 @@ def _cofactors_json(st: Any, cofactors: list | None) -> list | None:
     return [kernel_bridge.to_json_term(c) for c in cofactors]
 
 
+def _method_of(cert: Any) -> str:
+    """The kernel's method for all n, named from the certificate's kind."""
+    kind = cert.get("kind") if isinstance(cert, dict) else None
+    if kind == "induction":
+        return (f"induction on {cert.get('var')} (the base: {_method_of(cert.get('base'))}; the "
+                f"step: {_method_of(cert.get('step'))})")
+    if kind == "peel":
+        return "end terms split off the sums, then " + _method_of(cert.get("then"))
+    if kind == "telescope":
+        return "telescoping sum (the summand and the ends by covers)"
+    if kind == "ideal":
+        return "cofactors of the relations, then " + _method_of(cert.get("then"))
+    if kind == "exact":
+        return "exact rational-function identity"
+    return "cover of the index domain, normal forms, remainder 0 over Q"
+
+
 def kernel_outcomes(st: Any, cfg: Config, rec: dict[str, Any], cofactors: list | None = None,
                     hint: Any = None) -> tuple[Outcome, Outcome]:
     """The kernel's general proof (or refutation) and its fixed check of one statement (under
@@ -426,8 +443,8 @@ def kernel_outcomes(st: Any, cfg: Config, rec: dict[str, Any], cofactors: list |
     fixed, fj = fixed_check(st, cfg, _cofactors_json(st, cofactors))
     rec["exact"] = {"cert": fixed, **_judgement_json(fj), "seconds": round(time.perf_counter() - t1, 4)}
     if gj.level == kernel.GENERAL:
-        general = Outcome(PROVED, "kernel: " + ("exact rational-function identity" if not st.ints
-                          else "cover of the index domain, normal forms, remainder 0 over Q"),
+        general = Outcome(PROVED, "kernel: " + (_method_of(cert) if st.ints else
+                                                "exact rational-function identity"),
                           gj.detail, checked=list(gj.checked))
     elif gj.level == kernel.REFUTED:
         general = Outcome(FAILED, "kernel refutation", gj.detail)

@@ -553,11 +553,12 @@ def _cofactors_by_degree(N: sp.Expr, rels: list[sp.Expr], gens: tuple, slack: in
 
 
 def general(st: Statement, seconds: float = 60.0, cofactors: list | None = None,
-            hint: Any = None) -> tuple[dict[str, Any] | None, Any]:
+            hint: Any = None, induct: int = 0) -> tuple[dict[str, Any] | None, Any]:
     """(certificate, judgement) of the kernel's general route for ``st``; relations with index
     symbols need the ``cofactors`` (SymPy, from the strategy's search): the difference is then
     proved like any statement.  ``hint(st, seconds)`` is a strategy's own certificate search
-    (e.g. a telescoping one from the author's ``G``), tried first."""
+    (e.g. a telescoping one from the author's ``G``), tried first.  Where no cover is found, an
+    induction on the degree (:mod:`.induction`; ``induct`` is the depth of nested ones)."""
     if hint is not None:
         try:
             cert = hint(st, seconds)
@@ -620,6 +621,11 @@ def general(st: Statement, seconds: float = 60.0, cofactors: list | None = None,
         got = _peeled_cover(st, seconds)
         if got is not None:
             return got
+        from casteljau.strategies.induction import induction_certificate
+
+        ind = induction_certificate(st, min(seconds / 2, 30.0), induct)
+        if ind is not None:
+            return ind, check(st, ind)
     try:
         cells = failed or [st.cell()]
         ref = search_refutation(st, cells)
@@ -668,12 +674,14 @@ def telescope_certificate(st: Statement, G: Any, seconds: float) -> dict[str, An
     return {"kind": "telescope", "G": to_json(g), "step": certs[0], "ends": certs[1]}
 
 
-def _peeled_cover(st: Statement, seconds: float) -> tuple[dict[str, Any], Any] | None:
-    """A cover of ``st`` with the sums of Bernstein polynomials at 0 or 1 split at that end."""
+def _peeled_cover(st: Statement, seconds: float, choose: Any = _end_at
+                  ) -> tuple[dict[str, Any], Any] | None:
+    """A cover of ``st`` with sums split at an end: by default those of Bernstein polynomials at
+    0 or 1 at that end; ``choose`` is a list of ends (pre-order) or a function of a sum."""
     from casteljau.kernel import peeled
 
     try:
-        st2, ends = peeled(st, _end_at)
+        st2, ends = peeled(st, choose)
         if set(ends) <= {"none"}:
             return None
         cover, _ = search_cover(st2, seconds)

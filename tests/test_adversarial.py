@@ -47,7 +47,7 @@ TRUE_IDS = sorted(c["id"] for c in CORPUS if c["expect"] == "proved")
 PROVED = ("PROVED_GENERAL", "PROVED_FIXED")
 #: the class files (loadcrash.claims.toml is a small extra class: the loader's crash)
 CLASS_FILES = ("cases", "domain", "poles", "undefined", "empty", "vacuous", "large", "tolerance",
-               "crash", "bernstein", "compound", "hard", "far")
+               "crash", "bernstein", "compound", "hard", "far", "induction")
 
 
 # -- the corpus itself (fast) -----------------------------------------------------------------

@@ -158,6 +158,9 @@ def test_recheck_reads_only_the_kernel(tmp_path):
     assert out.returncode == 1 and "x:2" in out.stdout
     f.write_text("{")
     assert subprocess.run([sys.executable, "-m", "casteljau.kernel.recheck", str(f)]).returncode == 2
+    from casteljau.kernel.recheck import main
+
+    assert main([str(f), "--jobs", "0"]) == 2 and main(["--jobs=2"]) == 2
 
 
 def H(lhs, rhs, hyps, ints=(), cons=(), reals=()):
@@ -525,6 +528,14 @@ def test_recheck_fails_a_proved_record_without_a_kernel_proof():
     lines, _ = recheck([fine, untrusted, weaker, missing])
     assert sorted(line.split(":")[0] + ":" + line.split(":")[1] for line in lines) == [
         "x:2", "x:3", "x:4"]
+    # in worker processes: the same lines, and a deduction from a premise that fails its own
+    # re-check fails too (it is checked again with that failure, not with the file's verdict)
+    deduced = {"id": "x:5", "verdict": "PROVED_GENERAL", "kernel": {"general": {
+        "cert": {"kind": "deduction", "premises": ["x:2"], "assumed": []}, "level": "general",
+        "premises": {"x:2": "PROVED_GENERAL"}}}}
+    one, n1 = recheck([fine, untrusted, weaker, missing, deduced])
+    two, n2 = recheck([fine, untrusted, weaker, missing, deduced], jobs=2)
+    assert one == two and n1 == n2 and any(line.startswith("x:5") for line in two)
 
 
 def test_a_definition_is_an_affine_combination_of_exactly_its_net():
@@ -552,3 +563,26 @@ def test_a_definition_is_an_affine_combination_of_exactly_its_net():
     half = cert(net)
     half["net"] = half["net"][:2]  # a degree without its net is not checked, never passed
     assert check(st, half).level == NONE
+
+
+def test_a_conjunction_for_a_statement_never_brings_its_own():
+    # a part's statement would be checked instead of the claim's: 1 = 2 "proved" by 1 = 1
+    false = S(sp.Integer(1), sp.Integer(2))
+    true = S(sp.Integer(1), sp.Integer(1)).to_json()
+    forged = {"kind": "all", "parts": [{"statement": true, "cert": {"kind": "exact"}}]}
+    assert check(false, forged).level == NONE
+    assert check(None, forged).level == GENERAL  # a claim made of its parts states them itself
+
+
+def test_a_zero_factor_to_the_power_zero_is_one():
+    # 0^0 = 1 (the project's convention), also for a binomial or a delta that is 0: never 0
+    n_ = ("sym", "n")
+    zero = ("num", Fraction(0))
+    for z in (("num", Fraction(0)), ("binom", n_, ("num", Fraction(-1))),
+              ("delta", n_, ("add", (n_, ("num", Fraction(1)))))):
+        one = ("pow", z, ("num", Fraction(0)))
+        wrong = Statement(("mul", (one, n_)), zero, ("n",), (n_,))
+        right = Statement(("mul", (one, n_)), n_, ("n",), (n_,))
+        assert check(wrong, {"kind": "cover", "trees": {"": ["leaf"]}}).level != GENERAL, z
+        assert general(wrong).level != GENERAL, z
+        assert general(right).level == GENERAL, z

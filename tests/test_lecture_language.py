@@ -289,11 +289,10 @@ def test_misuse_is_one_located_line(body: str, extra: str, message: str) -> None
 
 # -- the lecture files ----------------------------------------------------------------------------
 LECTURES = sorted(EXAMPLES.glob("[1-5]-*.claims.toml"))
-#: the claims of the lecture files proved only for fixed degrees (the reason: the kernel has no
-#: induction over n yet; a composition B(j, n, c t); a trinomial sum), or numeric only
-FIXED = {"bernstein-basis:unity", "bezier-curves:linear-precision",
-         "elevation-subdivision:subdivision-left", "elevation-subdivision:subdivision-right",
-         "triangular-patches:unity", "triangular-patches:edge"}
+#: the claims of the lecture files proved only for fixed degrees (the reason: a composition
+#: B(j, n, c t); a trinomial sum, whose inner range grows with n too), or numeric only
+FIXED = {"elevation-subdivision:subdivision-left", "elevation-subdivision:subdivision-right",
+         "triangular-patches:unity"}
 NUMERIC = {"triangular-patches:nonnegative"}
 
 

@@ -63,8 +63,8 @@ def test_example_file() -> None:
     assert res["mynotes:recursion-n0"].verdict.value == "REFUTED"
     assert res["mynotes:curve-endpoint"].verdict.value == "PROVED_GENERAL"
     assert res["mynotes:unity/step1->2"].verdict.value == "PROVED_GENERAL"
-    # the binomial theorem with symbolic n: no general method applies, exact for n <= max_n
-    assert res["mynotes:unity/step2->3"].verdict.value == "PROVED_FIXED"
+    # the binomial theorem with symbolic n: by the kernel's induction on n (a telescoping step)
+    assert res["mynotes:unity/step2->3"].verdict.value == "PROVED_GENERAL"
     assert all(r.ok for r in res.values())
 
 
@@ -169,8 +169,8 @@ rhs = "t - t**2"
 expect = "proved_general"
 [[claim]]
 id = "c"
-lhs = "Sum(binomial(n, j), (j, 0, n))"
-rhs = "2**n"
+lhs = "Sum(binomial(n, j)*binomial(n, i - j), (j, 0, n))"
+rhs = "binomial(2*n, i)"
 expect = "proved_general"
 """
     res = check(text)

@@ -20,7 +20,7 @@ from casteljau.model.claim import (
     Verdict,
     awaiting_kernel,
 )
-from casteljau.strategies.core import IndexInequality, SumIdentity
+from casteljau.strategies.core import IndexInequality, SumIdentity, TermIdentity
 from casteljau.strategies.per_degree import (
     PerDegree,
     numeric_pairs,
@@ -139,15 +139,13 @@ CLAIMS: list[Claim] = [
           where="lastnost ohranjanja premic (3.15)",
           statement=sp.Eq(sp.Sum(j / n * bern(j, n, t), (j, 0, n)), t, evaluate=False),
           symbols={n: Natural(1), t: Interval(0, 1)},
-          strategy=Argued(Deduction((f"{KEY}:eq3.15",),
-                                    "the second coordinate is f by definition; the first is sum (j/n) "
-                                    "B_j^n(t) = t, linear precision (3.15)"),
-                          PerDegree(lambda nn: [(sp.Add(*[sp.Rational(q, nn) * B(q, nn, t)
-                                                          for q in range(nn + 1)]), t)],
-                                    "sum (j/n) B_j^n(t) = t at each n", lo=1)),
+          strategy=TermIdentity(sp.Sum(j / n * bern(j, n, t), (j, 0, n)), t, LinearDomain((n,), [n - 1]),
+                                (t,)),
           numeric=lambda S: (mpmath.fsum(mpmath.mpf(q) / S.n * nm.bernstein(q, S.n, S.t)
                                          for q in range(S.n + 1)), S.t), expect=Verdict.PROVED_GENERAL,
-          uses=(f"{KEY}:eq3.15",)),
+          uses=(f"{KEY}:eq3.15",),
+          note="The second coordinate is f by definition; the first, sum (j/n) B_j^n(t) = t (linear "
+               "precision, (3.15)), is proved for all n by the kernel's induction on n."),
     claim(label="eq3.38/interval",
           title="over [a, b] the abscissae of the control points are a + (i/n)(b - a)", section=S313,
           printed="after (3.38)", where="abscise kontrolnih točk enake a + i/n (b - a)",

@@ -17,7 +17,7 @@ from casteljau.model.claim import (
     Points,
     Verdict,
 )
-from casteljau.strategies.core import SumIdentity, Telescoping
+from casteljau.strategies.core import SumIdentity, Telescoping, TermIdentity
 from casteljau.strategies.per_degree import (
     PerDegree,
     numeric_pairs,
@@ -26,7 +26,7 @@ from casteljau.strategies.rational import Argued, Deduction
 from casteljau.symbolic.functions import bern
 from casteljau.symbolic.linear import LinearDomain
 
-from .ch3_rational_common import S314, B, bez, i_, nbez, npoints, pts, x_
+from .ch3_rational_common import S314, i_, npoints, pts, x_
 from .common import KEY, b, claim, j, n
 
 # == 3.14: integrals, Izrek 12 ================================================================
@@ -82,18 +82,6 @@ def _num_line1(rng: random.Random) -> list:
 def nb(S: Any, jj: int) -> Any:
     """The sample's control point b_j (first coordinate of a random net's row)."""
     return S.b[(jj, 0)][0]
-
-
-def _num_int(rng: random.Random) -> list:
-    cs = npoints(rng, rng.randint(1, 8))
-    nn = len(cs) - 1
-    return [(mpmath.quad(lambda z: nbez(cs, z), [0, 1]), mpmath.fsum(cs) / (nn + 1))]
-
-
-def _num_int_basis(rng: random.Random) -> list:
-    nn = rng.randint(0, 8)
-    return [(mpmath.quad(lambda z, i_=i_: nm.bernstein(i_, nn, z), [0, 1]), mpmath.mpf(1) / (nn + 1))
-            for i_ in range(nn + 1)]
 
 
 AP = sp.Sum(b[j], (j, 0, n)) / (n + 1)
@@ -183,34 +171,27 @@ CLAIMS: list[Claim] = [
     claim(label="eq3.41", title="(3.41): int_0^1 B_i^n(x) dx = 1/(n+1)", section=S314, printed="(3.41)",
           where="b_i = delta_ij",
           statement=sp.Eq(sp.Integral(bern(i_, n, x_), (x_, 0, 1)), 1 / (n + 1), evaluate=False),
-          symbols={n: Natural(0)},
-          strategy=Argued(Deduction((f"{KEY}:eq3.41/antiderivative", f"{KEY}:eq3.41/telescoping",
-                                     f"{KEY}:eq3.41/ends"),
-                                    "F(x) = (1/(n+1)) sum_{j=i+1}^{n+1} B_j^{n+1}(x) has F' = B_i^n "
-                                    "(eq3.41/antiderivative, eq3.41/telescoping), so int_0^1 B_i^n = "
-                                    "F(1) - F(0) = 1/(n+1) (eq3.41/ends)",
-                                    cited=("the fundamental theorem of calculus (for polynomials)",)),
-                          PerDegree(lambda nn: [(sp.integrate(sp.expand(B(ii, nn, x_)), (x_, 0, 1)),
-                                                 sp.Rational(1, nn + 1)) for ii in range(nn + 1)],
-                                    "exact polynomial integration for every i = 0..n",
-                                    numeric_pairs(_num_int_basis))), expect=Verdict.PROVED_GENERAL,
+          symbols={n: Natural(0), i_: IndexRange(0, n)},
+          strategy=TermIdentity(sp.Integral(bern(i_, n, x_), (x_, 0, 1)), 1 / (n + 1), D_NI, ()),
+          numeric=lambda S: (mpmath.quad(lambda z: nm.bernstein(S.i, S.n, z), [0, 1]),
+                             mpmath.mpf(1) / (S.n + 1)), expect=Verdict.PROVED_GENERAL,
           uses=(f"{KEY}:eq3.41/antiderivative", f"{KEY}:eq3.41/telescoping", f"{KEY}:eq3.41/ends"),
-          note="Exact integration at each fixed n for every i as the independent check."),
+          note="Proved for all n and 0 <= i <= n by the kernel's Beta integral of a Bernstein "
+               "polynomial (no theorem of calculus assumed). The printed route, F(x) = (1/(n+1)) "
+               "sum_{j=i+1}^{n+1} B_j^{n+1}(x) with F' = B_i^n and F(1) - F(0) = 1/(n+1), is "
+               "checked line by line in eq3.41/antiderivative, /telescoping and /ends."),
     claim(label="eq3.40", title="(3.40): lim A E^r P = int_0^1 sum b_j B_j^n = (1/(n+1)) sum b_j",
           section=S314, printed="(3.40)", where="lim A E^r P = integral",
           statement=sp.Eq(sp.Integral(sp.Sum(b[j] * bern(j, n, x_), (j, 0, n)), (x_, 0, 1)), AP,
-                          evaluate=False), symbols={n: Natural(0)},
-          strategy=Argued(Deduction((f"{KEY}:eq3.41", f"{KEY}:thm12/iterate", f"{KEY}:thm12/line2"),
-                                    "int_0^1 sum b_j B_j^n = sum b_j int_0^1 B_j^n (a finite sum) = "
-                                    "(1/(n+1)) sum b_j (eq3.41) = A P; the sequence A E^r P is constant, "
-                                    "equal to A E P = A P (thm12/iterate, Izrek 12), so its limit is A P",
-                                    cited=("the fundamental theorem of calculus (for polynomials), via "
-                                           "eq3.41",)),
-                          PerDegree(lambda nn: [(sp.integrate(sp.expand(bez(pts(nn + 1), x_)), (x_, 0, 1)),
-                                                 area(pts(nn + 1)))], "exact polynomial integration",
-                                    numeric_pairs(_num_int))), expect=Verdict.PROVED_GENERAL,
-          uses=(f"{KEY}:eq3.41", f"{KEY}:thm12/iterate"),
-          note="The limit needs no convergence theorem: A E^r P does not depend on r. The text "
+                          evaluate=False), symbols=NET1,
+          strategy=SumIdentity(sp.Integral(sp.Sum(b[j] * bern(j, n, x_), (j, 0, n)), (x_, 0, 1)), AP, ()),
+          numeric=lambda S: (mpmath.quad(lambda z: mpmath.fsum(nb(S, jj) * nm.bernstein(jj, S.n, z)
+                                                               for jj in range(S.n + 1)), [0, 1]),
+                             mpmath.fsum(nb(S, jj) for jj in range(S.n + 1)) / (S.n + 1)),
+          expect=Verdict.PROVED_GENERAL, uses=(f"{KEY}:eq3.41", f"{KEY}:thm12/iterate"),
+          note="The integral is proved for all n by the kernel (each B_j^n integrated exactly as a "
+               "Beta integral). The limit needs no convergence theorem: A E^r P does not depend on "
+               "r (thm12/iterate). The text "
                "orders (3.40) before (3.41) and derives (3.41) as a special case; here (3.41) is "
                "proved first (antiderivative) and (3.40) follows by linearity."),
 ]

@@ -56,9 +56,17 @@ def _m_num(q: int) -> Any:
     return val
 
 
-def _mline(*, q: int, label: str, where: str, expect: Verdict, general: bool = False) -> Claim:
+#: why a line proved for all n by induction is
+INDUCTION = ("Proved for all n >= i by the kernel's induction on n: the base n = i, and the step "
+             "p f(n+1) = q f(n) (p, q from B_i^{n+1}/B_i^n) with the range split off and the summands "
+             "telescoped by Gosper's certificate.")
+
+
+def _mline(*, q: int, label: str, where: str, expect: Verdict, general: bool = False,
+           note: str | None = None) -> Claim:
     """A line of the proof of Izrek 8; ``general``: the two sums agree summand by summand (the
-    kernel compares point-free sums with symbolic bounds term by term, for all n, i)."""
+    kernel compares point-free sums with symbolic bounds term by term, for all n, i); ``note``
+    says why a line is proved otherwise."""
     return claim(label=label, title=f"proof of Izrek 8, line {q} = line {q + 1}", section=S39,
                  printed="proof of Izrek 8", where=where, kind=Kind.IDENTITY, statement=eq(M8[q - 1], M8[q]),
                  symbols=SYM_M,
@@ -66,14 +74,16 @@ def _mline(*, q: int, label: str, where: str, expect: Verdict, general: bool = F
                                     param_domain=LinearDomain((n, i), [n, i, n - i]), grid=grid_ni()),
                  numeric=lambda S, q=q: (_m_num(q - 1)(S), _m_num(q)(S)),
                  expect=expect,
-                 note="Summand by summand: proved for all n and i by the kernel." if general else
+                 note=note if note is not None else
+                 "Summand by summand: proved for all n and i by the kernel." if general else
                       "A sum over monomials that does not agree summand by summand (a binomial "
                       "expansion, a reflection of the index) is outside the kernel's sum method; "
                       "exact for all n <= max_n and i <= n.")
 
 
 MATRIX = [
-    _mline(q=1, label="thm8/line2", where="binomial expansion of (1-t)^{n-i}", expect=Verdict.PROVED_FIXED),
+    _mline(q=1, label="thm8/line2", where="binomial expansion of (1-t)^{n-i}",
+           expect=Verdict.PROVED_GENERAL, note=INDUCTION),
     _mline(q=2, label="thm8/line3", where="t^i taken into the sum", general=True,
            expect=Verdict.PROVED_GENERAL),
     _mline(q=3, label="thm8/line4", where="re-indexed by j = n - k", expect=Verdict.PROVED_FIXED),
@@ -95,9 +105,8 @@ MATRIX = [
           statement=eq(M8[0], M8[5]), symbols=SYM_M,
           strategy=SumIdentity(M8[0], M8[5], (t,), params=(n, i), general=False,
                              param_domain=LinearDomain((n, i), [n, i, n - i]), grid=grid_ni()),
-          numeric=lambda S: (_m_num(0)(S), _m_num(5)(S)), expect=Verdict.PROVED_FIXED,
-          uses=("jaklic2013:thm8/line5",),
-          note="Exact for all n <= max_n, i <= n (sums of monomials are outside the sum prover)."),
+          numeric=lambda S: (_m_num(0)(S), _m_num(5)(S)), expect=Verdict.PROVED_GENERAL,
+          uses=("jaklic2013:thm8/line5",), note=INDUCTION),
 ]
 
 

@@ -84,13 +84,6 @@ BEZ = sp.Sum(b[j] * bern(j, n, t), (j, 0, n))
 NET = {b: Points(3), n: Natural(0), **T01}
 
 
-def _thm4_exact(deg: int) -> tuple[bool, dict | None]:
-    from casteljau.symbolic.exact import Exact
-
-    E = Exact((t,))
-    return E.equal(E.evaluate(SUM_N, {n: deg}), E.evaluate(sp.S.One, {})), {"n": deg}
-
-
 CLAIMS: list[Claim] = [
     claim(label="eq3.1", title="B_i^n(t) = binom(n, i) t^i (1-t)^(n-i)", section=SEC, printed="(3.1)",
           where="definition of B_i^n", kind=Kind.DEFINITION,
@@ -149,13 +142,12 @@ CLAIMS: list[Claim] = [
                "t B_{-1}^n - t B_{n+1}^n = 0 by (3.4). Not the printed binomial-theorem proof."),
     claim(label="thm4", title="Izrek 4, (3.5): sum_j B_j^n(t) = 1", section=SEC, printed="Izrek 4, (3.5)",
           where="partition of unity", statement=sp.Eq(SUM_N, 1), symbols={n: Natural(0), t: Real()},
-          strategy=Induction(premises=(_id("thm4/base"), _id("thm4/step")),
-                             argument="induction on n: base thm4/base; step thm4/step telescopes",
-                             cited=("telescoping of a finite sum, sum_{j=0}^{n+1} (G(j) - G(j+1)) = "
-                                    "G(0) - G(n+2), with G(0) = G(n+2) = 0 by (3.4) (not machine-checked)",),
-                             exact_fixed=_thm4_exact),
+          strategy=TermIdentity(SUM_N, sp.S.One, LinearDomain((n,), [n]), (t,)),
           numeric=lambda S: (sum(_bs(S.n, q, S.t) for q in range(S.n + 1)), mpmath.mpf(1)),
-          expect=Verdict.PROVED_GENERAL, uses=(_id("thm4/base"), _id("thm4/step"))),
+          expect=Verdict.PROVED_GENERAL, uses=(_id("thm4/base"), _id("thm4/step")),
+          note="Proved for all n by the kernel's own induction on n (base n = 0; the step's "
+               "summands telescoped by Gosper's G(j) = t B_{j-1}^n(t), as thm4/step states it). "
+               "Not the printed binomial-theorem proof."),
     claim(label="thm5/base", title="Izrek 5, base r = 0: b_i^0 = sum_{j=0}^0 b_{i+j} B_j^0 = b_i",
           section="3.2", printed="proof of Izrek 5", where="Za r = 0 enacba (3.8) velja po definiciji",
           statement=sp.Eq(sp.Sum(b[i + j] * bern(j, 0, t), (j, 0, 0)), b[i]),
@@ -449,15 +441,13 @@ CLAIMS += [
     claim(label="eq3.15", title="(3.15) linear precision: sum (j/n) B_j^n(t) = t", section="3.3",
           printed="(3.15)", where="Ohranjanje premic",
           statement=sp.Eq(sp.Sum(j / n * bern(j, n, t), (j, 0, n)), t), symbols={n: Natural(1), **T01},
-          strategy=Induction((_id("eq3.15/line2"), _id("thm4")),
-                             "termwise eq3.15/line2, then the shift j -> j+1 and sum_j B_j^{n-1} = 1 (thm4 "
-                             "at n - 1)",
-                             exact_fixed=lambda deg: (True, None) if deg == 0 else (Exact((t,)).equal(
-                                 Exact((t,)).evaluate(sp.Sum(j / n * bern(j, n, t), (j, 0, n)), {n: deg}),
-                                 Exact((t,)).evaluate(t, {})), {"n": deg})),
+          strategy=TermIdentity(sp.Sum(j / n * bern(j, n, t), (j, 0, n)), t,
+                                LinearDomain((n,), [n - 1]), (t,)),
           numeric=lambda S: (sum(mpmath.mpf(q) / S.n * _bs(S.n, q, S.t) for q in range(S.n + 1)), S.t),
           expect=Verdict.PROVED_GENERAL, uses=(_id("eq3.15/line2"), _id("thm4")),
-          note="n >= 1 (j/n); the exact check skips n = 0."),
+          note="n >= 1 (j/n). Proved for all n by the kernel's own induction on n; the printed "
+               "argument (termwise eq3.15/line2, the shift j -> j+1, thm4 at n - 1) is kept in "
+               "`uses`."),
     claim(label="dB/line1",
           title="d/dt B_i^n = binom(n,i) i t^(i-1)(1-t)^(n-i) - binom(n,i) t^i (n-i) "
                 "(1-t)^(n-i-1)", section="3.3", printed="Psevdo-lokalni nadzor",

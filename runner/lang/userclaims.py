@@ -926,8 +926,12 @@ def difference(claim: Claim, cex: dict[str, Any] | None) -> str | None:
         if cex:
             env = {s: sp.Integer(cex[str(s)]) for s in (lhs - rhs).free_symbols
                    if s.is_integer and isinstance(cex.get(str(s)), int)}
-            if env:
-                dd = simple((lhs - rhs).subs(env).doit())
+            at = (lhs - rhs).subs(env)
+            reversed_range = any(  # SymPy's Karr convention would give a sum over hi < lo - 1
+                (lim[2] - lim[1]).is_number and lim[2] - lim[1] < -1
+                for s in at.atoms(sp.Sum) for lim in s.limits)
+            if env and not reversed_range:
+                dd = simple(at.doit())
                 if dd is not None:
                     return sp.sstr(dd) + " at " + ", ".join(f"{k} = {v}" for k, v in env.items())
     except Exception:  # noqa: BLE001 - a display aid only

@@ -866,3 +866,35 @@ w("adv-far:p-pole", Pt(p=F(1)), lambda P: dv(P.p, P.p - 1) * (P.p - 1), lambda P
 w("adv-far:t-pole-points", Pt(n=0, t=F(1, 3), b={0: 1}),
   lambda P: dv(S(lambda j: P.b[j] * B(j, P.n, P.t), 0, P.n) * (3 * P.t - 1), 3 * P.t - 1),
   lambda P: S(lambda j: P.b[j] * B(j, P.n, P.t), 0, P.n))
+
+# ---- adv-induct (induction.claims.toml) ----
+w("adv-induct:alt-n0", Pt(n=0), lambda P: S(lambda k: pw(-1, k) * C(P.n, k), 0, P.n), lambda P: 0)
+w("adv-induct:bern-tail-n0", Pt(n=0, t=h), lambda P: S(lambda j: B(j, P.n, P.t), 1, P.n),
+  lambda P: 1 - pw(1 - P.t, P.n) + pw(0, P.n) * P.t)
+w("adv-induct:upto-n-minus-1", Pt(n=0), lambda P: S(lambda k: C(P.n, k), 0, P.n - 1),
+  lambda P: pw(2, P.n))
+w("adv-induct:upper-summation-from-i1", Pt(n=0, i=0),
+  lambda P: S(lambda k: C(k, P.i), P.i + 1, P.n), lambda P: C(P.n + 1, P.i + 1))
+w("adv-induct:fact-ratio-n1", Pt(n=0),
+  lambda P: S(lambda k: dv(fact(P.n), fact(k) * fact(P.n - k)), 0, P.n + 1), lambda P: pw(2, P.n))
+w("adv-induct:gauss-cubic", Pt(n=3), lambda P: S(lambda k: k, 0, P.n),
+  lambda P: dv(P.n * (P.n + 1), 2) + dv(P.n * (P.n - 1) * (P.n - 2), 6))
+w("adv-induct:past12-two-power", Pt(n=13), lambda P: S(lambda k: C(P.n, k), 0, P.n),
+  lambda P: pw(2, P.n) - C(P.n, 13))
+w("adv-induct:past12-pole-telescope", Pt(n=14),
+  lambda P: S(lambda k: dv(1, (k - 15) * (k - 14)), 0, P.n), lambda P: -F(1, 15) - dv(1, P.n - 14))
+w("adv-induct:past12-cancel-pole20", Pt(n=20),
+  lambda P: S(lambda k: dv(1, k - 20) + 1, 0, P.n) - S(lambda k: dv(1, k - 20), 0, P.n),
+  lambda P: P.n + 1)
+w("adv-induct:past12-shrinking", Pt(n=13), lambda P: S(lambda k: 1, 0, 11 - P.n), lambda P: 12 - P.n)
+w("adv-induct:geom-pole-x1", Pt(n=0, x=F(1)), lambda P: S(lambda k: pw(P.x, k), 0, P.n),
+  lambda P: dv(1 - pw(P.x, P.n + 1), 1 - P.x))
+w("adv-induct:neg-gauss-karr", Pt(n=-2), lambda P: S(lambda k: k, 0, P.n),
+  lambda P: dv(P.n * (P.n + 1), 2))
+w("adv-induct:n-as-sum-var-wrong", Pt(n=1), lambda P: S(lambda m: m, 0, P.n),
+  lambda P: P.n * (P.n + 1))
+w("adv-induct:shadow-mixed", Pt(n=1, i=1, x=F(0)),
+  lambda P: S(lambda j: C(P.n, j) * pw(P.x, j), 0, P.n) * pw(P.x, P.i), lambda P: pw(1 + P.x, P.n))
+w("adv-induct:capture-names-wrong", Pt(n=1),
+  lambda P: S(lambda j: j, 0, P.n) + S(lambda l: S(lambda j: P.n * l, 0, l), 0, P.n),
+  lambda P: S(lambda j: j, 0, P.n) + S(lambda l: S(lambda j: P.n * j, 0, l), 0, P.n))
