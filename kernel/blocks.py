@@ -141,7 +141,7 @@ def pieces(t: Term) -> list[Piece]:
         for a in t[1]:
             out = [(u1 + u2, f1 + f2) for (u1, f1), (u2, f2) in product(out, pieces(a))]
         return out
-    if tag == "pow" and t[2][0] == "num" and t[2][1].denominator == 1 and 0 <= t[2][1] <= 12 \
+    if tag == "pow" and t[2][0] == "num" and t[2][1].denominator == 1 and 1 <= t[2][1] <= 12 \
             and _has(t[1], {"add", "sum"}):
         return pieces(("mul", (t[1],) * int(t[2][1])))
     if tag == "sum":

@@ -347,6 +347,8 @@ def peeled(st: Statement, ends: Any) -> tuple[Statement, list[str]]:
         cell = P.Cell(base.variables + tuple(w for w, _, _ in ctx), base.ineqs + tuple(
             g for w, a, b in ctx for g in (P.add(P.lin({w: 1}), P.scale(a, -1)),
                                           P.add(b, P.lin({w: -1})))))
+        if any(c.denominator != 1 for f in (lo_f, hi_f) for c in (*f[0].values(), f[1])):
+            raise Unsupported("a summation bound that is not integer-valued")
         if not cell.implies(P.add(hi_f, P.scale(lo_f, -1))):
             raise Unsupported(f"the sum over {v} may be empty: it has no {end} term")
         if bound(body) & (free(lo) | free(hi)):
@@ -360,6 +362,13 @@ def peeled(st: Statement, ends: Any) -> tuple[Statement, list[str]]:
     return out, used
 
 
+def _whole(f: Term, ints: frozenset[str]) -> P.Lin | None:
+    """``f`` as an affine form with integer coefficients and constant (integer-valued at every
+    integer point), else None; :class:`LeafFail` if it is not affine."""
+    a = affine(f, ints)
+    return a if all(c.denominator == 1 for c in (*a[0].values(), a[1])) else None
+
+
 def _total(t: Term, cell: P.Cell) -> bool:
     """A term defined at every point of ``cell``: numbers, symbols, sums and products of such,
     powers to an integer-valued index form that the cell certifies ``>= 0`` or of a nonzero
@@ -369,10 +378,9 @@ def _total(t: Term, cell: P.Cell) -> bool:
 
     def whole(f: Term) -> P.Lin | None:
         try:
-            a = affine(f, ints)
+            return _whole(f, ints)
         except LeafFail:
             return None
-        return a if all(c.denominator == 1 for c in (*a[0].values(), a[1])) else None
 
     tag = t[0]
     if tag in ("num", "sym"):
@@ -427,9 +435,11 @@ def merged(st: Statement) -> tuple[str, Term, Term, Term, Term]:
         raise Unsupported("no sum to merge")
     v = first[2]
     try:
-        span = (affine(first[3], ints), affine(first[4], ints))
+        span = (_whole(first[3], ints), _whole(first[4], ints))
     except LeafFail as exc:
         raise Unsupported("a summation bound that is not affine") from exc
+    if None in span:
+        raise Unsupported("a summation bound that is not integer-valued")
     body: list[Term] = []
     rest: list[Term] = []
     for c, t in parts:
@@ -466,9 +476,12 @@ def telescoped(st: Statement, G: Term) -> tuple[Statement, Statement]:
         raise Unsupported(f"the summation variable '{v}' clashes with a name of the statement")
     ints = frozenset(st.ints)
     try:
-        gap = P.add(P.add(affine(hi, ints), P.scale(affine(lo, ints), -1)), P.lin(const=1))
+        lo_f, hi_f = _whole(lo, ints), _whole(hi, ints)
     except LeafFail as exc:
         raise Unsupported("a summation bound that is not affine") from exc
+    if lo_f is None or hi_f is None:
+        raise Unsupported("a summation bound that is not integer-valued")
+    gap = P.add(P.add(hi_f, P.scale(lo_f, -1)), P.lin(const=1))
     if not st.cell().implies(gap):
         raise Unsupported("the domain does not give hi >= lo - 1")
     V = ("sym", v)
@@ -519,6 +532,25 @@ def inducted(st: Statement, var: str, start: Term, p: Term = ("num", Fraction(1)
                      add(mul(p, subst(st.rhs, up)), mul(q, st.lhs)), st.ints,
                      (*keep, add(("sym", var), neg(start))), st.reals, st.hyps)
     return base, step
+
+
+def _real_binders(st: Statement) -> set[str]:
+    """The real variables of the integrals, substitutions and derivatives of ``st``."""
+    out: set[str] = set()
+
+    def go(t: Any) -> None:
+        if not isinstance(t, tuple) or not t or not isinstance(t[0], str):
+            return
+        if t[0] in ("int", "at", "diff"):
+            out.add(t[2])
+        for a in t[1:]:
+            if isinstance(a, tuple):
+                for b in (a if a and not isinstance(a[0], str) else (a,)):
+                    go(b)
+
+    for t in (st.lhs, st.rhs, *st.hyps, *st.rels):
+        go(t)
+    return out
 
 
 def bound(t: Term) -> set[str]:
@@ -930,6 +962,8 @@ def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] |
     ``seconds`` is the budget of a top-level fixed check (its judgement's ``max_n`` is reached)."""
     try:
         kind = cert.get("kind") if isinstance(cert, dict) else None
+        if st is not None and _real_binders(st) & set(st.ints):
+            return fail("an integral, substitution or derivative in a variable named like an index")
         if st is not None and st.lets and kind != "exact":
             return fail("definitions (lets) only in an exact identity")
         if kind == "all":

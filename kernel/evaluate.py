@@ -456,6 +456,8 @@ class Evaluator:
         if tag == "undef":
             raise Undefined("no case of a case distinction applies")
         if tag == "int":  # a polynomial in var, integrated exactly, between two polynomials
+            if t[2] in env:
+                raise Unsupported(f"an integral over '{t[2]}', the name of an index")
             f, a, b = self.val(t[1], env), self.val(t[3], env), self.val(t[4], env)
             var = t[2]
             if var not in self.gens or self.names.index(var) in {
@@ -468,6 +470,8 @@ class Evaluator:
             ends = [[w.num / w.den if x == var else self.gens[x] for x in self.names] for w in (a, b)]
             return self._reduce(RF(g.compose(*ends[1]) - g.compose(*ends[0]), f.den))
         if tag == "at":  # the rational function f, then var := value (a polynomial)
+            if t[2] in env:
+                raise Unsupported(f"a substitution for '{t[2]}', the name of an index")
             f, w = self.val(t[1], env), self.val(t[3], env)
             if t[2] not in self.reals or not w.den.is_constant():
                 raise Unsupported(f"a substitution for '{t[2]}' (a real symbol, by a polynomial)")

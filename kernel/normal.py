@@ -213,7 +213,9 @@ class Normalizer:
         if tag == "pow":
             e = t[2]
             if e[0] == "num" and e[1].denominator == 1:
-                self.walk(t[1], m * int(e[1]))
+                if e[1] <= 0:  # base^e is defined only where the base is (and, for e < 0, != 0):
+                    self._defined(t[1], -1 if e[1] < 0 else 1)  # a product of exponents
+                self.walk(t[1], m * int(e[1]))                  # would forget that
                 return
             self._power(t[1], P.scale(affine(e, self.ints), m))
             return
@@ -347,6 +349,16 @@ class Normalizer:
             self.sign(d, "Kronecker delta")  # raises a split request
         raise LeafFail(f"{tag} is not a factor of a hypergeometric term")
 
+    def _defined(self, t: Term, m: int) -> None:
+        """``t`` to the power ``m`` (1 or -1) is defined on the cell (or a split is asked for);
+        its normal form is discarded."""
+        keep = self.nt
+        self.nt = Normal()
+        try:
+            self.walk(t, m)
+        finally:
+            self.nt = keep
+
     def _vanishes(self, m: int, why: str) -> None:
         """A factor whose value is 0, to the power ``m``: 0 for ``m >= 1``, 1 for ``m = 0``
         (``0^0 = 1``), undefined (a failure) for ``m < 0``."""
@@ -441,8 +453,18 @@ def _lin_term(f: P.Lin) -> Term:
     return ("add", (("num", f[1]), *(("mul", (("num", c), ("sym", v))) for v, c in sorted(f[0].items()))))
 
 
+def _inside(t: Term, var: str, m: dict[str, Term]) -> dict[str, Term]:
+    """The substitution under a binder of ``var`` (sum, product, integral, value at a point):
+    ``var`` is not substituted there, and a value naming ``var`` would be captured (refused)."""
+    inner = {k: v for k, v in m.items() if k != var and k in free(t)}
+    if any(var in free(v) for v in inner.values()):
+        raise Unsupported(f"a substitution that '{var}' would capture")
+    return inner
+
+
 def subst(t: Term, m: dict[str, Term]) -> Term:
-    """Substitute terms for free symbols (bound variables are never substituted)."""
+    """Substitute terms for free symbols (bound variables are never substituted, and a value
+    that a binder would capture is :class:`Unsupported`)."""
     tag = t[0]
     if tag == "sym":
         return m.get(t[1], t)
@@ -452,14 +474,14 @@ def subst(t: Term, m: dict[str, Term]) -> Term:
         return ("pt", t[1], tuple(subst(i, m) for i in t[2]))
     if tag in ("add", "mul"):
         return (tag, tuple(subst(a, m) for a in t[1]))
-    if tag in ("sum", "prod"):
-        inner = {k: v for k, v in m.items() if k != t[2]}
-        return (tag, subst(t[1], inner), t[2], subst(t[3], m), subst(t[4], m))
+    if tag in ("sum", "prod", "int"):
+        return (tag, subst(t[1], _inside(t[1], t[2], m)), t[2], subst(t[3], m), subst(t[4], m))
+    if tag == "at":  # f with the real symbol t[2] replaced by t[3]: t[2] is bound in f
+        return (tag, subst(t[1], _inside(t[1], t[2], m)), t[2], subst(t[3], m))
     if tag == "diff":
+        if t[2] in m:
+            raise Unsupported(f"a substitution for the variable of a derivative, '{t[2]}'")
         return (tag, subst(t[1], m), t[2], t[3] if isinstance(t[3], int) else subst(t[3], m))
-    if tag == "int":
-        inner = {k: v for k, v in m.items() if k != t[2]}
-        return (tag, subst(t[1], inner), t[2], subst(t[3], m), subst(t[4], m))
     return (tag, *(subst(a, m) for a in t[1:]))
 
 

@@ -586,3 +586,50 @@ def test_a_zero_factor_to_the_power_zero_is_one():
         assert check(wrong, {"kind": "cover", "trees": {"": ["leaf"]}}).level != GENERAL, z
         assert general(wrong).level != GENERAL, z
         assert general(right).level == GENERAL, z
+
+
+def test_forged_certificates_of_a_review_are_rejected():
+    """Six forgeries an independent review built against the kernel, one per class: a summation
+    bound that is not integer-valued (telescoping, merged), a value at a point mangled by
+    substitution (induction, peel), nested powers that lose a base's definedness, and an
+    integral over a variable named like an index."""
+    from casteljau.kernel import telescoped
+    from casteljau.kernel.terms import to_json
+
+    def q(a):
+        return ("num", Fraction(a))
+
+    N, V, X = ("sym", "n"), ("sym", "v"), ("sym", "x")
+    leaf = {"kind": "cover", "trees": {"": ["leaf"]}}
+    half = ("mul", (q(Fraction(1, 2)), N))
+    # sum_{v=n/2}^{n} 1 = n/2 + 1: no telescoping over a bound that is not an integer
+    st = Statement(("sum", q(1), "v", half, N), ("add", (half, q(1))), ("n",), (N,))
+    with pytest.raises(kb.Unsupported):
+        telescoped(st, ("mul", (q(-1), V)))
+    merged_st = Statement(("add", (("sum", q(1), "v", half, N), ("mul", (q(-1), half)))), q(1),
+                          ("n",), (N,))
+    cert = {"kind": "telescope", "G": to_json(("mul", (q(-1), V))), "step": leaf, "ends": leaf}
+    assert check(merged_st, cert).level == NONE
+    # at(x, x := 0) = x (0 = x): no substitution may turn the bound x into something else
+    at = ("at", X, "x", q(0))
+    st = Statement(at, X, ("n",), (N,), (("x", ("real",)),))
+    ind = {"kind": "induction", "var": "n", "from": to_json(q(0)), "q": to_json(q(0)),
+           "base": leaf, "step": leaf}
+    assert check(st, ind).level == NONE and check(st, leaf).level == NONE
+    peel = Statement(("sum", at, "k", q(0), N), ("add", (X, ("sum", at, "k", q(1), N))), ("n",),
+                     (N,), (("x", ("real",)),))
+    assert check(peel, {"kind": "peel", "ends": ["first", "none"], "then": {
+        "kind": "cover", "trees": {"": ["leaf"], "('sum', ('k',))": ["leaf"]}}}).level == NONE
+    # nested powers: (n^-1)^-1 = n at n = 0, (1/n)^0 = 1 at n = 0, fact(n - 1)^0 = 1 at n = 0
+    inv = ("pow", N, q(-1))
+    for lhs, rhs in ((("pow", inv, q(-1)), N), (("pow", inv, q(0)), q(1)),
+                     (("pow", ("fact", ("add", (N, q(-1)))), q(0)), q(1)),
+                     (("pow", ("pow", q(0), q(-1)), q(0)), q(1))):
+        nested = Statement(lhs, rhs, ("n",), (N,))
+        assert check(nested, leaf).level != GENERAL, lhs
+        assert general(nested).level != GENERAL, lhs
+    real = Statement(("pow", ("pow", X, q(-1)), q(-1)), X, (), (), (("x", ("real",)),))
+    assert check(real, {"kind": "exact"}).level != GENERAL
+    # int_0^1 n dn = n for 0 <= n <= 3: the integration variable is not the index n
+    st = Statement(("int", N, "n", q(0), q(1)), N, ("n",), (N, ("add", (q(3), ("mul", (q(-1), N))))))
+    assert check(st, {"kind": "fixed", "max_n": 3}).level == NONE
