@@ -41,8 +41,8 @@ def derive(t: Term, x: str) -> Term:
     ``e = 0``), ``dB_k^m = m (B_{k-1}^{m-1} - B_k^{m-1})`` (every integer k, m), sums summand by
     summand; anything else that depends on ``x`` is :class:`Unsupported`."""
     zero = ("num", Fraction(0))
-    if x not in free(t):
-        return zero
+    if x not in free(t):  # 0, defined only where t is: 0 * t (a number or a symbol is defined)
+        return zero if t[0] in ("num", "sym") else ("mul", (zero, t))
     tag = t[0]
     if tag == "sym":
         return ("num", Fraction(1))
@@ -56,6 +56,8 @@ def derive(t: Term, x: str) -> Term:
         return ("mul", (("dpow", t[1], t[2], ("num", Fraction(1))), derive(t[1], x)))
     if tag == "dpow" and x not in free(t[2]) and t[3][0] == "num":
         return ("mul", (("dpow", t[1], t[2], ("num", t[3][1] + 1)), derive(t[1], x)))
+    if tag == "if" and x not in free(t[1]):  # a case distinction on indices: case by case
+        return ("if", t[1], derive(t[2], x), derive(t[3], x))
     if tag == "bern" and x not in free(t[1]) | free(t[2]):
         k, m, y = t[1:]
         km1 = ("add", (k, ("num", Fraction(-1))))
@@ -134,12 +136,19 @@ def pieces(t: Term) -> list[Piece]:
     tag = t[0]
     if tag == "diff":
         return pieces(_derived(t))
-    if tag == "add":
-        return [p for a in t[1] for p in pieces(a)]
+    if tag == "add":  # the empty sum is 0
+        return [p for a in t[1] for p in pieces(a)] if t[1] else [([], [("num", Fraction(0))])]
     if tag == "mul":
         out: list[Piece] = [([], [])]
         for a in t[1]:
             out = [(u1 + u2, f1 + f2) for (u1, f1), (u2, f2) in product(out, pieces(a))]
+        if len(t[1]) > 1 and any(_has(a, {"sum"}) for a in t[1]):
+            # a factor times a sum that may be empty is still defined only where the factor is
+            # (0 times undefined is undefined): each factor's pieces times 0, checked on every
+            # cell where the factor's own ranges are not empty (points and numbers need none)
+            for a in t[1]:
+                out += [(u, [("num", Fraction(0)), *fs]) for u, fs in pieces(a)
+                        if any(f[0] not in ("pt", "num") for f in fs)]
         return out
     if tag == "pow" and t[2][0] == "num" and t[2][1].denominator == 1 and 1 <= t[2][1] <= 12 \
             and _has(t[1], {"add", "sum"}):

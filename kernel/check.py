@@ -162,6 +162,9 @@ class Statement:
                     len(d) == 3 and d[0] == "interval" and isinstance(d[1], Fraction)
                     and isinstance(d[2], Fraction) and d[1] <= d[2])):
                 raise Unsupported(f"bad domain for {n}: {d}")
+            if d[0] == "interval" and d[1] == d[2] and self.hyps:
+                raise Unsupported(f"a one-point interval for {n} beside hypotheses (a domain "
+                                  "they may leave empty: never vacuous)")
         return dict(self.reals)
 
     def cell(self, max_n: int | None = None) -> P.Cell:
@@ -183,7 +186,9 @@ class Statement:
 
 def _at(st: Statement, env: dict[str, int], ev: Evaluator) -> tuple[bool, dict[str, Any] | None]:
     """Both sides at one index point: (equal, counterexample); raises :class:`Excluded` where a
-    hypothesis is 0."""
+    hypothesis is 0.  Sides that differ as rational functions are a counterexample only with a
+    point of the domain where they differ (a region the kernel does not model has none):
+    without one, :class:`Unsupported`."""
     where: dict[str, Any] = dict(env)
     try:
         a, b = ev.values([st.lhs, st.rhs], env, st.lets)
@@ -192,6 +197,9 @@ def _at(st: Statement, env: dict[str, int], ev: Evaluator) -> tuple[bool, dict[s
     if a == b:
         return True, None
     names = ev.names
+    if any(d[0] == "region" for _, d in st.reals):
+        raise Unsupported("the sides differ as rational functions; no point of an unmodelled "
+                          "region is known where they differ")
     for k in range(60):  # a rational point where the two rational functions differ
         pt = {x: Fraction(((7 * k + 3 * j) % 23) + 1, 29 + k) for j, x in enumerate(names)}
         for x, d in st.reals:
@@ -203,7 +211,8 @@ def _at(st: Statement, env: dict[str, int], ev: Evaluator) -> tuple[bool, dict[s
         if ev.hyps_hold(pt) and va is not None and vb is not None and va != vb:
             shown = {x: str(v) for x, v in pt.items() if x in {n for n, _ in st.reals} or "[" in x}
             return False, {**where, **shown, "lhs": str(va), "rhs": str(vb)}
-    return False, {**where, "note": "the sides differ as rational functions"}
+    raise Unsupported("the sides differ as rational functions, but no point of the domain where "
+                      "they differ was found")
 
 
 def check_exact(st: Statement) -> Judgement:
@@ -548,7 +557,7 @@ def _real_binders(st: Statement) -> set[str]:
                 for b in (a if a and not isinstance(a[0], str) else (a,)):
                     go(b)
 
-    for t in (st.lhs, st.rhs, *st.hyps, *st.rels):
+    for t in (st.lhs, st.rhs, *st.hyps, *st.rels, *(d for _, d in st.lets)):
         go(t)
     return out
 
@@ -579,7 +588,7 @@ def check_ideal(st: Statement, cofactors: list[Any], then: Any = None) -> Judgem
         if not j.proved:
             return fail("the reduced statement lhs - sum c_k r_k = rhs: " + j.detail)
         return _j(j.level, f"lhs - rhs = sum of {len(cs)} cofactor(s) times the relations; the "
-                  f"difference: {j.detail}", checked=j.checked, max_n=j.max_n)
+                  f"difference: {j.detail}", checked=j.checked, max_n=j.max_n, assumed=j.assumed)
     ev = Evaluator(st.real_domains(), st.hyps)
     try:
         L, R, *rest = ev.values([st.lhs, st.rhs, *st.rels, *cs], {})
@@ -636,23 +645,44 @@ def walk_tree(tree: Any, cell: P.Cell, leaf: Any, depth: int = 0) -> int:
         return 1
     if tree[0] != "split" or len(tree) != 3 or not isinstance(tree[2], list) or len(tree[2]) != 2:
         raise LeafFail("malformed split tree")
-    f = lin_from_json(tree[1])
+    f = P.integral(lin_from_json(tree[1]))  # integer-valued: f <= -1 | f >= 0 loses no point
     below = cell.meet(P.add(P.scale(f, -1), P.lin(const=-1)))
     above = cell.meet(f)
     return walk_tree(tree[2][0], below, leaf, depth + 1) + walk_tree(tree[2][1], above, leaf, depth + 1)
 
 
-def real_hyps(st: Statement, reals: dict[str, RealDomain]) -> tuple:
-    """The hypotheses as polynomials in the real symbols (a cover reads no other kind)."""
-    from .terms import free
+def _on_indices(st: Statement, h: Term) -> bool:
+    return bool(free(h)) and free(h) <= set(st.ints) and not _has_point(h)
 
-    if not st.hyps:
+
+def real_hyps(st: Statement, reals: dict[str, RealDomain]) -> tuple:
+    """The hypotheses in the real symbols as polynomials (those on indices: ``index_hyps``)."""
+    rest = tuple(h for h in st.hyps if not _on_indices(st, h))
+    if not rest:
         return ()
-    if any(free(h) - set(reals) or _has_point(h) for h in st.hyps):
-        raise Unsupported("a cover with a hypothesis on indices or points")
-    ev = Evaluator(reals, st.hyps)
+    if any(free(h) - set(reals) or _has_point(h) for h in rest):
+        raise Unsupported("a cover with a hypothesis on indices and reals, or on points")
+    ev = Evaluator(reals, rest)
     ev.values([], {})
     return ev.hyp_polys
+
+
+def index_hyps(st: Statement) -> tuple[P.Lin, ...]:
+    """The hypotheses on indices alone, ``h != 0`` with ``h`` affine (scaled to be
+    integer-valued): the claim is made where each is nonzero."""
+    ints = frozenset(st.ints)
+    try:
+        return tuple(P.integral(affine(h, ints)) for h in st.hyps if _on_indices(st, h))
+    except LeafFail as exc:
+        raise Unsupported("a hypothesis on indices that is not affine") from exc
+
+
+def outside(excl: tuple[P.Lin, ...], leaf: Any) -> Any:
+    """``leaf`` for every cell but one on which an index hypothesis is 0 (no point of the
+    claim is there)."""
+    def go(cell: P.Cell) -> Any:
+        return None if any(cell.implies_eq(h) for h in excl) else leaf(cell)
+    return go
 
 
 def check_cover(st: Statement, trees: dict[str, Any], virtual: dict[str, Any] | None = None
@@ -668,302 +698,126 @@ def check_cover(st: Statement, trees: dict[str, Any], virtual: dict[str, Any] | 
     leaves = 0
     from .normal import terms_vanish
 
-    hyps = real_hyps(st, reals)
+    hyps, excl = real_hyps(st, reals), index_hyps(st)
     for fam in sorted(need):
         if fam == "":
-            leaves += walk_tree(trees[""], base, lambda c: terms_vanish(blocks.free_terms, c, reals,
-                                                                        hyps))
+            leaves += walk_tree(trees[""], base, outside(excl, lambda c: terms_vanish(
+                blocks.free_terms, c, reals, hyps)))
         else:
             cell = blocks.family_cell(fam, base)
-            leaves += walk_tree(trees[fam], cell, lambda c, f=fam: blocks.leaf(f, c, reals, hyps))
+            leaves += walk_tree(trees[fam], cell, outside(excl, lambda c, f=fam: blocks.leaf(
+                f, c, reals, hyps)))
     return _j(GENERAL, f"for all integer points of the domain: {leaves} cell(s), each rewrite "
                        "certified by exact elimination, the remainder 0 over Q",
               checked=("all " + ", ".join(params) if params else "all values",))
 
 
-def check_sign_product(cert: dict[str, Any]) -> Judgement:
-    """``expr >= 0`` for all integers ``ints`` with ``cons >= 0`` and ``var`` in [0, 1], where
-    ``expr`` is a product of factors each ``>= 0`` there: a number ``>= 0``, a binomial (0 outside
-    its range), a Bernstein polynomial at ``var``, ``var`` or ``1 - var`` to a power whose
-    exponent the domain gives ``>= 0``, a factorial or an affine index form the domain gives
-    ``>= 0``."""
-    x = str(cert["var"])
-    st = Statement(validate(from_json(cert["expr"])), num(0), tuple(map(str, cert["ints"])),
-                   tuple(validate(from_json(c)) for c in cert["cons"]))
-    cell, ints = st.cell(), frozenset(st.ints)
-    X, one_minus = ("sym", x), add(num(1), neg(("sym", x)))
-
-    def ok(f: Term) -> bool:
-        if f[0] == "mul":
-            return all(ok(g) for g in f[1])
-        if f[0] == "num":
-            return f[1] >= 0
-        if f in (X, one_minus):
-            return True
-        if f[0] in ("binom", "bern", "fact"):
-            idx = f[1:3] if f[0] != "fact" else f[1:2]
-            if any(not _integral_affine(a, ints) for a in idx):
-                return False
-            return (f[0] != "bern" or f[3] == X) and (
-                f[0] != "fact" or cell.implies(affine(f[1], ints)))
-        if f[0] == "pow":
-            return ok(f[1]) and f[1][0] != "num" and _integral_affine(f[2], ints) and \
-                cell.implies(affine(f[2], ints))
-        try:
-            return x not in free(f) and _integral_affine(f, ints) and cell.implies(affine(f, ints))
-        except (LeafFail, Unsupported):
-            return False
-
-    if not ok(st.lhs):
-        return fail("a factor not shown >= 0 on the domain")
-    return _j(GENERAL, f"a product of factors each >= 0 for {x} in [0, 1] on the index domain",
-              checked=("all values",))
-
-
-def _integral_affine(t: Term, ints: frozenset[str]) -> bool:
-    try:
-        f = affine(t, ints)
-    except LeafFail:
-        return False
-    return all(c.denominator == 1 for c in f[0].values()) and f[1].denominator == 1
-
-
-def check_nonneg(cert: dict[str, Any]) -> Judgement:
-    """Each polynomial ``>= 0`` on ``[0,1]^k`` (``box``) or on the triangle ``x, y >= 0, x + y <= 1``
-    (``simplex``, through ``y = (1 - x) s``, onto), for all positive ``positive`` parameters:
-    every Bernstein coefficient a polynomial in the parameters with nonnegative coefficients."""
-    from .evaluate import _bernstein_sign
-
-    box = [str(v) for v in cert.get("box") or []]
-    simplex = [str(v) for v in cert.get("simplex") or []]
-    positive = [str(v) for v in cert.get("positive") or []]
-    if bool(box) == bool(simplex) or (simplex and len(simplex) != 2):
-        return fail("a nonnegativity certificate needs a box or a triangle")
-    one = ("num", Fraction(1))
-    reals = {v: ("interval", Fraction(0), one[1]) for v in box + simplex}
-    reals |= {v: ("positive",) for v in positive}
-    terms = [validate(from_json(t)) for t in cert.get("terms") or []]
-    if not terms:
-        return fail("no polynomial (never vacuous)")
-    ev = Evaluator(reals)
-    for t in terms:
-        if simplex:
-            from .normal import subst
-
-            x, y = simplex
-            t = subst(t, {y: ("mul", (("add", (one, ("mul", (("num", Fraction(-1)), ("sym", x))))),
-                                      ("sym", y)))})
-        (v,) = ev.values([t], {})
-        if not v.den.is_constant() or v.den.leading_coefficient() <= 0:
-            return fail("not a polynomial")
-        used = [n for k, n in enumerate(ev.names) if n in reals and v.num.degrees()[k] > 0]
-        if v.num.is_zero():
-            continue
-        if not used:
-            if v.num.leading_coefficient() < 0:
-                return _j(REFUTED, "a negative constant", counterexample={"value": str(v.num)})
-            continue
-        if not _bernstein_sign(v.num, ev.names, reals, used, strict=False):
-            return fail(f"a Bernstein coefficient of {show(t)} is not >= 0")
-    region = f"[0,1]^{len(box)}" if box else "the triangle"
-    return _j(GENERAL, f"{len(terms)} polynomial(s) >= 0 on {region}: Bernstein coefficients >= 0",
-              checked=("all values",))
-
-
-def _sign_of(p: Any, ev: Evaluator, reals: dict[str, RealDomain], strict: bool, elevate: int
-             ) -> int:
-    """+1 / -1 if the polynomial ``p`` is > 0 / < 0 (``>= 0`` / ``<= 0`` unless strict) on the
-    box times the positive orthant (Bernstein coefficients), 0 if that is not shown."""
-    from .evaluate import _bernstein_sign
-
-    used = [x for k, x in enumerate(ev.names) if p.degrees()[k] > 0]
-    if any(x not in reals for x in used):
-        return 0
-    if not used:
-        if p.is_zero():
-            return 0 if strict else 1
-        return 1 if p.leading_coefficient() > 0 else -1
-    if strict:  # one strict sign; which one: the value at a point of the domain
-        if not _bernstein_sign(p, ev.names, reals, used, True, elevate):
-            return 0
-        pt = {x: Fraction(1, 2) if reals[x][0] == "interval" else Fraction(1) for x in used}
-        val = sample_value(RF(p, ev.ctx.constant(1)), ev.names, pt)
-        return 1 if val is not None and val > 0 else -1
-    for sgn in (1, -1):
-        if _bernstein_sign(sgn * p, ev.names, reals, used, False, elevate):
-            return sgn
-    return 0
-
-
-def check_sign(cert: dict[str, Any]) -> Judgement:
-    """``term >= 0`` (``> 0`` if ``strict``) for ``var`` in [0, 1] (``(0, 1)`` if ``open``: the
-    factors ``var^a (1 - var)^b`` of the numerator are split off) and all ``positive`` values:
-    the denominator of one strict sign, the numerator of the same sign (Bernstein coefficients,
-    after ``elevate`` degree elevations)."""
-    var, positive = str(cert["var"]), [str(p) for p in cert.get("positive") or []]
-    strict, opened, elevate = bool(cert.get("strict")), bool(cert.get("open")), int(cert.get("elevate", 0))
-    if not 0 <= elevate <= 8:
-        return fail("elevation between 0 and 8")
-    reals = {var: ("interval", Fraction(0), Fraction(1)), **{p: ("positive",) for p in positive}}
-    t = validate(from_json(cert["term"]))
-    ev = Evaluator(reals)
-    (v,) = ev.values([t], {})  # defined: every divisor nonzero on the domain
-    den_sign = _sign_of(v.den, ev, reals, True, elevate)
-    if den_sign == 0:
-        return fail("the denominator is not shown of one strict sign")
-    num = v.num * den_sign
-    x = ev.gens[var]
-    if opened:
-        for f in (x, 1 - x):
-            while not num.is_zero():
-                q, r = divmod(num, f)
-                if not r.is_zero():
-                    break
-                num = q
-    if _sign_of(num, ev, reals, strict, elevate) != 1:
-        return fail(f"the numerator is not shown {'>' if strict else '>='} 0 by its Bernstein "
-                    "coefficients")
-    where = f"{var} in {'(0, 1)' if opened else '[0, 1]'}" + (
-        f", {', '.join(positive)} > 0" if positive else "")
-    return _j(GENERAL, f"{show(t)} {'>' if strict else '>='} 0 for {where}: Bernstein coefficients",
-              checked=("all values",))
-
-
-def check_squares(cert: dict[str, Any]) -> Judgement:
-    """``sign * term = sum c_k q_k^2`` exactly, each ``c_k`` a polynomial in the ``positive``
-    parameters with nonnegative coefficients, hence ``sign * term >= 0`` everywhere; ``> 0`` if
-    ``strict`` and some ``c_k`` is nonzero with ``q_k`` a nonzero monomial in the parameters."""
-    positive = [str(p) for p in cert.get("positive") or []]
-    sign, strict = int(cert.get("sign", 1)), bool(cert.get("strict"))
-    if sign not in (1, -1):
-        return fail("sign must be 1 or -1")
-    t = validate(from_json(cert["term"]))
-    pairs = [(validate(from_json(c)), validate(from_json(q))) for c, q in cert["squares"]]
-    if not pairs:
-        return fail("no squares (never vacuous)")
-    from .terms import free
-
-    names = set(free(t)).union(*(free(c) | free(q) for c, q in pairs))
-    reals = {x: ("positive",) if x in positive else ("real",) for x in names}
-    ev = Evaluator(reals)
-    vals = ev.values([t, *[a for pq in pairs for a in pq]], {})
-    tv, rest = vals[0], vals[1:]
-    total = RF(ev.ctx.constant(0), ev.ctx.constant(1))
-    positive_term = False
-    for c, q in zip(rest[0::2], rest[1::2], strict=True):
-        if not (c.den.is_constant() and q.den.is_constant()):
-            return fail("cofactors and squares must be polynomials")
-        cn = c.num * c.den.leading_coefficient() ** -1
-        used = {ev.names[k] for k, d in enumerate(cn.degrees()) if d > 0}
-        if used - set(positive) or any(a < 0 for a in cn.coeffs()):
-            return fail("a coefficient is not a polynomial in the parameters with coefficients >= 0")
-        qn = q.num
-        qused = {ev.names[k] for k, d in enumerate(qn.degrees()) if d > 0}
-        if not cn.is_zero() and len(qn.coeffs()) == 1 and not qn.is_zero() and qused <= set(positive):
-            positive_term = True
-        total = RF(total.num * q.den ** 2 * c.den + c.num * q.num ** 2 * total.den,
-                   total.den * q.den ** 2 * c.den)
-    if not RF(sign * tv.num, tv.den) == total:
-        return fail("the squares do not add up to the term")
-    if strict and not positive_term:
-        return fail("no term is strictly positive")
-    return _j(GENERAL, f"{'' if sign > 0 else '-'}({show(t)}) is a sum of {len(pairs)} square(s) with "
-                       f"coefficients >= 0 in the parameters: {'> 0' if strict else '>= 0'}",
-              checked=("all values",))
-
-
-def check_maps(cert: dict[str, Any]) -> Judgement:
-    """Each piece of a map sends its part of the region (``[0,1]^k`` or the triangle ``x, y >= 0,
-    x + y <= 1``) into the target ``{constraints >= 0}``.  Pieces: ``nonzero`` (where a term is
-    nonzero), ``zero`` (where ``v = c``), or unconditional; ``free`` symbols range over [0, 1].
-    Whether the pieces cover the region (an unconditional piece, or ``nonzero = k (v - c)`` next
-    to the piece ``v = c``) is reported, and required with ``cover``.  On each piece every
-    constraint at the map is ``N / D`` with every divisor nonzero where the piece's hypothesis
-    holds and ``N * D >= 0`` by Bernstein coefficients; the triangle is reached from the square
-    by ``y = (1 - x) s`` (onto)."""
-    from .evaluate import _bernstein_sign
-    from .normal import subst
-
-    region = cert["region"]
-    box, simplex = [str(v) for v in region.get("box") or []], [str(v) for v in region.get("simplex") or []]
-    if bool(box) == bool(simplex) or (simplex and len(simplex) != 2):
-        return fail("a region is a box or a triangle")
-    tvars = [str(v) for v in cert["target"]["vars"]]
-    cons = [validate(from_json(g)) for g in cert["target"]["constraints"]]
-    pieces = cert.get("pieces") or []
-    if not pieces or not cons:
-        return fail("no pieces or no constraints (never vacuous)")
-    one, rv = ("num", Fraction(1)), box or simplex
-    unit = ("interval", Fraction(0), Fraction(1))
-    # coverage (reported: a claim may restrict itself to its pieces, as "x < 1: ...")
-    covers = True
-    if not any(not p.get("nonzero") and not p.get("zero") for p in pieces):
-        zeros = [(v, validate(from_json(c))) for p in pieces for v, c in (p.get("zero") or {}).items()]
-        ok = False
-        for p in pieces:
-            if not p.get("nonzero") or len(zeros) != len(pieces) - 1:
-                continue
-            ev = Evaluator({v: unit for v in rv})
-            (h,) = ev.values([validate(from_json(p["nonzero"]))], {})
-            for v, c in zeros:
-                (cv,) = ev.values([c], {})
-                if v in ev.gens and h.den.is_constant() and cv.den.is_constant() and not h.num.is_zero():
-                    lin = ev.gens[v] * cv.den - cv.num
-                    ok = ok or h.num * lin.leading_coefficient() == lin * h.num.leading_coefficient()
-        covers = ok
-    if cert.get("cover") and not covers:
-        return fail("the pieces are not shown to cover the region")
-    checked = 0
-    for p in pieces:
-        value = [validate(from_json(x)) for x in p["value"]]
-        if len(value) != len(tvars):
-            return fail("a value per target variable")
-        free = [str(v) for v in p.get("free") or []]
-        fix = {str(v): validate(from_json(c)) for v, c in (p.get("zero") or {}).items()}
-        hyp = [validate(from_json(p["nonzero"]))] if p.get("nonzero") else []
-        if set(fix) - set(rv) or (fix and hyp):
-            return fail("a zero piece fixes region variables only, with no other condition")
-        m: dict[str, Term] = dict(fix)
-        if simplex:  # y = (1 - x) s with s in [0, 1]; on x = c the same with x fixed
-            x, y = simplex
-            if y in fix:
-                x, y = y, x
-            if y in fix:
-                return fail("both triangle variables fixed")
-            s = f"{y}~s"
-            xt = fix.get(x, ("sym", x))
-            m[y] = ("mul", (("add", (one, ("mul", (("num", Fraction(-1)), xt)))), ("sym", s)))
-            vars_ = [v for v in (x, s) if v not in fix] + free
-        else:
-            vars_ = [v for v in box if v not in fix] + free
-        reals = {v: unit for v in vars_}
-        ev = Evaluator(reals, tuple(subst(h, m) for h in hyp))
-        for g in cons:
-            h = subst(subst(g, dict(zip(tvars, value, strict=True))), m)
-            (val,) = ev.values([h], {})  # divisors nonzero where the hypothesis holds
-            q = val.num * val.den
-            used = [v for k, v in enumerate(ev.names) if q.degrees()[k] > 0]
-            if set(used) - set(reals):
-                return fail(f"a constraint at the map depends on {sorted(set(used) - set(reals))}")
-            if q.is_zero() or (not used and q.leading_coefficient() >= 0):
-                checked += 1
-                continue
-            if not used or not _bernstein_sign(q, ev.names, reals, used, strict=False):
-                return fail(f"{show(g)} >= 0 at the map is not shown on a piece")
-            checked += 1
-    return _j(GENERAL, f"{len(pieces)} piece(s) ({'covering the region' if covers else 'each on its part'}"
-                       f"), {checked} constraint(s) >= 0 at the map: Bernstein coefficients",
-              checked=("all values",))
-
-
 def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] | None = None,
           seconds: float | None = None) -> Judgement:
     """The kernel's judgement of ``cert`` for ``st``; ``premises`` maps claim ids to verdicts.
-    ``seconds`` is the budget of a top-level fixed check (its judgement's ``max_n`` is reached)."""
+    ``seconds`` is the budget of a top-level fixed check (its judgement's ``max_n`` is reached).
+    A statement whose index domain has no integer point is never proved (never vacuous)."""
+    j = _check(st, cert, premises, seconds)
+    if j.level == GENERAL and st is not None and st.ints:
+        try:
+            inhabited = _inhabited(st)
+        except (Unsupported, LeafFail):
+            inhabited = False
+        if not inhabited:
+            return fail("the index domain has no integer point: a claim about nothing is never "
+                        "proved (never vacuous)")
+    return j
+
+
+def _inhabited(st: Statement) -> bool:
+    """Whether the index domain has an integer point where every hypothesis on indices holds:
+    one is searched in the box ``|each integer| <= 64 + sum |constants|`` (at most 10^5 points
+    are looked at; none found: not shown inhabited)."""
+    top = 64 + int(sum(abs(c[1]) for c in st.cell().ineqs))
+    excl = index_hyps(st)
+    box = [g for v in st.ints for g in (P.lin({v: -1}, top), P.lin({v: 1}, top))]
+    for k, env in enumerate(st.cell().meet(*box).points()):  # |each integer| <= top
+        if all(P.value(h, env) != 0 for h in excl):
+            return True
+        if k > 10**5:
+            break
+    return False
+
+
+#: kinds whose certificate carries what it proves (a term, its parts' statements, premises):
+#: for a given statement they would prove something else
+_OWN = ("nonneg", "sign-product", "sign", "maps", "squares", "instances", "deduction",
+        "affine")
+#: the characters of the kernel's own names (fresh variables, product families, point atoms)
+_RESERVED = frozenset("~*#[]")
+
+
+def _names(t: Any, out: set[str]) -> set[str]:
+    """Every name in ``t``: symbols, point families and bound variables."""
+    if isinstance(t, tuple) and t and isinstance(t[0], str):
+        if t[0] in ("sym", "pt") or t[0] in ("sum", "prod", "int", "at", "diff"):
+            out.add(t[1] if t[0] in ("sym", "pt") else t[2])
+        for a in t[1:]:
+            _names(a, out)
+    elif isinstance(t, tuple):
+        for a in t:
+            _names(a, out)
+    return out
+
+
+def _carried_names_wrong(cert: Any) -> bool:
+    """Whether a certificate that carries its own terms names a variable with a reserved
+    character (in a term, or as a region's, a parameter's or a sign's variable)."""
+    def bad(x: Any) -> bool:
+        return isinstance(x, str) and bool(_RESERVED & set(x))
+
+    if isinstance(cert, dict):
+        for k, v in cert.items():
+            if k in ("var", "box", "simplex", "positive", "free", "vars") and (
+                    bad(v) or isinstance(v, list) and any(bad(x) for x in v)):
+                return True
+            if k == "zero" and isinstance(v, dict) and any(bad(x) for x in v):
+                return True
+            if k not in ("definition", "statement") and _carried_names_wrong(v):
+                return True
+        return False
+    if isinstance(cert, list):
+        if len(cert) >= 2 and cert[0] in ("sym", "pt") and bad(cert[1]):
+            return True
+        if len(cert) >= 3 and cert[0] in ("sum", "prod", "int", "at", "diff") and bad(cert[2]):
+            return True
+        return any(_carried_names_wrong(x) for x in cert)
+    return False
+
+
+def _names_wrong(st: Statement) -> str | None:
+    """Why the names of ``st`` could be confused, or None: a name with a character the kernel
+    reserves, a real variable (of an integral, a substitution, a derivative) named like an index
+    or a summation variable, a definition named like any variable."""
+    terms = (st.lhs, st.rhs, *st.hyps, *st.rels, *(d for _, d in st.lets))
+    names = set(st.ints) | {n for n, _ in st.reals} | {n for n, _ in st.lets}
+    for t in terms:
+        _names(t, names)
+    if any(_RESERVED & set(n) for n in names if isinstance(n, str)):
+        return "a name with a character the kernel reserves (~ * # [ ])"
+    sums = set().union(*(bound(t) for t in terms))
+    reals = _real_binders(st)
+    if reals & (set(st.ints) | sums):
+        return "an integral, substitution or derivative in a variable named like an index"
+    if {n for n, _ in st.lets} & (reals | sums | set(st.ints) | {n for n, _ in st.reals}):
+        return "a definition named like a variable"
+    return None
+
+
+def _check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] | None = None,
+           seconds: float | None = None) -> Judgement:
     try:
         kind = cert.get("kind") if isinstance(cert, dict) else None
-        if st is not None and _real_binders(st) & set(st.ints):
-            return fail("an integral, substitution or derivative in a variable named like an index")
+        if st is not None and kind in _OWN:
+            return fail(f"a {kind} certificate proves what it carries, not a given statement")
+        why = _names_wrong(st) if st is not None else None
+        if why is not None:
+            return fail(why)
         if st is not None and st.lets and kind != "exact":
             return fail("definitions (lets) only in an exact identity")
         if kind == "all":
@@ -985,6 +839,9 @@ def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] |
         if kind == "deduction":
             prem = list(cert.get("premises", []))
             assumed = tuple(str(a) for a in cert.get("assumed", []))
+            if not assumed:  # the step from the premises to the claim is argued, never implied
+                return fail("a deduction without its assumed step (what the premises imply is "
+                            "not checked here: it is an argument, and shown as one)")
             have = premises or {}
             missing = [p for p in prem if have.get(p) not in ("PROVED_GENERAL",)]
             if missing:
@@ -1011,7 +868,7 @@ def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] |
                 return fail("telescoping: " + "; ".join(x.detail for x in js if not x.proved))
             low = min(js, key=lambda x: _RANK.get(x.level, 0))
             return _j(low.level, "telescoping: the step and the ends, each by its certificate",
-                      checked=low.checked)
+                      checked=low.checked, assumed=tuple(a for x in js for a in x.assumed))
         if kind == "induction":
             if st is None:
                 return fail("an induction certificate needs a statement")
@@ -1025,7 +882,8 @@ def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] |
                 return fail("induction: " + "; ".join(f"{w}: {x.detail}" for w, x in zip(
                     ("base", "step"), js, strict=True) if x.level != GENERAL))
             return _j(GENERAL, f"induction on {cert['var']} from {show(start)}: the base "
-                      "and the step, each by its certificate", checked=js[1].checked)
+                      "and the step, each by its certificate", checked=js[1].checked,
+                      assumed=tuple(a for x in js for a in x.assumed))
         if kind == "instances":
             parts = cert.get("parts") or []
             if not parts:
@@ -1033,13 +891,13 @@ def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] |
             for p in parts:
                 one = Statement.from_json(p["statement"])
                 if p.get("negated"):  # the claim is that these sides differ: a point shows it
-                    j = check_exact(one)
+                    j = check(one, {"kind": "exact"})
                     cex = j.counterexample or {}
                     if j.level != REFUTED or "lhs" not in cex or "undefined" in cex or any(
                             d == ("region",) for _, d in one.reals):
                         return fail(f"the instance {p.get('at')} was to differ: {j.detail}")
                     continue
-                j = check_exact(one) if p.get("cert") is None else check(one, p["cert"])
+                j = check(one, {"kind": "exact"} if p.get("cert") is None else p["cert"])
                 if j.level == REFUTED:
                     return _j(REFUTED, f"the instance {p.get('at')} fails: {j.detail}",
                               counterexample={**{str(k): str(v) for k, v in dict(p.get("at") or {}).items()},
@@ -1049,6 +907,14 @@ def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] |
             return _j(FIXED, f"{len(parts)} instance(s) ({cert.get('range', '')}): each an exact "
                              "identity on the domain or proved by its certificate",
                       checked=(str(cert.get("range", "")),))
+        if kind in _OWN and _carried_names_wrong(cert):
+            return fail("a name with a character the kernel reserves (~ * # [ ])")
+        if kind == "affine":  # the definition it carries: lhs (rhs 1) at every degree <= max_n
+            defn = Statement.from_json(cert["definition"])
+            why = _names_wrong(defn)
+            return fail(why) if why is not None else check_affine(defn, cert)
+        from .signs import check_maps, check_nonneg, check_sign, check_sign_product, check_squares
+
         if kind == "nonneg":
             return check_nonneg(cert)
         if kind == "sign-product":
@@ -1067,8 +933,6 @@ def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] |
             return fail("a statement under relations needs an ideal certificate")
         if kind == "exact":
             return check_exact(st)
-        if kind == "affine":
-            return check_affine(st, cert)
         if kind == "fixed":
             return check_fixed(st, int(cert["max_n"]), seconds)
         if kind == "refute":

@@ -22,6 +22,7 @@ import math
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import lru_cache
+from typing import Any
 
 import flint
 
@@ -193,6 +194,17 @@ def nonzero_on(poly: flint.fmpq_mpoly, names: tuple[str, ...], reals: dict[str, 
     used = [names[k] for k, d in enumerate(degs) if d > 0]
     if not used:
         return
+    point = {v: reals[v][1] for v in used if v in reals and reals[v][0] == "interval"
+             and reals[v][1] == reals[v][2]}
+    if point:  # a variable with a one-point domain (a value at a point) is that number
+        args = [poly.context().constant(_q(point[v])) if v in point else g
+                for v, g in zip(names, poly.context().gens(), strict=True)]
+        at = poly.compose(*args)
+        if at.is_zero():
+            raise Undefined(f"division by {what}, which is 0 at " + ", ".join(
+                f"{v} = {c}" for v, c in point.items()))
+        return nonzero_on(at, names, reals, what, tuple(
+            g for g in (h.compose(*args) for h in hyps) if not g.is_zero()))
     pairs = sorted({tuple(sorted((v, reals[v][1]))) for v in used if v in reals
                     and reals[v][0] == "triangle"})
     if pairs:  # (x, y) in the triangle is (x, (1 - x) s) with (x, s) in the box: onto
@@ -253,9 +265,11 @@ def _bernstein_sign(poly: flint.fmpq_mpoly, names: tuple[str, ...], reals: dict[
     for mon, c in poly.to_dict().items():
         key = tuple(int(mon[idx[v]]) for v in box) + tuple(int(mon[idx[v]]) for v in used if v not in box)
         poly_d[key] = poly_d.get(key, Fraction(0)) + _fr(c)
+    degs = []  # the Bernstein degree of each box variable (a zero coefficient keeps its place)
     for pos, v in enumerate(box):
         lo, w = reals[v][1], reals[v][2] - reals[v][1]
         deg = max(k[pos] for k in poly_d) + elevate  # degree elevation: the same polynomial
+        degs.append(deg)
         # x = lo + w s, then the power basis in s to the Bernstein basis of degree deg
         shifted: dict[tuple, Fraction] = {}
         for k, c in poly_d.items():
@@ -272,7 +286,6 @@ def _bernstein_sign(poly: flint.fmpq_mpoly, names: tuple[str, ...], reals: dict[
         poly_d = {k: c for k, c in bern.items() if c}
     nb = len(box)
     groups: dict[tuple, list[Fraction]] = {}
-    degs = [max((k[p] for k in poly_d), default=0) for p in range(nb)]
     import itertools
 
     for k in itertools.product(*[range(d + 1) for d in degs]):
@@ -306,6 +319,7 @@ class Evaluator:
         self.domains: dict[str, RealDomain] = dict(self.reals)
         self.hyp_polys: tuple[flint.fmpq_mpoly, ...] = ()
         self.defined: dict[str, RF] = {}
+        self.lets: tuple[tuple[str, Term], ...] = ()
         self.ivars: set[str] = set()  # the variables of integrals
 
     def atoms(self, t: Term, env: dict[str, int], out: set[str]) -> set[str]:
@@ -348,6 +362,7 @@ class Evaluator:
         for t in (*terms, *self.hyps, *(d for _, d in lets)):
             self.atoms(t, env, atoms)
         self.defined: dict[str, RF] = {}
+        self.lets = tuple(lets)  # their terms too: a substitution reaches inside them
         names = (tuple(sorted(self.reals)) + tuple(sorted(self.ivars - set(self.reals)))
                  + tuple(sorted(atoms))) or ("_",)
         self.names, self.ctx = names, _ctx(names)
@@ -442,6 +457,8 @@ class Evaluator:
                 out = self._reduce(out)
             return out
         if tag == "diff":
+            if t[2] in env:
+                raise Unsupported(f"a derivative in '{t[2]}', the name of an index")
             v = self.val(t[1], env)
             var = t[2]
             if var not in self.reals:
@@ -458,8 +475,14 @@ class Evaluator:
         if tag == "int":  # a polynomial in var, integrated exactly, between two polynomials
             if t[2] in env:
                 raise Unsupported(f"an integral over '{t[2]}', the name of an index")
-            f, a, b = self.val(t[1], env), self.val(t[3], env), self.val(t[4], env)
+            a, b = self.val(t[3], env), self.val(t[4], env)
             var = t[2]
+            ends_q = [_fr(w.num.leading_coefficient()) / _fr(w.den.leading_coefficient())
+                      if not w.num.is_zero() else Fraction(0) for w in (a, b)] if all(
+                w.num.is_constant() and w.den.is_constant() for w in (a, b)) else None
+            # the integrand on [a, b] (its divisors checked there), never on a declared domain
+            f = self._as_bound(t[1], var, ("interval", min(ends_q), max(ends_q))
+                               if ends_q else None, env)
             if var not in self.gens or self.names.index(var) in {
                     i for i, d in enumerate(f.den.degrees()) if d}:
                 raise Unsupported(f"an integral over '{var}' of a function that is not a "
@@ -472,9 +495,27 @@ class Evaluator:
         if tag == "at":  # the rational function f, then var := value (a polynomial)
             if t[2] in env:
                 raise Unsupported(f"a substitution for '{t[2]}', the name of an index")
-            f, w = self.val(t[1], env), self.val(t[3], env)
-            if t[2] not in self.reals or not w.den.is_constant():
+            from .normal import subst  # (normal imports this module)
+
+            # f as written is defined at the value itself, not on the variable's domain, and
+            # before any common factor cancels (its definitions written out)
+            if t[2] not in self.reals:
+                raise Unsupported(f"a substitution for '{t[2]}', not a real symbol")
+            body = _written_out(t[1], dict(self.lets))
+            w = self.val(t[3], env)
+            if not w.den.is_constant():
                 raise Unsupported(f"a substitution for '{t[2]}' (a real symbol, by a polynomial)")
+            if w.num.is_constant():  # every divisor of f is checked at the value itself
+                c = Fraction(0) if w.num.is_zero() else _fr(w.num.leading_coefficient()) / _fr(
+                    w.den.leading_coefficient())
+                f = self._as_bound(body, t[2], ("interval", c, c), env)
+            else:  # f at the value, as a term (derivatives in the variable left out: defined at
+                # a point, a rational function is defined near it); then f itself, whose pole
+                # elsewhere is no refutation
+                there = self.val(subst(_undiff(body, t[2]), {t[2]: t[3]}), env)
+                if _undiff(body, t[2]) == body:
+                    return there
+                f = self._as_bound(body, t[2], None, env)
             args = [w.num / w.den if x == t[2] else self.gens[x] for x in self.names]
             num_, den_ = f.num.compose(*args), f.den.compose(*args)
             if den_.is_zero():
@@ -485,6 +526,28 @@ class Evaluator:
             return self._reduce(RF(num_, den_))
         raise Unsupported(f"cannot evaluate {tag}")
 
+    def _as_bound(self, body: Term, var: str, dom: RealDomain | None, env: dict[str, int]) -> RF:
+        """``body`` with ``var`` bound (by an integral or a value at a point): ``var`` ranges
+        over ``dom`` and no hypothesis on the free ``var`` applies; with ``dom`` None (a range
+        not known), a divisor that may vanish is Unsupported, never a refutation."""
+        keep_d, keep_h = self.domains.get(var), self.hyp_polys
+        k = self.names.index(var) if var in self.names else None
+        self.hyp_polys = tuple(h for h in keep_h if k is None or not h.degrees()[k])
+        if dom is not None:
+            self.domains[var] = dom
+        try:
+            return self.val(body, env)
+        except Undefined as exc:
+            if dom is None:
+                raise Unsupported(f"a divisor may vanish somewhere in '{var}': {exc}") from exc
+            raise
+        finally:
+            self.hyp_polys = keep_h
+            if keep_d is None:
+                self.domains.pop(var, None)
+            else:
+                self.domains[var] = keep_d
+
     def _reduce(self, v: RF) -> RF:
         if v.den.is_constant():
             return v
@@ -492,6 +555,32 @@ class Evaluator:
         if g.total_degree() > 0:
             return RF(v.num / g, v.den / g)
         return v
+
+
+def _written_out(t: Any, lets: dict[str, Term]) -> Any:
+    """``t`` with every defined name replaced by its definition, written out (a definition's
+    free variables are those of the place it is used, as in its value: no name of a definition
+    is ever bound)."""
+    if not lets or not isinstance(t, tuple) or not t:
+        return t
+    if t[0] == "sym" and t[1] in lets:
+        return _written_out(lets[t[1]], lets)
+    if t[0] in ("num", "sym"):
+        return t
+    return tuple(_written_out(a, lets) if isinstance(a, tuple) else a for a in t)
+
+
+def _undiff(t: Term, var: str) -> Term:
+    """``t`` with every derivative in ``var`` replaced by the function it differentiates."""
+    if not isinstance(t, tuple) or not t or not isinstance(t[0], str):
+        return t
+    if t[0] == "diff" and t[2] == var:
+        return _undiff(t[1], var)
+    if t[0] in ("add", "mul"):
+        return (t[0], tuple(_undiff(a, var) for a in t[1]))
+    if t[0] in ("num", "sym", "pt") or t[0] in ("at", "int") and t[2] == var:
+        return t  # a value in var (bound there) stays as it is
+    return (t[0], *(_undiff(a, var) if isinstance(a, tuple) else a for a in t[1:]))
 
 
 def sample_value(v: RF, names: tuple[str, ...], point: dict[str, Fraction]) -> Fraction | None:

@@ -213,9 +213,11 @@ class Normalizer:
         if tag == "pow":
             e = t[2]
             if e[0] == "num" and e[1].denominator == 1:
-                if e[1] <= 0:  # base^e is defined only where the base is (and, for e < 0, != 0):
-                    self._defined(t[1], -1 if e[1] < 0 else 1)  # a product of exponents
-                self.walk(t[1], m * int(e[1]))                  # would forget that
+                # base^e is defined only where the base is (and, for e < 0, is nonzero): a
+                # product of exponents that is >= 0 forgets that; e < 0 < m keeps it
+                if e[1] == 0 or e[1] < 0 and m <= 0:
+                    self._defined(t[1], -1 if e[1] < 0 else 1)
+                self.walk(t[1], m * int(e[1]))
                 return
             self._power(t[1], P.scale(affine(e, self.ints), m))
             return
@@ -262,12 +264,15 @@ class Normalizer:
                     raise LeafFail(f"factorial({a[1]}) is undefined")
                 nt.coeff *= Fraction(math.factorial(int(a[1]))) ** m
                 return
+            _whole_form(a, "factorial")
             self.ge0(a, f"factorial({P.show(a)}) needs {P.show(a)} >= 0")
             nt.facts.append((a, m))
             return
         if tag in ("binom", "sbinom", "bern"):
             top, low = (t[2], t[1]) if tag == "bern" else (t[1], t[2])
             a, b = affine(top, self.ints), affine(low, self.ints)
+            _whole_form(a, tag)
+            _whole_form(b, tag)
             amb = P.add(a, P.scale(b, -1))
             below = P.add(P.scale(b, -1), P.lin(const=-1))  # b <= -1
             above = P.add(P.scale(amb, -1), P.lin(const=-1))  # a - b <= -1
@@ -292,6 +297,7 @@ class Normalizer:
             raise NeedSplit(amb, f"{tag}: {P.show(amb)} may be negative")
         if tag == "dpow":  # the k-th derivative of x**e at x = base
             e, k = affine(t[2], self.ints), t[3]
+            _whole_form(e, "a derivative of a power")
             if m != 1 or k[0] != "num" or k[1].denominator != 1 or k[1] < 0:
                 raise LeafFail("a derivative power in a denominator, or of a symbolic order")
             kk = int(k[1])
@@ -314,10 +320,16 @@ class Normalizer:
             raise LeafFail("no case of a case distinction applies")
         if tag == "ibern":  # int_0^1 x^a (1-x)^b B_k1^m1(x) ... dx (the Beta integral)
             a, b, *km = (affine(z, self.ints) for z in t[1:])
+            for f in (a, b, *km):
+                _whole_form(f, "the Beta integral")
             if m != 1:
                 raise LeafFail("an integral in a denominator")
             pairs = [(k, P.add(mm, P.scale(k, -1)), mm) for k, mm in zip(km[0::2], km[1::2],
                                                                         strict=True)]
+            # x^a (1-x)^b as written is defined on [0, 1] only for a, b >= 0 (0 to a negative
+            # power is undefined, whatever the other factors)
+            self.ge0(a, f"x^({P.show(a)}) on [0, 1] needs {P.show(a)} >= 0")
+            self.ge0(b, f"(1-x)^({P.show(b)}) on [0, 1] needs {P.show(b)} >= 0")
             for k, mk, _ in pairs:  # B_k^m = 0 where k <= -1 or m - k <= -1: the integral is 0
                 if self.cell.implies(P.add(P.scale(k, -1), P.lin(const=-1))) or self.cell.implies(
                         P.add(P.scale(mk, -1), P.lin(const=-1))):
@@ -451,6 +463,13 @@ class Normalizer:
 
 def _lin_term(f: P.Lin) -> Term:
     return ("add", (("num", f[1]), *(("mul", (("num", c), ("sym", v))) for v, c in sorted(f[0].items()))))
+
+
+def _whole_form(f: P.Lin, what: str) -> None:
+    """An index form with integer coefficients (integer-valued at every integer point): the
+    rules for factorials, binomials and derivatives of powers hold only for integers."""
+    if any(c.denominator != 1 for c in f[0].values()) or f[1].denominator != 1:
+        raise LeafFail(f"{what} of {P.show(f)}, which is not integer-valued")
 
 
 def _inside(t: Term, var: str, m: dict[str, Term]) -> dict[str, Term]:

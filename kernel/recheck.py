@@ -39,9 +39,14 @@ def _entries(records: list[dict[str, Any]]) -> list[tuple[Any, str, Any, Any, di
             if isinstance(entry, dict) and entry.get("cert") is not None:
                 prem = {p: by_id.get(p, {}).get("verdict", "missing")
                         for p in (entry.get("premises") or {})}
-                out.append((rec.get("id"), which, entry.get("statement") or kern.get("statement"),
-                            entry["cert"], prem))
+                out.append((rec.get("id"), which, _statement(entry, kern), entry["cert"], prem))
     return out
+
+
+def _statement(entry: dict[str, Any], kern: dict[str, Any]) -> Any:
+    """An entry's statement: its own (``None``: the certificate proves its own statements),
+    else the record's."""
+    return entry["statement"] if "statement" in entry else kern.get("statement")
 
 
 def _judge(job: tuple[Any, str, Any, Any, dict[str, str]]) -> tuple[str, str]:
@@ -114,7 +119,7 @@ def _record_ok(rec: dict[str, Any], premise_ok: Any, lines: list[str], counts: l
         for p in (entry.get("premises") or {}):
             prem[p] = by_id.get(p, {}).get("verdict", "missing") if premise_ok(p) else "FAILED RECHECK"
         pre = done.get((cid, which))
-        sj = entry.get("statement") or kern.get("statement")
+        sj = _statement(entry, kern)
         level, detail = pre[1] if pre is not None and pre[0] == prem else \
             _judge((cid, which, sj, cert, prem))
         if level == "unreadable":

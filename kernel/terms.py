@@ -151,7 +151,13 @@ def _read(e: Any) -> Term:
     if isinstance(e, sp.Piecewise):  # (value, condition) pairs, the first that holds
         out: Term = ("undef",)
         for value, cond in reversed(e.args):
-            out = _read(value) if cond is sp.true else ("if", _condition(cond), _read(value), out)
+            if cond is sp.true:
+                out = _read(value)
+                continue
+            inner = _read(value)  # a conjunction: every condition in turn, else the rest
+            for c in reversed(cond.args if isinstance(cond, sp.And) else (cond,)):
+                inner = ("if", _condition(c), inner, out)
+            out = inner
         return out
     if isinstance(e, sp.Integral):
         if len(e.limits) != 1 or len(e.limits[0]) != 3:

@@ -709,7 +709,8 @@ class Definition:
         for env in st.cell(max_n).points():
             pts = self.net(*(env[str(p)] for p in self.params))
             net.append({"at": dict(env), "points": [[str(self.base), list(ix)] for ix in sorted(pts)]})
-        return st, {"kind": "affine", "max_n": max_n, "net": net}
+        # the certificate carries its definition: "lhs == 1" is no statement of the claim
+        return None, {"kind": "affine", "max_n": max_n, "net": net, "definition": st.to_json()}
 
     def _agrees(self, claim: Any, rng: random.Random) -> dict | None:
         """The symbolic definition, evaluated exactly at sampled values and nets, against the

@@ -191,13 +191,17 @@ def _limited(fn: Any, seconds: float) -> Any:
     def stop(*_: Any) -> None:
         raise _OutOfTime
 
+    outer, _ = signal.getitimer(signal.ITIMER_REAL)  # a caller's timer (a benchmark's) is kept
+    start = time.monotonic()
     old = signal.signal(signal.SIGALRM, stop)
-    signal.setitimer(signal.ITIMER_REAL, seconds)
+    signal.setitimer(signal.ITIMER_REAL, min(seconds, outer) if outer > 0 else seconds)
     try:
         return fn()
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, old)
+        if outer > 0:  # what remains of the caller's timer; past due, it fires at once
+            signal.setitimer(signal.ITIMER_REAL, max(outer - (time.monotonic() - start), 1e-6))
 
 
 def _candidates(G: sp.Expr, k: sp.Symbol, terms: tuple[sp.Expr, ...]) -> list[sp.Expr]:

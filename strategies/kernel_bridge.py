@@ -9,6 +9,7 @@ the sides differ.  Whatever these find, only :func:`casteljau.kernel.check` deci
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from fractions import Fraction
 from typing import Any
@@ -104,7 +105,8 @@ def make_statement(lhs: Any, rhs: Any, ints: tuple, cons: list, symbols: dict[An
             if isinstance(dom, Natural):
                 cons.append(sym - dom.lo)
             elif isinstance(dom, IndexRange):
-                cons += [sym - sp.sympify(dom.lo), sp.sympify(dom.hi) - sym]
+                cons += [sym - sp.sympify(dom.lo)] + ([] if dom.hi is None else
+                                                      [sp.sympify(dom.hi) - sym])
         # an integer symbol a bound mentions is an index of the statement (n in 0 <= i <= n)
         extra = sorted({x for c in cons for x in sp.sympify(c).free_symbols
                         if x.is_integer and str(x) not in names}, key=str)
@@ -236,8 +238,8 @@ def statement(claim: Any, strat: Any) -> Statement | None:
     st = _statement(claim, strat)
     if st is not None and getattr(strat, "kernel_sides", None) is not None:  # a user's claim file
         ints = frozenset(st.ints)
-        st = Statement(fold_bernstein(st.lhs, ints), fold_bernstein(st.rhs, ints), st.ints, st.cons,
-                       st.reals)
+        st = dataclasses.replace(st, lhs=fold_bernstein(st.lhs, ints),
+                                 rhs=fold_bernstein(st.rhs, ints))  # hypotheses and all
     return st
 
 
@@ -354,22 +356,24 @@ def search_cover(st: Statement, seconds: float = 60.0) -> tuple[dict[str, Any] |
 
 def _search_cover(st: Statement, seconds: float, virtual: dict[int, list[str]] | None
                   ) -> tuple[dict[str, Any] | None, list[P.Cell]]:
-    from casteljau.kernel.check import real_hyps
+    from casteljau.kernel.check import index_hyps, outside, real_hyps
 
     reals = st.real_domains()
     hyps = real_hyps(st, reals)  # the statement's nonzero hypotheses, as the kernel reads them
+    excl = index_hyps(st)  # and those on indices: no leaf where one is 0
     base = st.cell()
     blocks = Blocks(st.lhs, st.rhs, base.variables, virtual)
     budget, failed = _Budget(seconds), []
     trees: dict[str, Any] = {}
     for fam in sorted(blocks.families):
-        tree = _grow(blocks.family_cell(fam, base), lambda c, f=fam: blocks.leaf(f, c, reals, hyps),
-                     budget, failed)
+        tree = _grow(blocks.family_cell(fam, base),
+                     outside(excl, lambda c, f=fam: blocks.leaf(f, c, reals, hyps)), budget, failed)
         if tree is None:
             return None, failed
         trees[fam] = tree
     if blocks.free_terms:
-        tree = _grow(base, lambda c: terms_vanish(blocks.free_terms, c, reals, hyps), budget, failed)
+        tree = _grow(base, outside(excl, lambda c: terms_vanish(blocks.free_terms, c, reals, hyps)),
+                     budget, failed)
         if tree is None:
             return None, failed
         trees[""] = tree

@@ -86,7 +86,8 @@ def _order(symbols: dict[Any, Any]) -> list[tuple[int, Any, Any]]:
     def deps(dom: Any) -> set[str]:
         if not isinstance(dom, IndexRange):
             return set()
-        return {str(s) for b in (dom.lo, dom.hi) for s in sp.sympify(b).free_symbols} & names
+        return {str(s) for b in (dom.lo, dom.hi) if b is not None
+                for s in sp.sympify(b).free_symbols} & names
 
     done: set[str] = set()
     out: list[tuple[int, Any, Any]] = []
@@ -104,22 +105,35 @@ def _order(symbols: dict[Any, Any]) -> list[tuple[int, Any, Any]]:
 
 
 def samples(symbols: dict[Any, Any], rng: random.Random, count: int, max_n: int = 8,
-            ) -> list[dict[str, Any]]:
+            conditions: Any = (), apart: Any = ()) -> list[dict[str, Any]]:
     """Exact sample points (ints and Fractions) for the declared symbols, boundary values first.
 
-    Every point satisfies every declared domain; a point where a chained index range is empty
-    is rejected and more points are drawn (see the module docstring).  Fewer than ``count``
-    points (possibly none) are returned only if ``4 * count`` attempts found no more."""
+    Every point satisfies every declared domain and every condition (``({name: c}, c0)``:
+    ``sum c * value + c0 >= 0``, a claim file's ``assume``; ``apart``: ``!= 0``); a point where
+    a chained index range is empty, or a condition fails, is rejected and more points are drawn
+    (see the module docstring).  Fewer than ``count`` points (possibly none) are returned only
+    if ``4 * count`` attempts found no more."""
     out: list[dict[str, Any]] = []
     order = _order(symbols)
     k = 0
     while len(out) < count and k < max(count, 4 * count):
         env = _sample(order, rng, k, max_n)
         k += 1
-        if env is None or any(v is None for v in env.values()):
+        if env is None or any(v is None for v in env.values()) or not satisfies(conditions, env, apart):
             continue
         out.append(env)
     return out
+
+
+def satisfies(conditions: Any, env: dict[str, Any], apart: Any = ()) -> bool:
+    """Whether ``env`` meets every condition ``({name: c}, c0)``: ``sum c * env[name] + c0 >= 0``,
+    and every ``apart`` one (coefficients as text): ``sum c * env[name] + c0 != 0`` (a name
+    without a value fails)."""
+    return all(all(isinstance(env.get(v), int) for v in cs)
+               and sum(c * env[v] for v, c in cs.items()) + c0 >= 0 for cs, c0 in conditions) and \
+        all(all(isinstance(env.get(v), int | Fraction) for v in cs)
+            and sum(Fraction(c) * env[v] for v, c in cs.items()) + Fraction(c0) != 0
+            for cs, c0 in apart)
 
 
 def _sample(order: list[tuple[int, Any, Any]], rng: random.Random, k: int, max_n: int,
@@ -136,7 +150,8 @@ def _sample(order: list[tuple[int, Any, Any]], rng: random.Random, k: int, max_n
                                   rng.randint(0, top - dom.lo))
         elif isinstance(dom, IndexRange):
             try:
-                lo, hi = _int_bound(dom.lo, env, "lo"), _int_bound(dom.hi, env, "hi")
+                lo = _int_bound(dom.lo, env, "lo")  # no upper bound: a few values above lo
+                hi = lo + max(4, max_n // 2) if dom.hi is None else _int_bound(dom.hi, env, "hi")
             except _Empty:
                 env[name] = None  # a range it depends on is empty here: no value either
                 continue

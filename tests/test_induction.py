@@ -152,3 +152,30 @@ def test_merging_renames_a_summation_variable_without_capture():
         cert = {"kind": "telescope", "G": to_json(zero), "step": certs[0], "ends": certs[1]}
         assert check(st, cert).level != GENERAL
     assert proved(st)[1] != GENERAL
+
+
+def test_the_gosper_timer_keeps_a_callers_timer():
+    """``_limited`` bounds SymPy's Gosper with a timer signal; a caller's own timer (a benchmark's
+    limit around a claim) survives it with what remains of its time."""
+    import signal
+    import time
+
+    from casteljau.strategies.induction import _limited
+
+    fired: list[bool] = []
+    old = signal.signal(signal.SIGALRM, lambda *_: fired.append(True))
+    try:
+        signal.setitimer(signal.ITIMER_REAL, 5.0)
+        assert _limited(lambda: 7, 1.0) == 7
+        left, _ = signal.getitimer(signal.ITIMER_REAL)
+        assert 3.0 < left <= 5.0 and not fired
+        signal.setitimer(signal.ITIMER_REAL, 0.2)
+        try:
+            _limited(lambda: time.sleep(2), 1.0)  # the caller's 0.2 s come first
+        except Exception:  # noqa: BLE001 - the inner timer's own stop
+            pass
+        time.sleep(0.05)
+        assert fired
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, old)

@@ -312,9 +312,13 @@ def test_relations_with_index_symbols_reduce_to_a_statement_without_them():
     assert check(st, {"kind": "fixed", "max_n": 4}).level == NONE
     fixed = {**cert, "then": {"kind": "fixed", "max_n": 4}}
     assert check(st, fixed).level == FIXED
-    # the true statement without its relation is false: the relation is not optional
-    plain = kb.make_statement(lhs, rhs, (n,), [n], {})
+    # the true statement without its relation is false: the relation is not optional (refuted
+    # at a point, so with w real: a symbol of an unmodelled region has no point to refute at)
+    wr = sp.Symbol("w", real=True)
+    plain = kb.make_statement(lhs.subs(w, wr), rhs.subs(w, wr), (n,), [n], {})
     assert check(plain, {"kind": "fixed", "max_n": 2}).level == REFUTED
+    region = kb.make_statement(lhs, rhs, (n,), [n], {})
+    assert check(region, {"kind": "fixed", "max_n": 2}).level == NONE
 
 
 def test_implications_of_linear_systems_by_cofactors():
@@ -548,21 +552,25 @@ def test_a_definition_is_an_affine_combination_of_exactly_its_net():
     def bez(pt):
         return sp.Sum(pt * sp.binomial(n, i) * t**i * (1 - t)**(n - i), (i, 0, n))
 
+    def check_def(st, c):  # the certificate carries its definition (lhs == 1 is a marker)
+        return check(None, {**c, "definition": st.to_json()})
+
     curve = bez(b[i])
     st = S(curve, 1, (n,), (n,), (("t", I01),))
     net = lambda k: range(k + 1)  # noqa: E731
-    assert check(st, cert(net)).level == FIXED
+    assert check_def(st, cert(net)).level == FIXED
     shifted = S(bez(b[i + 1]), 1, (n,), (n,), (("t", I01),))
-    j = check(shifted, cert(net))
+    j = check_def(shifted, cert(net))
     assert j.level == REFUTED and j.counterexample["outside the net"]
-    assert check(st, cert(lambda k: range(k + 2))).level == REFUTED  # a point of the net unused
-    assert check(S(2 * curve, 1, (n,), (n,), (("t", I01),)), cert(net)).level == REFUTED
-    assert check(S(curve + t, 1, (n,), (n,), (("t", I01),)), cert(net)).level == REFUTED
-    assert check(S(curve * b[0], 1, (n,), (n,), (("t", I01),)), cert(net)).level == REFUTED
-    assert check(S(curve, 2, (n,), (n,), (("t", I01),)), cert(net)).level == NONE
+    assert check_def(st, cert(lambda k: range(k + 2))).level == REFUTED  # a point of the net unused
+    assert check_def(S(2 * curve, 1, (n,), (n,), (("t", I01),)), cert(net)).level == REFUTED
+    assert check_def(S(curve + t, 1, (n,), (n,), (("t", I01),)), cert(net)).level == REFUTED
+    assert check_def(S(curve * b[0], 1, (n,), (n,), (("t", I01),)), cert(net)).level == REFUTED
+    assert check_def(S(curve, 2, (n,), (n,), (("t", I01),)), cert(net)).level == NONE
     half = cert(net)
     half["net"] = half["net"][:2]  # a degree without its net is not checked, never passed
-    assert check(st, half).level == NONE
+    assert check_def(st, half).level == NONE
+    assert check(st, cert(net)).level == NONE  # given a statement, it would prove another one
 
 
 def test_a_conjunction_for_a_statement_never_brings_its_own():
@@ -633,3 +641,209 @@ def test_forged_certificates_of_a_review_are_rejected():
     # int_0^1 n dn = n for 0 <= n <= 3: the integration variable is not the index n
     st = Statement(("int", N, "n", q(0), q(1)), N, ("n",), (N, ("add", (q(3), ("mul", (q(-1), N))))))
     assert check(st, {"kind": "fixed", "max_n": 3}).level == NONE
+
+
+def test_forgeries_of_a_second_review_are_rejected():
+    """A second forging review, one forgery per class: certificates that carry their own claim
+    (given a statement), a deduction without its argued step, a split on a form that is not
+    integer-valued, a derivative or a definition capturing a bound variable, names spelled with
+    the kernel's own characters (fresh names, product families, point atoms), a factor times a
+    sum that may be empty, a value at a point after a common factor cancelled, sides that differ
+    as rational functions without a point, and a strict sign with a zero Bernstein coefficient
+    at the top."""
+    from casteljau.kernel.terms import to_json
+
+    def q(a):
+        return ("num", Fraction(a))
+
+    N, J, T, X = ("sym", "n"), ("sym", "j"), ("sym", "t"), ("sym", "x")
+    false = Statement(q(0), q(1))
+    for cert in ({"kind": "nonneg", "box": ["x"], "terms": [to_json(X)]},
+                 {"kind": "sign", "var": "x", "term": to_json(X)},
+                 {"kind": "deduction", "premises": [], "assumed": ["trust me"]},
+                 {"kind": "instances", "range": "", "parts": [
+                     {"at": {}, "statement": Statement(q(1), q(1)).to_json()}]}):
+        assert check(false, cert).level == NONE, cert["kind"]
+    assert check(None, {"kind": "deduction", "premises": []}).level == NONE  # nothing argued
+    # induction of assumed steps keeps them: never GENERAL with nothing assumed
+    st = Statement(N, N, ("n",), (N,))
+    ded = {"kind": "deduction", "premises": [], "assumed": ["trust me"]}
+    j = check(st, {"kind": "induction", "var": "n", "from": to_json(q(0)), "base": ded,
+                   "step": ded})
+    assert j.level != GENERAL or j.assumed
+    # binom(n, n) = 1 for n >= -1 (false at n = -1): a split on n/2 or on -1/2 loses n = -1
+    st = Statement(("binom", N, N), q(1), ("n",), (("add", (N, q(1))),))
+    for form in ({"c": {"n": "1/2"}, "k": "0"}, {"c": {}, "k": "-1/2"}):
+        tree = ["split", form, [["leaf"], ["leaf"]]]
+        assert check(st, {"kind": "cover", "trees": {"": tree}}).level != GENERAL
+    # sum_{t=0}^{1} d/dt t^2 = 0 (it is 2); int_0^1 x dx = 7 with x := 7 (it is 1/2)
+    st = Statement(("sum", ("diff", ("pow", T, q(2)), "t", 1), "t", q(0), q(1)), q(0), (), (),
+                   (("t", ("real",)),))
+    assert check(st, {"kind": "exact"}).level == NONE
+    st = Statement(("int", X, "x", q(0), q(1)), q(7), lets=(("x", q(7)),))
+    assert check(st, {"kind": "exact"}).level == NONE
+    # the point P[i, j] of a family "a*b" is not a[i] b[j]; a real "b[1]" is not the point b[1]
+    st = Statement(("pt", "a*b", (J, J)), ("mul", (("pt", "a", (J,)), ("pt", "b", (J,)))), ("j",),
+                   (J,))
+    assert check(st, {"kind": "cover", "trees": {}}).level == NONE
+    st = Statement(("sym", "b[1]"), ("pt", "b", (q(1),)), (), (), (("b[1]", ("real",)),))
+    assert check(st, {"kind": "exact"}).level == NONE
+    # an index named like a fresh variable: sum binom(j, m) b[j] = sum b[j] is false at n = m = 1
+    M = ("sym", "j~0")
+    st = Statement(("sum", ("mul", (("binom", J, M), ("pt", "b", (J,)))), "j", q(0), N),
+                   ("sum", ("pt", "b", (J,)), "j", q(0), N), ("n", "j~0"),
+                   (N, M, ("add", (N, ("mul", (q(-1), M))))))
+    assert check(st, {"kind": "cover", "trees": {repr(("pt", "b", 1)): ["leaf"]}}).level == NONE
+    # (n-1)! sum_{j<n} b[j] = sum_{j<n} (n-1)! b[j]: undefined at n = 0 (0 times (-1)! is not 0)
+    nm1 = ("add", (N, q(-1)))
+    st = Statement(("mul", (("fact", nm1), ("sum", ("pt", "b", (J,)), "j", q(0), nm1))),
+                   ("sum", ("mul", (("fact", nm1), ("pt", "b", (J,)))), "j", q(0), nm1), ("n",), (N,))
+    assert general(st).level != GENERAL
+    assert check(st, {"kind": "fixed", "max_n": 3}).level == REFUTED
+    # ((x-1)/(x-1))|_{x=1} = 1 with x in [2, 3]: 0/0 at the point itself
+    xm1 = ("add", (X, q(-1)))
+    at = ("at", ("mul", (xm1, ("pow", xm1, q(-1)))), "x", q(1))
+    st = Statement(at, q(1), (), (), (("x", ("interval", Fraction(2), Fraction(3))),))
+    assert check(st, {"kind": "exact"}).level == REFUTED
+    # ...while ((2t-1)/(2t-1))|_{t=0} = 1 on [0, 1] is true: defined where it is evaluated
+    tt = ("add", (("mul", (q(2), T)), q(-1)))
+    st = Statement(("at", ("mul", (tt, ("pow", tt, q(-1)))), "t", q(0)), q(1), (), (), (("t", I01),))
+    assert check(st, {"kind": "exact"}).level == GENERAL
+    # x = 1/2 on [1/2, 1/2] is true: no refutation without a point where the sides differ
+    st = Statement(X, q(Fraction(1, 2)), (), (), (("x", ("interval", Fraction(1, 2), Fraction(1, 2))),))
+    assert check(st, {"kind": "exact"}).level != REFUTED
+    # 1 - t > 0 on [0, 1] is false at t = 1 (a zero coefficient at the top is still there)
+    for term in (("add", (q(1), ("mul", (q(-1), T)))),
+                 ("pow", ("add", (q(1), ("mul", (q(-1), T)))), q(2))):
+        cert = {"kind": "sign", "var": "t", "term": to_json(term), "strict": True}
+        assert check(None, cert).level != GENERAL
+    # int_0^1 x^(n-1) B_1^1(x) dx = 1/(n+1) for n >= 0: x^(-1) is undefined at 0 when n = 0
+    st = Statement(("int", ("mul", (("pow", X, nm1), ("bern", q(1), q(1), X))), "x", q(0), q(1)),
+                   ("pow", ("add", (N, q(1))), q(-1)), ("n",), (N,))
+    assert general(st).level != GENERAL
+
+
+def test_a_hypothesis_on_indices_excludes_cells_and_points():
+    """``i != j`` as a statement's hypothesis: the cover takes no cell on which ``i - j`` is 0,
+    the fixed check skips those points, and a domain where it is 0 everywhere is never proved."""
+
+    def q(a):
+        return ("num", Fraction(a))
+
+    I_, J_, N = ("sym", "i"), ("sym", "j"), ("sym", "n")
+    d = ("add", (I_, ("mul", (q(-1), J_))))
+    cons = (I_, ("add", (N, ("mul", (q(-1), I_)))), J_, ("add", (N, ("mul", (q(-1), J_)))))
+    st = Statement(("mul", (d, ("pow", d, q(-1)))), q(1), ("n", "i", "j"), cons, (), (d,))
+    assert general(st).level == GENERAL
+    assert check(st, {"kind": "fixed", "max_n": 4}).level == FIXED
+    bare = Statement(st.lhs, st.rhs, st.ints, st.cons)
+    assert check(bare, {"kind": "fixed", "max_n": 4}).level == REFUTED  # undefined at i = j
+    assert general(bare).level != GENERAL
+    # i = j on the whole domain, and i != j assumed: nothing is claimed, nothing proved
+    same = Statement(q(1), q(2), ("n", "i", "j"), (*cons, d, ("mul", (q(-1), d))), (), (d,))
+    assert check(same, {"kind": "cover", "trees": {"": ["leaf"]}}).level != GENERAL
+    assert check(same, {"kind": "fixed", "max_n": 4}).level != FIXED
+
+
+def test_forgeries_of_a_third_review_are_rejected():
+    """A third forging review: a derivative of a term without the variable (0, but only where
+    the term is defined), a factor with a point times a sum that may be empty, an empty
+    addition, binomials, factorials and derivatives of powers of forms that are not
+    integer-valued, a definition under a substitution, an undeclared atom in a nonnegativity
+    certificate, a carried name with a reserved character, a zero piece fixing two variables
+    of a map's cover, instances that skip the kernel's own checks, and a definition marker."""
+    from casteljau.kernel.terms import to_json
+
+    def q(a):
+        return ("num", Fraction(a))
+
+    N, T, X, Y = ("sym", "n"), ("sym", "t"), ("sym", "x"), ("sym", "y")
+    b0 = ("pt", "b", (q(0),))
+    real_t = (("t", ("real",)),)
+    # d/dt (t + 1/(n-2)) = 1 for n >= 0: undefined at n = 2
+    st = Statement(("diff", ("add", (T, ("pow", ("add", (N, q(-2))), q(-1)))), "t", 1), q(1),
+                   ("n",), (N,), real_t)
+    assert general(st).level != GENERAL
+    # sum_{j<n} b_j (b_0 + 1/n) n = sum_{j<n} b_j (n b_0 + 1): undefined at n = 0
+    J = ("sym", "j")
+    bj, nm1 = ("pt", "b", (J,)), ("add", (N, q(-1)))
+    st = Statement(("mul", (("sum", bj, "j", q(0), nm1), ("add", (b0, ("pow", N, q(-1)))), N)),
+                   ("sum", ("mul", (bj, ("add", (("mul", (N, b0)), q(1))))), "j", q(0), nm1),
+                   ("n",), (N,))
+    assert general(st).level != GENERAL
+    # add() (n - 2)^-1 = 0: the empty sum is 0, the factor still undefined at n = 2
+    st = Statement(("mul", (("add", ()), ("pow", ("add", (N, q(-2))), q(-1)))), q(0), ("n",), (N,))
+    assert general(st).level != GENERAL
+    assert check(st, {"kind": "cover", "trees": {"": ["leaf"]}}).level != GENERAL
+    # d^2/dt^2 t^(n/2) = 0 for 0 <= n <= 2 (sqrt t at n = 1); binom(5, -n/2 - 1) = 0 (n = 1)
+    half = ("mul", (q(Fraction(1, 2)), N))
+    box = (N, ("add", (q(2), ("mul", (q(-1), N)))))
+    st = Statement(("diff", ("pow", T, half), "t", 2), q(0), ("n",), box,
+                   (("t", ("interval", Fraction(1), Fraction(2))),))
+    assert check(st, {"kind": "cover", "trees": {"": ["leaf"]}}).level != GENERAL
+    st = Statement(("binom", q(5), ("add", (("mul", (q(-1), half)), q(-1)))), q(0), ("n",), (N,))
+    assert check(st, {"kind": "cover", "trees": {"": ["leaf"]}}).level != GENERAL
+    # with L := t^2, (L)|_{t=0} = t^2 (it is 0)
+    st = Statement(("at", ("sym", "L"), "t", q(0)), ("pow", T, q(2)), (), (), real_t,
+                   lets=(("L", ("pow", T, q(2))),))
+    assert check(st, {"kind": "exact"}).level == REFUTED
+    # x b[0] >= 0 on [0, 1] (false for b[0] = -1): a control point is no declared variable
+    cert = {"kind": "nonneg", "box": ["x"], "terms": [to_json(("mul", (X, b0)))]}
+    assert check(None, cert).level != GENERAL
+    # u = y - (1 - x) f into u >= 0 with f named "y~s" (the kernel's own variable of the map)
+    u = ("add", (Y, ("mul", (q(-1), ("add", (q(1), ("mul", (q(-1), X)))), ("sym", "y~s")))))
+    maps = {"kind": "maps", "region": {"simplex": ["x", "y"]},
+            "target": {"vars": ["u"], "constraints": [to_json(("sym", "u"))]},
+            "pieces": [{"value": [to_json(u)], "free": ["y~s"]}], "cover": True}
+    assert check(None, maps).level != GENERAL
+    # {x != 0} and {x = 0, y = 0} do not cover [0, 1]^2 (the point (0, 1/2))
+    pieces = [{"nonzero": to_json(X), "value": [to_json(X)]},
+              {"zero": {"x": to_json(q(0)), "y": to_json(q(0))}, "value": [to_json(q(0))]},
+              {"nonzero": to_json(X), "value": [to_json(X)]}]
+    cover = {"kind": "maps", "region": {"box": ["x", "y"]}, "pieces": pieces, "cover": True,
+             "target": {"vars": ["u"], "constraints": [to_json(("sym", "u"))]}}
+    assert check(None, cover).level != GENERAL
+    # instances: a "negated" part under a relation, a part with a reserved name
+    rel = Statement(X, q(1), (), (), (("x", ("real",)),), (), (("add", (X, q(-1))),))
+    odd = Statement(b0, ("sym", "b[0]"), (), (), (("b[0]", ("real",)),))
+    for part in ({"at": {}, "statement": rel.to_json(), "negated": True},
+                 {"at": {}, "statement": odd.to_json()}):
+        assert check(None, {"kind": "instances", "range": "r", "parts": [part]}).level == NONE
+    # "b[0] == 1" is no definition: an affine certificate proves what it carries
+    marker = Statement(("pt", "b", (q(0),)), q(1))
+    aff = {"kind": "affine", "max_n": 0, "net": [{"at": {}, "points": [["b", [0]]]}]}
+    assert check(marker, aff).level == NONE
+
+
+def test_forgeries_of_a_fourth_review_are_rejected():
+    """A fourth review, around this round's fixes: a hypothesis on a free variable applied to
+    the same name bound by a value at a point, a pole of the body elsewhere in the variable's
+    domain (no refutation), an integrand's divisor checked on [a, b] (not on a declared domain,
+    nor as an unconstrained atom), and a one-point interval that hypotheses leave empty."""
+
+    def q(a):
+        return ("num", Fraction(a))
+
+    T, X, S_ = ("sym", "t"), ("sym", "x"), ("sym", "s")
+    tt = ("mul", (T, ("pow", T, q(-1))))
+    # (t/t)|_{t=0} = 1 with t != 0 assumed for the free t: 0/0 at the point all the same
+    st = Statement(("at", tt, "t", q(0)), q(1), (), (), (("t", I01),), (T,))
+    assert check(st, {"kind": "exact"}).level == REFUTED
+    # (1/x)|_{x=s} = 1/s, x in [0, 1], s in [1/2, 1]: true (the pole at x = 0 is not at s)
+    inv = ("pow", X, q(-1))
+    st = Statement(("at", inv, "x", S_), ("pow", S_, q(-1)), (), (),
+                   (("s", ("interval", Fraction(1, 2), Fraction(1))), ("x", I01)))
+    assert check(st, {"kind": "exact"}).level == GENERAL
+    st = Statement(("at", ("diff", inv, "x", 1), "x", S_),
+                   ("mul", (q(-1), ("pow", S_, q(-2)))), (), (),
+                   (("s", ("interval", Fraction(1, 2), Fraction(1))), ("x", I01)))
+    assert check(st, {"kind": "exact"}).level != REFUTED
+    # int_0^1 (x^2 - 4)/(x - 2) dx = 5/2: true, x - 2 is nonzero on [0, 1]
+    xm2 = ("add", (X, q(-2)))
+    f = ("mul", (("add", (("pow", X, q(2)), q(-4))), ("pow", xm2, q(-1))))
+    for reals in ((), (("x", ("interval", Fraction(0), Fraction(3))),)):
+        st = Statement(("int", f, "x", q(0), q(1)), q(Fraction(5, 2)), (), (), reals)
+        assert check(st, {"kind": "exact"}).level == GENERAL, reals
+    # t/t = 1 on [0, 0] with t != 0: nothing is claimed, nothing is proved
+    st = Statement(tt, q(1), (), (), (("t", ("interval", Fraction(0), Fraction(0))),), (T,))
+    assert check(st, {"kind": "exact"}).level == NONE
