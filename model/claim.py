@@ -75,13 +75,14 @@ class Natural:
 
 @dataclass(frozen=True)
 class IndexRange:
-    """An index ``lo <= i <= hi`` with bounds affine in other index symbols."""
+    """An index ``lo <= i <= hi`` with bounds affine in other index symbols (``hi = None``: no
+    upper bound, ``nu >= n + 1``)."""
 
     lo: Any
     hi: Any
 
     def __str__(self) -> str:
-        return f"integer in [{self.lo}, {self.hi}]"
+        return f"integer >= {self.lo}" if self.hi is None else f"integer in [{self.lo}, {self.hi}]"
 
 
 @dataclass(frozen=True)

@@ -189,7 +189,7 @@ ERRORS = [
      "note)"),
     (HEAD + "[[claim]]\nid = \"a\"\nlhs = \"t\"\nrhs = \"t\"\nproof = \"obvious\"\n",
      "x.claims.toml:12:1: unknown key 'proof' in [[claim]] #1 (expected one of: id, title, source, "
-     "lhs, rhs, relation, latex, expect, note, where)"),
+     "lhs, rhs, relation, latex, expect, note, where, assume)"),
     ("[document]\nkey = \"m\"\n[lemma]\n",
      "x.claims.toml:3:2: unknown key 'lemma' in the file (expected one of: document, symbols, claim, "
      "derivation)"),
@@ -343,3 +343,282 @@ def test_api_docstring_example() -> None:
 
     result = doctest.testmod(api)
     assert result.attempted > 0 and result.failed == 0
+
+
+ASSUME = HEAD + """nu = { type = "integer", min = "0" }
+m = { type = "integer", min = "n + 1" }
+[[claim]]
+id = "above"
+lhs = "binomial(n, nu)"
+rhs = "0"
+assume = ["nu > n"]
+expect = "proved_general"
+[[claim]]
+id = "above-min"
+lhs = "B(m, n, t)"
+rhs = "0"
+expect = "proved_general"
+[[claim]]
+id = "at-n"
+lhs = "binomial(n, nu)"
+rhs = "0"
+assume = ["nu >= n"]
+expect = "refuted"
+[[claim]]
+id = "pole"
+lhs = "(n - i)/(n - i)"
+rhs = "1"
+assume = ['0 \\le i < n']
+expect = "proved_general"
+[[claim]]
+id = "pole-at-n"
+lhs = "(n - i)/(n - i)"
+rhs = "1"
+assume = ["i <= n"]
+expect = "refuted"
+[[derivation]]
+id = "long-sum"
+steps = ["Sum(B(j, n, t), (j, 0, nu))", "1"]
+assume = ["nu >= n"]
+expect = "proved"
+"""
+
+
+def test_assumed_conditions_narrow_the_index_domain() -> None:
+    """``assume``: relations of integers (strict ones as ``b - a - 1 >= 0``) in the domain of
+    every check (kernel, exact, samples): a condition never hides a point it does not exclude."""
+    res = check(ASSUME)
+    for cid, r in res.items():
+        assert r.ok, (cid, r.verdict, r.message)
+    assert res["m:above"].verdict.value == "PROVED_GENERAL"
+    assert "nu = 0" in res["m:at-n"].message and "n = 0" in res["m:at-n"].message
+    assert "nu > n" in res["m:above"].message  # the domain shown names the condition
+
+
+def test_samples_meet_the_conditions() -> None:
+    import random
+
+    import sympy as sp
+
+    from casteljau.model.claim import IndexRange, Natural
+    from casteljau.strategies import numcheck
+
+    n, nu, k = sp.symbols("n nu k", integer=True)
+    symbols = {n: Natural(0), nu: Natural(0), k: IndexRange(n + 1, None)}
+    conds = [({"n": -1, "nu": 1}, -1)]  # nu - n - 1 >= 0
+    pts = numcheck.samples(symbols, random.Random(1), 30, conditions=conds)
+    assert len(pts) == 30 and all(p["nu"] > p["n"] and p["k"] >= p["n"] + 1 for p in pts)
+
+
+ASSUME_ERRORS = [
+    ('assume = ["nu*n != 1"]', "not affine in the integer symbols"),
+    ('assume = ["t < 1/2"]', "only an end of t's interval can be opened"),
+    ('assume = ["t > n"]', "it relates integer and real symbols"),
+    ('assume = ["t*t != 1"]', "not affine in the real symbols"),
+    ('assume = ["t + t < 1"]', "only an end of t's interval can be opened"),
+    ('assume = ["nu"]', "bad condition 'nu': a relation like"),
+    ('assume = ["nu > "]', "a side is missing"),
+    ('assume = ["n*nu > 1"]', "not affine in the integer symbols"),
+    ('assume = ["2 < 3"]', "no symbol on either side"),
+    ('assume = [3]', "'assume' must be a list of conditions"),
+    ('assume = ["q > n"]', "undeclared symbol 'q'"),
+]
+
+
+@pytest.mark.parametrize("line, message", ASSUME_ERRORS)
+def test_assume_errors(line: str, message: str) -> None:
+    text = (HEAD + 'nu = { type = "integer", min = "0" }\n[[claim]]\nid = "a"\nlhs = "n"\n'
+            f'rhs = "n"\n{line}\n')
+    with pytest.raises(uc.ClaimFileError) as info:
+        uc.loads(text, "x.claims.toml")
+    assert message in str(info.value) and str(info.value).startswith("x.claims.toml:13:")
+
+
+def test_a_value_at_a_point_is_defined_there_and_only_there() -> None:
+    """``subs(f, t, a)`` is ``f`` as written at ``a``: a common factor that cancels elsewhere
+    never hides a 0/0 at ``a`` (and a pole elsewhere in ``t``'s domain does not matter)."""
+    text = HEAD + """x = { type = "real" }
+[[claim]]
+id = "removable-at-x"
+lhs = "subs((t-2)/(t-2), t, x)"
+rhs = "1"
+expect = "refuted"
+[[claim]]
+id = "removable-at-2"
+lhs = "subs((t**2-4)/(t-2), t, 2)"
+rhs = "4"
+expect = "refuted"
+[[claim]]
+id = "derivative-at-2"
+lhs = "subs(diff((t**2-4)/(t-2), t), t, 2)"
+rhs = "1"
+expect = "refuted"
+[[claim]]
+id = "pole-elsewhere"
+lhs = "subs((2*t-1)/(2*t-1), t, 0)"
+rhs = "1"
+expect = "proved_general"
+[[claim]]
+id = "zero-at-the-top"
+lhs = "1 - t"
+rhs = "0"
+relation = ">"
+expect = "refuted"
+[[claim]]
+id = "printable"
+lhs = "Piecewise((t, t >= 0), (-t, True))**2"
+rhs = "t**2"
+expect = "proved"
+"""
+    res = check(text)
+    for cid in ("removable-at-x", "removable-at-2", "derivative-at-2", "pole-elsewhere",
+                "zero-at-the-top"):
+        assert res[f"m:{cid}"].ok, (cid, res[f"m:{cid}"].message)
+    assert res["m:printable"].verdict.value != "ERROR"
+
+
+OPEN = HEAD + """u = { type = "real", min = "0", max = "1" }
+x = { type = "real" }
+[[claim]]
+id = "open-left"
+lhs = "t/t"
+rhs = "1"
+assume = ["0 < t"]
+expect = "proved_general"
+[[claim]]
+id = "closed-left"
+lhs = "t/t"
+rhs = "1"
+expect = "refuted"
+[[claim]]
+id = "power-rule"
+lhs = "diff(t**i, t)"
+rhs = "i*t**(i-1)"
+assume = ['0 < t \\le 1']
+expect = "proved_general"
+[[claim]]
+id = "apart"
+lhs = "(t - u)/(t - u)"
+rhs = "1"
+assume = ["t != u"]
+expect = "proved_general"
+[[claim]]
+id = "curve-times-one"
+lhs = "Sum(b[j]*B(j, n, t), (j, 0, n))*(1-t)/(1-t)"
+rhs = "Sum(b[j]*B(j, n, t), (j, 0, n))"
+assume = ["t < 1"]
+expect = "proved_general"
+[[claim]]
+id = "open-but-false"
+lhs = "t/t"
+rhs = "2"
+assume = ["0 < t < 1"]
+expect = "refuted"
+[[claim]]
+id = "removable"
+lhs = "(x**2 - 4)/(x - 2)"
+rhs = "x + 2"
+assume = ["x != 2"]
+expect = "proved_general"
+[[claim]]
+id = "apart-indices"
+lhs = "(i - n)/(i - n)"
+rhs = "1"
+assume = ["i != n"]
+expect = "proved_general"
+[[claim]]
+id = "apart-indices-false"
+lhs = "(i - n)/(i - n) + KroneckerDelta(i, 0)"
+rhs = "1"
+assume = ["i != n"]
+expect = "refuted"
+[[claim]]
+id = "empty-domain"
+lhs = "1"
+rhs = "2"
+assume = ["n < 0"]
+expect = "refuted"
+[[claim]]
+id = "bound-is-not-free"
+lhs = "subs(t/t, t, 0)"
+rhs = "1"
+assume = ["0 < t"]
+expect = "refuted"
+[[claim]]
+id = "integrand-on-its-range"
+lhs = "Integral((t**2 - 4)/(t - 2), (t, 0, 1))"
+rhs = "5/2"
+expect = "proved_general"
+"""
+
+
+def test_open_ends_and_inequations_are_hypotheses() -> None:
+    """A condition ``i != j``, ``u != v`` or an open end of an interval (``0 < t``) is a nonzero
+    hypothesis the kernel reads, and no sample or counterexample of any check is taken where it
+    fails."""
+    res = check(OPEN)
+    for cid, r in res.items():
+        assert r.ok or cid == "m:empty-domain", (cid, r.verdict, r.message)
+    # a condition that leaves no point: a claim about nothing is never proved (nor refuted)
+    assert res["m:empty-domain"].verdict.value not in ("PROVED_GENERAL", "PROVED_FIXED", "REFUTED")
+    assert "t = 0" not in res["m:open-but-false"].message
+
+
+READINGS = HEAD + """c = { type = "points", dim = 3 }
+w = { type = "weights" }
+[[claim]]
+id = "square-of-b"
+latex = '\\sum_{j=0}^{n} B_j^n(t)^2 = 1'
+expect = "refuted"
+[[claim]]
+id = "square-is-not-argument"
+latex = 'B_i^n(t)^2 = B_i^n(t^2)'
+expect = "refuted"
+[[claim]]
+id = "square-of-b01"
+latex = 'B_0^1(t)^2 = (1-t)^2'
+expect = "proved_general"
+[[claim]]
+id = "argument-squared"
+latex = 'B_0^1(t^2) = 1 - t^2'
+expect = "proved_general"
+[[claim]]
+id = "btri-negative-index"
+lhs = "Btri(-1, 0, 1, 0, t, 1 - t)"
+rhs = "0"
+expect = "proved_general"
+[[claim]]
+id = "mutual-bounds"
+lhs = "binomial(n, i)"
+rhs = "1"
+assume = ["i >= n"]
+expect = "proved_general"
+[[claim]]
+id = "weights-positive"
+lhs = "Sum(w[j]*B(j, n, t), (j, 0, n))"
+rhs = "0"
+relation = ">="
+expect = "numeric_only"
+"""
+
+
+def test_readings_a_lecturer_means() -> None:
+    """``B_i^n(t)^2`` squares the Bernstein polynomial (the argument is ``t``), ``Btri`` with a
+    negative index is 0 as ``B`` is, a condition may bound a degree through an index, and a
+    relation may compare sums of weights (numbers, not points)."""
+    res = check(READINGS)
+    for cid, r in res.items():
+        assert r.ok, (cid, r.verdict, r.message)
+
+
+@pytest.mark.parametrize("claim, message", [
+    ('lhs = "b[0] + c[0]"\nrhs = "c[0] + b[0]"', "a sum of points of different dimensions"),
+    ('lhs = "b[0] + 1"\nrhs = "b[0] + 1"', "or of a point and a number"),
+    ('lhs = "blossom(b, 0, (t, 1), (t, -1))"\nrhs = "0"', "a negative degree or multiplicity"),
+    ('lhs = "n"\nrhs = "n"\nassume = ["2**n > i"]', "not affine in the integer symbols"),
+])
+def test_more_misuses_are_file_errors(claim: str, message: str) -> None:
+    text = HEAD + 'c = { type = "points", dim = 3 }\n[[claim]]\nid = "a"\n' + claim + "\n"
+    with pytest.raises(uc.ClaimFileError) as info:
+        uc.loads(text, "x.claims.toml")
+    assert message in str(info.value) and str(info.value).startswith("x.claims.toml:")

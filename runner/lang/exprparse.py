@@ -112,6 +112,8 @@ class Neg:
 class Pow:
     base: Any
     exp: Any
+    #: LaTeX ``(x)^e``: the base written in parentheses (``B_i^n(t)^2`` is ``(B_i^n(t))^2``)
+    paren: bool = field(default=False, compare=False)
 
 
 @dataclass(frozen=True)
@@ -558,6 +560,9 @@ def _make_integral(args: list[Any], pos: int) -> Integral:
 
 
 class _Latex(lark.Transformer):
+    def __init__(self, text: str = "") -> None:
+        super().__init__()
+        self.text = text
     def LETTER(self, tok):  # noqa: N802 - the terminal's name: \mathbf{b} is the symbol b
         return tok.update(value=[c for c in str(tok) if c.isalpha()][-1]) if len(tok) > 1 else tok
 
@@ -591,8 +596,10 @@ class _Latex(lark.Transformer):
     def neg(self, a):
         return Neg(a[0])
 
-    def pow(self, a):
-        return Pow(a[0], _one(a[1]))
+    @lark.v_args(meta=True)
+    def pow(self, meta, a):  # a base that opens with a parenthesis is all in parentheses
+        head = self.text[meta.start_pos:meta.start_pos + 6] if not meta.empty else ""
+        return Pow(a[0], _one(a[1]), head.startswith(("(", "\\left(")))
 
     def fact(self, a):
         return Call("factorial", (a[0],))
@@ -773,7 +780,7 @@ def _run(which: str, text: str, start: str = "start") -> Any:
     try:
         tree = _parser(which).parse(text, start=start) if which == "latex" else _parser(
             which).parse(text)
-        out = (_SympyLike() if which == "sympy" else _Latex()).transform(tree)
+        out = (_SympyLike() if which == "sympy" else _Latex(text)).transform(tree)
     except lark.exceptions.VisitError as exc:
         if isinstance(exc.orig_exc, ParseError):
             err = exc.orig_exc
@@ -861,7 +868,7 @@ def rebuild(node: Any, fn: Any) -> Any:
         case Div(num=a, den=b):
             return fn(Div(rebuild(a, fn), rebuild(b, fn)))
         case Pow(base=a, exp=b):
-            return fn(Pow(rebuild(a, fn), rebuild(b, fn)))
+            return fn(Pow(rebuild(a, fn), rebuild(b, fn), node.paren))
         case Neg(arg=a):
             return fn(Neg(rebuild(a, fn)))
         case Call(name=f, args=args):

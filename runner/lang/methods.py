@@ -6,6 +6,7 @@ fails.  The kernel decides; everything here searches."""
 from __future__ import annotations
 
 import random
+from fractions import Fraction
 from typing import Any
 
 import sympy as sp
@@ -46,12 +47,34 @@ def _doit_numeric_sums(e: sp.Expr) -> sp.Expr:
 
 
 # -- strategies: the project's, with a method that cannot handle a formula reporting "failed" ----
-def _guard(fn, what: str) -> Outcome:
+def _guard(fn, what: str, claim: Any = None) -> Outcome:
+    """``fn()``'s outcome; a method that cannot handle a formula is "failed", and so is a
+    refutation at a point the claim's ``assume`` excludes (or does not name)."""
     try:
-        return fn()
+        out = fn()
     except (NotExact, NotImplementedError, ValueError, TypeError, ZeroDivisionError, KeyError,
             AttributeError, IndexError, RecursionError, sp.PolynomialError) as exc:
         return Outcome(FAILED, what, "", f"not applicable: {type(exc).__name__}: {exc}")
+    if claim is not None and out is not None and out.status == REFUTED and not _in_domain(
+            claim, out.counterexample):
+        return Outcome(FAILED, out.method, "", "its counterexample is not a point the claim's "
+                                               "conditions allow: no refutation")
+    return out
+
+
+def _in_domain(claim: Any, cex: dict[str, Any] | None) -> bool:
+    """Whether a counterexample meets the claim's ``assume`` conditions (True without any)."""
+    conds, apart = claim.extra.get("conditions", ()), claim.extra.get("apart", ())
+    if not conds and not apart:
+        return True
+    env: dict[str, Any] = {}
+    for k, v in (cex or {}).items():
+        try:
+            q = Fraction(str(v))
+        except (ValueError, ZeroDivisionError):
+            continue
+        env[k] = int(q) if q.denominator == 1 else q
+    return numcheck.satisfies(conds, env, apart)
 
 
 class _NumericMixin:
@@ -65,22 +88,26 @@ class UserTermIdentity(_NumericMixin, TermIdentity):
     """:class:`TermIdentity` for a user's index identity (a failing method is "failed")."""
 
     def prove(self, claim: Any) -> Outcome:
-        return _guard(lambda: TermIdentity.prove(self, claim), "hypergeometric term identity")
+        return _guard(lambda: TermIdentity.prove(self, claim), "hypergeometric term identity",
+                      claim)
 
     def exact(self, claim: Any, max_n: int, rng: random.Random) -> Outcome:
         if not self._points(max_n):
             return Outcome(FAILED, "exact evaluation", "", f"no index point with n <= {max_n}")
-        return _guard(lambda: TermIdentity.exact(self, claim, max_n, rng), "exact evaluation")
+        return _guard(lambda: TermIdentity.exact(self, claim, max_n, rng), "exact evaluation",
+                      claim)
 
 
 class UserPolyIdentity(_NumericMixin, PolyIdentity):
     """:class:`PolyIdentity` for a user's identity in continuous symbols."""
 
     def prove(self, claim: Any) -> Outcome:
-        return _guard(lambda: PolyIdentity.prove(self, claim), "exact rational-function identity")
+        return _guard(lambda: PolyIdentity.prove(self, claim), "exact rational-function identity",
+                      claim)
 
     def exact(self, claim: Any, max_n: int, rng: random.Random) -> Outcome:
-        return _guard(lambda: PolyIdentity.exact(self, claim, max_n, rng), "exact evaluation")
+        return _guard(lambda: PolyIdentity.exact(self, claim, max_n, rng), "exact evaluation",
+                      claim)
 
 
 def _near_minima(claim: Any, d: sp.Expr, env: dict[str, Any]) -> list[dict[str, Any]]:
@@ -114,7 +141,8 @@ def _relation_refuted(claim: Any, d: sp.Expr, strict: bool, seed: int,
     of each interval first, then seeded samples, then points near the minima of ``d`` in the
     interval variable), else None.  The counterexample gives both sides' values."""
     rng = random.Random(f"{seed}:{claim.id}")
-    envs = simple_points(claim, numcheck.samples(claim.symbols, rng, 40))
+    envs = simple_points(claim, numcheck.samples(claim.symbols, rng, 40,
+                                                 conditions=claim.extra.get("conditions", ())))
     envs += [p for env in envs[:3] for p in _near_minima(claim, d, env)]
 
     def value(e: Any, pt: dict[Any, Any]) -> Any:
@@ -149,28 +177,28 @@ class _RelationMixin(_NumericMixin):
         d = self.expression() if hasattr(self, "expression") else self.expr
         out = _guard(lambda: _relation_refuted(claim, d, getattr(self, "strict", False),
                                                rng.randrange(10**9), getattr(self, "sides", None)),
-                     "exact evaluation")
+                     "exact evaluation", claim)
         if out is not None:
             if out.status == REFUTED:
                 self.refuting = ({k: v for k, v in (out.counterexample or {}).items()
                                   if k not in ("lhs", "rhs", "difference")},)
             return out
         return _guard(lambda: super(_RelationMixin, self).exact(claim, max_n, rng),
-                      "exact evaluation")
+                      "exact evaluation", claim)
 
 
 class UserSign(_RelationMixin, Sign):
     """:class:`Sign` for a user's relation without indices (the difference of its sides)."""
 
     def prove(self, claim: Any) -> Outcome:
-        return _guard(lambda: Sign.prove(self, claim), "Bernstein sign certificate")
+        return _guard(lambda: Sign.prove(self, claim), "Bernstein sign certificate", claim)
 
 
 class UserSquares(_RelationMixin, Squares):
     """:class:`Squares` for a user's relation whose difference is a constant times a square."""
 
     def prove(self, claim: Any) -> Outcome:
-        return _guard(lambda: Squares.prove(self, claim), "sum of squares")
+        return _guard(lambda: Squares.prove(self, claim), "sum of squares", claim)
 
 
 def _as_square(d: sp.Expr) -> tuple[sp.Expr, sp.Expr] | None:
@@ -191,7 +219,8 @@ class UserNonneg(_RelationMixin, NonnegProduct):
     """:class:`NonnegProduct` for a user's relation ``expr >= 0`` with indices."""
 
     def prove(self, claim: Any) -> Outcome:
-        return _guard(lambda: NonnegProduct.prove(self, claim), "product of nonnegative factors")
+        return _guard(lambda: NonnegProduct.prove(self, claim), "product of nonnegative factors",
+                      claim)
 
 
 class _NoMethod:
@@ -222,10 +251,10 @@ class UserSumIdentity(_NumericMixin, SumIdentity):
     def prove(self, claim: Any) -> Outcome:
         if not self.params:
             return Outcome(FAILED, "sum algebra", "", "no integer symbols: nothing index-general")
-        return _guard(lambda: SumIdentity.prove(self, claim), "sum algebra")
+        return _guard(lambda: SumIdentity.prove(self, claim), "sum algebra", claim)
 
     def exact(self, claim: Any, max_n: int, rng: random.Random) -> Outcome:
-        return _guard(lambda: self._exact(max_n, rng), "exact expansion")
+        return _guard(lambda: self._exact(max_n, rng), "exact expansion", claim)
 
     def _exact(self, max_n: int, rng: random.Random) -> Outcome:
         envs = index_points(self._pd(), max_n) if self.params else [{}]

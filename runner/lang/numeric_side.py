@@ -99,7 +99,9 @@ def numeric_check(claim: Any, digits: int, seed: int, count: int = 40,
     worst, worst_at, points, skipped, bad = mpmath.mpf(0), None, 0, 0, None
     with mpmath.workdps(digits):
         top = max([d.lo for d in claim.symbols.values() if isinstance(d, Natural)], default=0)
-        envs = numcheck.samples(claim.symbols, rng, count, max_n=max(8, top + 8))
+        envs = numcheck.samples(claim.symbols, rng, count, max_n=max(8, top + 8),
+                                conditions=claim.extra.get("conditions", ()),
+                                apart=claim.extra.get("apart", ()))
         if claim.extra.get("relation"):
             envs = simple_points(claim, envs)
         if at and envs:

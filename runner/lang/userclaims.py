@@ -74,8 +74,11 @@ TOP_KEYS = ("document", "symbols", "claim", "derivation")
 DOC_KEYS = ("key", "title", "source", "note")
 SYMBOL_KEYS = ("type", "min", "max", "dim")
 CLAIM_KEYS = ("id", "title", "source", "lhs", "rhs", "relation", "latex", "expect", "note",
-              "where")
-DERIV_KEYS = ("id", "title", "source", "steps", "expect", "note", "where")
+              "where", "assume")
+DERIV_KEYS = ("id", "title", "source", "steps", "expect", "note", "where", "assume")
+#: the relation signs of an ``assume`` condition (a chain like ``0 < i < n`` is read pairwise)
+_COND_SIGN = re.compile(r"<=|>=|!=|==|<|>|=|\\(?:leqslant|geqslant|leq|geq|le|ge|neq|ne|lt|gt)"
+                        r"(?![A-Za-z])")
 TYPES = ("real", "integer", "positive", "points", "weights")
 EXPECT: dict[str, tuple[Verdict, tuple[str, ...]]] = {
     "proved": (Verdict.PROVED_GENERAL, ("PROVED_GENERAL", "PROVED_FIXED")),
@@ -235,6 +238,9 @@ class Statement:
     title: str = ""
     line: int = 1
     rel: str = "="  #: the claim's relation: = <= < >= > !=
+    #: ``assume``: (text, (g, ...), (h, ...)) per condition: each ``g >= 0`` affine in the
+    #: integers, each ``h != 0`` affine (``i != j``, an open end of an interval, ``u != v``)
+    assume: tuple[tuple[str, tuple[Any, ...], tuple[Any, ...]], ...] = ()
 
 
 @dataclass
@@ -467,11 +473,8 @@ class _Builder:
         if lo is None:
             raise self.fail(self.loc.key(*path), f"bad domain for '{name}': an integer symbol needs "
                                                  "min")
-        if hi is None:
-            if not lo.is_Integer:
-                raise self.fail(self.loc.value(*path, "min"), f"bad domain for '{name}': a symbolic "
-                                                              "min needs a max too")
-            return Natural(int(lo))
+        if hi is None:  # a degree n >= 0, or an integer above another: nu >= n + 1
+            return Natural(int(lo)) if lo.is_Integer else IndexRange(lo, None)
         if lo.is_Integer and hi.is_Integer and lo > hi:
             raise self.fail(self.loc.value(*path, "max"),
                             f"bad domain for '{name}': empty range {lo}..{hi}")
@@ -500,6 +503,115 @@ class _Builder:
         return out
 
     # -- statements --------------------------------------------------------------------------
+    def _assume(self, item: dict[str, Any], path: tuple) -> tuple[tuple[str, tuple, tuple], ...]:
+        """``assume = ["nu > n", "0 < i < n", '0 < t \\le 1', "u != v"]``: relations (SymPy-like
+        or LaTeX, a chain read pairwise) between integer expressions, each an affine constraint
+        ``g >= 0`` of the index domain (a strict ``a < b`` of integers is ``b - a - 1 >= 0``),
+        except ``i != j``, or between real ones: an open end of a real symbol's interval
+        (``0 < t``) or ``u != v``; ``!=`` and an open end are each a nonzero hypothesis ``h != 0``
+        (the claim is made where every one holds).  An inner bound of a real interval and other
+        real inequalities are file errors: a real domain is an interval."""
+        conds = item.get("assume", [])
+        apath = (*path, "assume")
+        if isinstance(conds, str):
+            conds = [conds]
+        if not isinstance(conds, list) or not all(isinstance(c, str) for c in conds):
+            raise self.fail(self.loc.value(*apath), "'assume' must be a list of conditions like "
+                                                    "[\"nu > n\", \"0 < i < n\"]")
+        table = {k: v.obj for k, v in self.symbols.items()}
+        out = []
+        for k, text in enumerate(conds):
+            signs = list(_COND_SIGN.finditer(text))
+            if not signs:
+                raise self.fail(self.loc.string(apath, k), f"bad condition {text!r}: a relation "
+                                                           "like 'nu > n' or '0 < i < n'")
+            cuts = [0, *(x for m in signs for x in (m.start(), m.end())), len(text)]
+            sides = []
+            for a, b in zip(cuts[::2], cuts[1::2], strict=True):
+                piece = " " * a + text[a:b]  # padded: positions stay those of the whole text
+                if not piece.strip():
+                    raise self.fail(self.loc.string(apath, k, a), f"bad condition {text!r}: a "
+                                                                  "side is missing")
+                ast = self._check_names(self._parse(piece, apath, k, None), apath, k)
+                for x in ep.walk(ast):
+                    if isinstance(x, ep.Sym) and self.symbols[x.name].type in ("points", "weights"):
+                        raise self.fail(self.loc.string(apath, k, x.pos),
+                                        f"condition {text!r}: '{x.name}' is {self.symbols[x.name].type}"
+                                        "; a condition relates integer or real symbols")
+                    if isinstance(x, ep.Call | ep.Index | ep.Sum):
+                        raise self.fail(self.loc.string(apath, k, ep.first_pos(x)),
+                                        f"condition {text!r}: integers, + - * and numbers only")
+                sides.append(ep.to_sympy(ast, table))
+            gs: list[Any] = []
+            hs: list[Any] = []
+            for m, left, right in zip(signs, sides, sides[1:], strict=False):
+                rel = {**ep.RELATIONS, "\\lt": "<", "\\gt": ">"}[m.group(0)]
+                d = sp.expand(right - left if rel in ("<=", "<", "=") else left - right)
+                ints = sorted(d.free_symbols, key=str)
+                if not ints:
+                    raise self.fail(self.loc.string(apath, k, m.start()),
+                                    f"condition {text!r}: no symbol on either side")
+                where = self.loc.string(apath, k, m.start())
+                kinds = {self.symbols[str(x)].type for x in ints}
+                if kinds != {"integer"}:
+                    if "integer" in kinds:
+                        raise self.fail(where, f"condition {text!r}: it relates integer and real "
+                                               "symbols (a condition relates one kind)")
+                    h = self._real_condition(text, rel, d, item, path, where)
+                    hs += [h] if h is not None else []
+                    continue
+                try:
+                    poly = sp.Poly(d, *ints)
+                except sp.PolynomialError:
+                    raise self.fail(where, f"condition {text!r}: not affine in the integer "
+                                           "symbols") from None
+                if rel == "!=":  # a hypothesis: the claim is made where d != 0
+                    if poly.total_degree() != 1:
+                        raise self.fail(where, f"condition {text!r}: not affine in the integer "
+                                               "symbols")
+                    hs.append(d)
+                    continue
+                if poly.total_degree() > 1:
+                    raise self.fail(self.loc.string(apath, k, m.start()),
+                                    f"condition {text!r}: not affine in the integer symbols")
+                d = sp.expand(d * sp.ilcm(1, 1, *(sp.fraction(c)[1] for c in poly.coeffs())))
+                if rel in ("<", ">"):
+                    d -= 1
+                gs += [d, -d] if rel == "=" else [d]
+            out.append((text, tuple(gs), tuple(hs)))
+        return tuple(out)
+
+    def _real_condition(self, text: str, rel: str, d: Any, item: dict[str, Any], path: tuple,
+                        where: tuple[int, int]) -> Any:
+        """The hypothesis ``h != 0`` of a condition on reals (``d REL 0`` with ``d`` the right
+        side minus the left, or the left minus the right for ``>``), or None where the domain
+        already says it (``0 <= t``)."""
+        xs = sorted(d.free_symbols, key=str)
+        try:
+            degree = sp.Poly(d, *xs).total_degree()
+        except sp.PolynomialError:
+            degree = -1
+        if degree != 1:
+            raise self.fail(where, f"condition {text!r}: not affine in the real symbols")
+        if rel == "!=":
+            return d
+        if rel == "=" or len(xs) != 1:
+            raise self.fail(where, f"condition {text!r}: a real domain is an interval; only an "
+                                   "open end ('0 < t') or '!=' is a condition on reals")
+        x = xs[0]
+        a = d.coeff(x)
+        r = -d.subs(x, 0) / a
+        decl = self.symbols[str(x)]
+        dom = self._domain(decl, self._where(item, path).get(str(x), decl.spec),
+                           ("symbols", str(x)), self.symbols)
+        strict = rel in ("<", ">")
+        if isinstance(dom, Positive) and a > 0 and r == 0:
+            return None  # positive already
+        if isinstance(dom, Interval) and (a > 0 and r == dom.lo or a < 0 and r == dom.hi):
+            return x - r if strict else None
+        raise self.fail(where, f"condition {text!r}: only an end of {x}'s interval can be "
+                               f"opened; narrow the interval with min or max instead")
+
     def _parse(self, text: str, path: tuple, k: int, latex: bool | None) -> Any:
         try:
             if latex is None:
@@ -553,7 +665,8 @@ class _Builder:
         return Statement(f"{key}:{cid}", cid, item.get("source", "") or "", lhs, rhs, ltext, rtext,
                          self._expect(item, path, what), item.get("note", "") or "", latex,
                          self._where(item, path), title=item.get("title", "") or "",
-                         line=self.loc.key(*path, "id")[0], rel=rel)
+                         line=self.loc.key(*path, "id")[0], rel=rel,
+                         assume=self._assume(item, path))
 
     def _derivation(self, key: str, item: dict[str, Any], path: tuple, what: str) -> list[Statement]:
         did = item["id"]
@@ -571,6 +684,7 @@ class _Builder:
                 self._check_sides(asts[k - 1], asts[k], self.loc.string((*path, "steps"), k))
         expect = self._expect(item, path, what)
         where = self._where(item, path)
+        assume = self._assume(item, path)
         out = []
         for k in range(len(steps) - 1):
             label = f"{did}/step{k + 1}->{k + 2}"
@@ -579,7 +693,7 @@ class _Builder:
                                  asts[k + 1], steps[k], steps[k + 1], expect,
                                  item.get("note", "") or "", latex, where, derivation=did,
                                  step=(k + 1, k + 2), title=item.get("title", "") or "",
-                                 line=self.loc.string((*path, "steps"), k)[0]))
+                                 line=self.loc.string((*path, "steps"), k)[0], assume=assume))
         return out
 
     def _check_names(self, ast: Any, path: tuple, k: int) -> Any:
@@ -679,6 +793,14 @@ class _Builder:
                    and self.symbols[y.base.name].spec.get("dim", 3) >= min_dim
                    for y in ep.walk(x))
 
+    def _dims(self, x: Any) -> int:
+        """The dimension of a sum's term: its points' (0 for a number, and for a point of
+        dimension 1, which multiplies as a number)."""
+        fams = {self.symbols[y.base.name].spec.get("dim", 3) for y in ep.walk(x)
+                if isinstance(y, ep.Index) and self.symbols.get(y.base.name) is not None
+                and self.symbols[y.base.name].type == "points"} - {1}
+        return max(fams, default=0)
+
     def _check_kinds(self, ast: Any, path: tuple, k: int) -> None:
         """Points are combined linearly: a product or quotient of two points, a power, a function
         or a condition of a point is a file error (never an ERROR at check time); points of
@@ -697,6 +819,9 @@ class _Builder:
                 bad = f"a point inside {x.name}"
             elif isinstance(x, ep.Rel) and (self._is_point(x.lhs) or self._is_point(x.rhs)):
                 bad = "a condition on a point"
+            elif isinstance(x, ep.Add) and len({self._dims(a) for a in x.terms
+                                                if not (isinstance(a, ep.Num) and a.value == 0)}) > 1:
+                bad = "a sum of points of different dimensions, or of a point and a number"
             if bad:
                 raise self.fail(self.loc.string(path, k, ep.first_pos(x)),
                                 f"{bad}: control points combine linearly (sums of numbers times "
@@ -727,6 +852,12 @@ class _Builder:
                             f"blossom(b, {ep.show(x.args[1])}, ...) takes arguments whose "
                             f"multiplicities add up to {ep.show(x.args[1])}, not "
                             f"{' + '.join(map(ep.show, ks))}")
+        for q in (x.args[1], *ks):  # a number of arguments is never negative
+            with sp.evaluate(True):
+                v = ep.to_sympy(q, table)
+            if v.is_Integer and v < 0:
+                raise self.fail(self.loc.string(path, k, ep.first_pos(q)),
+                                f"blossom: a negative degree or multiplicity {ep.show(q)}")
 
     # -- engine claims -----------------------------------------------------------------------
     def _engine_claim(self, key: str, st: Statement) -> Claim:
@@ -734,6 +865,9 @@ class _Builder:
         lhs, rhs = ep.to_sympy(st.lhs, table), ep.to_sympy(st.rhs, table)
         names = {s.name for s in ep.free_names(st.lhs) + ep.free_names(st.rhs)}
         names |= ep.index_names(st.lhs) | ep.index_names(st.rhs)
+        conds = [g for _, gs, _ in st.assume for g in gs]
+        hyps = tuple(h for _, _, hs in st.assume for h in hs)  # nonzero on the claim's domain
+        names |= {str(x) for g in (*conds, *hyps) for x in g.free_symbols}
         specs = {n: st.where.get(n, self.symbols[n].spec) for n in self.symbols}
         # integer symbols used, with the ones their bounds use, in dependency order
         used_ints = self._close([n for n in names if self.symbols[n].type == "integer"], specs)
@@ -754,18 +888,25 @@ class _Builder:
         cons = []
         for s in ints:
             dom = domains[s]
-            cons += [s - dom.lo] if isinstance(dom, Natural) else [s - dom.lo, dom.hi - s]
+            cons += [s - dom.lo] if isinstance(dom, Natural) or dom.hi is None else \
+                [s - dom.lo, dom.hi - s]
+        cons += conds
         lin = LinearDomain(ints, cons)
         dims = {n: 0 if self.symbols[n].type == "weights" else self.symbols[n].spec.get("dim", 3)
                 for n in points}
         if st.rel != "=":
+            if hyps:
+                raise self.fail(self.loc.key("claim"), f"{st.label}: a condition '!=' or an open "
+                                                       "end is not supported for a relation yet")
             return self._relation_claim(key, st, table, domains, lin, cont, points, dims)
         if points:
-            strategy: Any = UserSumIdentity(lhs, rhs, cont, params=ints, param_domain=lin)
+            strategy: Any = UserSumIdentity(lhs, rhs, cont, params=ints, param_domain=lin,
+                                            nonzero=hyps)
         elif ints:
-            strategy = UserTermIdentity(lhs, rhs, lin, cont)
+            strategy = UserTermIdentity(lhs, rhs, lin, cont, nonzero=hyps)
         else:
-            strategy = UserPolyIdentity(_doit_numeric_sums(lhs), _doit_numeric_sums(rhs), cont)
+            strategy = UserPolyIdentity(_doit_numeric_sums(lhs), _doit_numeric_sums(rhs), cont,
+                                        nonzero=hyps)
         # the kernel reads the formula as written: built without SymPy's evaluation, so that
         # nothing (a pole, an undefined value) is cancelled before the kernel sees it
         with sp.evaluate(False):
@@ -782,6 +923,7 @@ class _Builder:
                                          + _tex(st.rhs_text, st.rhs, table)),
                       note=st.note,
                       extra={"expect": st.expect, "derivation": st.derivation, "step": st.step,
+                             **_conditions(st),
                              "lhs_text": st.lhs_text, "rhs_text": st.rhs_text, "file": self.file})
         return claim
 
@@ -793,7 +935,7 @@ class _Builder:
         it).  Proved by a Bernstein sign certificate (no indices; one real symbol in [0, 1], the
         others positive) or, with indices, as a product of factors each ``>= 0``; else numeric
         evidence only."""
-        if points:
+        if any(self.symbols[p].type == "points" for p in points):  # weights are numbers
             raise self.fail(self.loc.key("claim"), f"{st.label}: a relation {st.rel} between "
                                                    "points is not a claim (compare numbers)")
         with sp.evaluate(False):
@@ -837,6 +979,7 @@ class _Builder:
                                         + _tex(st.rhs_text, st.rhs, table)),
                      note=st.note,
                      extra={"expect": st.expect, "derivation": None, "step": None,
+                            **_conditions(st),
                             "lhs_text": st.lhs_text, "rhs_text": st.rhs_text, "file": self.file,
                             "relation": st.rel})
 
@@ -874,6 +1017,20 @@ class _Builder:
         return order
 
 
+def _conditions(st: Statement) -> dict[str, Any]:
+    """A claim's ``assume`` for its record and its samplers: the texts, and each ``g >= 0`` as
+    plain data ``({name: coefficient}, constant)`` (the numeric side reads no SymPy)."""
+    if not st.assume:
+        return {}
+    def form(g: Any, kind: Any) -> tuple[dict[str, Any], Any]:
+        return ({str(x): kind(g.coeff(x)) for x in sorted(g.free_symbols, key=str)},
+                kind(g.subs({x: 0 for x in g.free_symbols})))
+
+    return {"assume": [text for text, _, _ in st.assume],
+            "conditions": [form(g, int) for _, gs, _ in st.assume for g in gs],
+            "apart": [form(h, str) for _, _, hs in st.assume for h in hs]}
+
+
 _TEX_REL = {"<=": r" \le ", "<": " < ", ">=": r" \ge ", ">": " > ", "!=": r" \neq "}
 
 
@@ -881,8 +1038,16 @@ def _tex(text: str, ast: Any, table: dict[str, Any]) -> str:
     """The formula as printed: the user's LaTeX, or SymPy's LaTeX of the unfolded formula."""
     if ep.looks_like_latex(text):
         return text
-    with sp.evaluate(False):
+    try:
+        with sp.evaluate(False):
+            return sp.latex(ep.to_sympy(ast, table, fold=False))
+    except Exception:  # noqa: BLE001 - SymPy's printer fails on some unevaluated trees
+        pass
+    try:
         return sp.latex(ep.to_sympy(ast, table, fold=False))
+    except Exception:  # noqa: BLE001 - then the text itself
+        esc = {c: "\\" + c for c in "#$%&_{}"} | {"^": r"\^{}", "~": r"\~{}"}
+        return r"\texttt{" + "".join(esc.get(c, c) for c in text) + "}"
 
 
 # -- results ------------------------------------------------------------------------------------
@@ -919,10 +1084,17 @@ def difference(claim: Claim, cex: dict[str, Any] | None) -> str | None:
         best = min(cands, key=sp.count_ops)
         return None if best.has(sp.Sum) or sp.count_ops(best) > 24 else best
 
+    def agrees(e: sp.Expr) -> bool:  # SymPy's conventions (Karr's sums, its ff) may differ
+        if not cex or not {"lhs", "rhs"} <= set(cex):
+            return True  # nothing to contradict
+        want = sp.Rational(str(cex["lhs"])) - sp.Rational(str(cex["rhs"]))
+        got = e.subs({s: sp.Rational(str(cex[str(s)])) for s in e.free_symbols})
+        return bool(got.is_Rational and got == want)
+
     try:
         d = simple(lhs - rhs)
         if d is not None:
-            return sp.sstr(d)
+            return sp.sstr(d) if d != 0 and agrees(d) else None  # 0: SymPy cancelled a pole
         if cex:
             env = {s: sp.Integer(cex[str(s)]) for s in (lhs - rhs).free_symbols
                    if s.is_integer and isinstance(cex.get(str(s)), int)}
@@ -932,7 +1104,7 @@ def difference(claim: Claim, cex: dict[str, Any] | None) -> str | None:
                 for s in at.atoms(sp.Sum) for lim in s.limits)
             if env and not reversed_range:
                 dd = simple(at.doit())
-                if dd is not None:
+                if dd is not None and agrees(dd):
                     return sp.sstr(dd) + " at " + ", ".join(f"{k} = {v}" for k, v in env.items())
     except Exception:  # noqa: BLE001 - a display aid only
         return None
@@ -947,14 +1119,14 @@ def domain_text(claim: Claim) -> str:
         if isinstance(dom, Natural):
             parts.append(f"{sym} >= {dom.lo}")
         elif isinstance(dom, IndexRange):
-            parts.append(f"{dom.lo} <= {sym} <= {dom.hi}")
+            parts.append(f"{sym} >= {dom.lo}" if dom.hi is None else f"{dom.lo} <= {sym} <= {dom.hi}")
         elif isinstance(dom, Interval):
             parts.append(f"{sym} in [{dom.lo}, {dom.hi}]")
         elif isinstance(dom, Positive):
             parts.append(f"{sym} > 0")
         elif isinstance(dom, Real):
             parts.append(f"{sym} real")
-    return ", ".join(parts)
+    return ", ".join(parts + list(claim.extra.get("assume", ())))
 
 
 def localize(claim: Claim, rec: dict[str, Any]) -> str:

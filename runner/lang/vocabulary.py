@@ -52,7 +52,11 @@ def resolve(node: Any, is_integer: Any, bernstein_b: bool = True) -> Any:
             while k < len(fs):
                 hit = bern_factor(fs[k])
                 if hit is not None and k + 1 < len(fs):
-                    out.append(Call("bernstein", (hit[0], hit[1], fs[k + 1])))
+                    arg = fs[k + 1]
+                    if isinstance(arg, Pow) and arg.paren:  # B_i^n(t)^2: (B_i^n(t))^2
+                        out.append(Pow(Call("bernstein", (hit[0], hit[1], arg.base)), arg.exp))
+                    else:
+                        out.append(Call("bernstein", (hit[0], hit[1], arg)))
                     k += 2
                     continue
                 out.append(fs[k])
@@ -83,7 +87,9 @@ def expand_vocabulary(node: Any) -> Any:
     * ``elevate(b, n, j)`` = ``j/(n+1) b_{j-1} + (1 - j/(n+1)) b_j`` (degree elevation);
     * ``blossom(b, n, t1, (t2, k), ...)`` = ``sum b_{i1 + i2 + ...} B_{i1}^{1}(t1) B_{i2}^{k}(t2) ...``
       (the multiplicities add up to ``n``);
-    * ``Btri(i, j, k, u, v, w)`` = ``binom(i+j+k, i) binom(j+k, j) u^i v^j w^k``.
+    * ``Btri(i, j, k, u, v, w)`` = ``binom(i+j+k, i) binom(j+k, j) u^i v^j w^k`` where
+      ``i, j, k >= 0``, and 0 where an index is negative (as ``B_i^n``, convention (3.4)): the
+      powers are written ``B_i^i(u) = u^i``.
 
     Summation variables are fresh (``j'``, ``j''`` ...: names no formula can spell)."""
     fresh = iter("j" + "'" * k for k in range(1, 10**6))
@@ -116,9 +122,9 @@ def expand_vocabulary(node: Any) -> Any:
             return Add((Mul((w, Index(a[0], (Add((a[2], m1)),)))),
                         Mul((Add((one, Neg(w))), Index(a[0], (a[2],))))))
         if x.name == "Btri":
-            i, j, k, u, v, w = a
+            i, j, k, u, v, w = a  # x^i as B_i^i(x): 0 for a negative i, never 0^(-1)
             return Mul((Call("binomial", (Add((i, j, k)), i)), Call("binomial", (Add((j, k)), j)),
-                        Pow(u, i), Pow(v, j), Pow(w, k)))
+                        B(i, i, u), B(j, j, v), B(k, k, w)))
         # blossom(b, n, t1, k1, t2, k2, ...)
         pairs = list(zip(a[2::2], a[3::2], strict=True))
         names = [Sym(next(fresh)) for _ in pairs]
