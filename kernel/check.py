@@ -22,9 +22,10 @@ The kernel checks, with exact arithmetic only, a certificate of one of these kin
     a point of the domain where a side is undefined or the sides differ (REFUTED).
 ``{"kind": "deduction", "premises": [...], "assumed": [...]}``
     premises that are claims of the run (their verdicts are given to the kernel by the run's
-    premise DAG) and the steps argued in words, listed as ``assumed``.
-``{"kind": "affine", "max_n": N, "net": [{"at": {...}, "points": [[base, [i, ...]], ...]}]}``
-    a definition ``lhs`` (``rhs`` is 1): at every integer point with unbounded integers ``<= N``
+    premise DAG) and the steps argued in words, listed as ``assumed`` (at least one).
+``{"kind": "affine", "max_n": N, "net": [...], "definition": statement}``
+    (``net``: ``[{"at": {...}, "points": [[base, [i, ...]], ...]}]``) the definition it carries,
+    ``lhs`` (``rhs`` is 1, a marker): at every integer point with unbounded integers ``<= N``
     it is linear in the control points with no point-free part, its weights sum to 1, and the
     points it uses are exactly the listed net of that point (an index shift is refuted).
 ``{"kind": "peel", "ends": ["first" | "last" | "none", ...], "then": cert}``
