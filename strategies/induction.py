@@ -5,7 +5,8 @@ certificate asks for a base (``n = start``) and a step ``p f(n+1) = q f(n)`` wit
 ``f = lhs - rhs`` (:func:`casteljau.kernel.inducted`).  The step is a difference of sums over
 ranges that differ by a term or two: the search splits those terms off (the kernel's ``peel``),
 merges the sums over one range (:func:`casteljau.kernel.merged`) and asks Gosper's algorithm
-(SymPy's ``gosper_term``; Petkovsek, Wilf, Zeilberger, *A = B*, ch. 5) for a ``G`` with
+(:mod:`.gosper`, or SymPy's ``gosper_term`` where a factor is not linear in the summation
+variable; Petkovsek, Wilf, Zeilberger, *A = B*, ch. 5) for a ``G`` with
 ``summand(k) = G(k) - G(k+1)``, which is then the kernel's ``telescope`` certificate.  When the
 right side is a hypergeometric term in ``n`` its ratio ``rhs(n+1)/rhs(n) = q/p`` gives the
 multipliers (the binomial theorem: ``q = x + y``).  This is the first-order case of Zeilberger's
@@ -30,6 +31,7 @@ from casteljau.kernel import Statement, Unsupported, check, inducted, merged, pe
 from casteljau.kernel import polytope as P
 from casteljau.kernel.normal import LeafFail, affine
 from casteljau.kernel.terms import free, to_json
+from casteljau.strategies.gosper import NOT_LINEAR, gosper_ratio
 
 _ONE = ("num", Fraction(1))
 
@@ -142,7 +144,9 @@ def telescoping_step(st: Statement, seconds: float) -> dict[str, Any] | None:
             ratio = sp.factor(sp.combsimp(sp.Add(*(sp.combsimp(a / base) for a in terms))))
             if not ratio.is_rational_function(k):
                 return None
-            R = _limited(lambda: gosper_term(base * ratio, k), seconds / 2)
+            R = gosper_ratio(base, ratio, k)
+            if R is NOT_LINEAR:
+                R = _limited(lambda: gosper_term(base * ratio, k), seconds / 2)
         except Exception:  # noqa: BLE001 - SymPy's search failing (or out of time): no certificate
             return None
         if R is None:

@@ -179,3 +179,64 @@ def test_the_gosper_timer_keeps_a_callers_timer():
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, old)
+
+
+def test_gosper_on_linear_factors_agrees_with_its_defining_equation():
+    """``gosper_ratio``'s ``R`` gives ``z = R t`` with ``z(k+1) - z(k) = t(k)`` (checked by exact
+    values at integer points, not by simplification); ``None`` where Gosper's algorithm proves
+    there is no hypergeometric antidifference; SymPy agrees on which terms have one."""
+    from sympy.concrete.gosper import gosper_term
+
+    from casteljau.strategies.gosper import NOT_LINEAR, gosper_ratio
+
+    m = sp.Symbol("m", integer=True)
+    cases = [(sp.binomial(n, k), 1 - 2 * k / n), (sp.factorial(k), k), (2**k, k), (sp.binomial(n, k), 1),
+             ((-1) ** k * sp.binomial(n, k), 1), (sp.binomial(n, k) ** 2, n + 1 - 2 * k),
+             (sp.binomial(m, k) * sp.binomial(n, 1 + n - k), (k - 1) * (m + 1) / (m + n + 1))]
+    for base, ratio in cases:
+        R = gosper_ratio(base, sp.sympify(ratio), k)
+        assert R is not NOT_LINEAR
+        sym = gosper_term(base * ratio, k)
+        assert (R is None) == (sym is None), (base, ratio)
+        if R is None:
+            continue
+        z = sp.cancel(R * ratio) * base  # the removable 0/0 of R (a pole of 1/t) cancelled
+        for mm, nn, kk in [(3, 5, 1), (4, 6, 2), (2, 7, 3)]:
+            at = {m: mm, n: nn}
+            lhs = (z.subs(k, kk + 1) - z.subs(k, kk)).subs(at)
+            assert sp.nsimplify(lhs - (base * ratio).subs(at).subs(k, kk)) == 0, (base, ratio)
+    assert gosper_ratio(sp.binomial(n, k), k**2 + 1, k) is not NOT_LINEAR  # a polynomial factor is c's
+    assert gosper_ratio(sp.Integer(1) / (k**2 + 1), sp.Integer(1), k) is NOT_LINEAR
+
+
+def test_vandermonde_and_the_sum_of_squares_by_induction():
+    """Vandermonde's convolution and ``sum binom(n,k)^2 = binom(2n, n)``: a first-order step with
+    multipliers from the closed form, telescoped by Gosper's algorithm (SymPy's takes minutes on
+    the three parameters); false variants never proved."""
+    m, r = sp.symbols("m r", integer=True)
+    syms = {m: Natural(0), n: Natural(0), r: Natural(0)}
+
+    def vm(lhs, rhs):
+        return kb.make_statement(lhs, rhs, (m, n, r), [], syms)
+
+    van = vm(sp.Sum(binom(m, k) * binom(n, r - k), (k, 0, r)), binom(m + n, r))
+    cert, level = proved(van)
+    assert level == GENERAL and cert["kind"] == "induction"
+    sq = st_of(sp.Sum(binom(n, k) ** 2, (k, 0, n)), binom(2 * n, n))
+    assert proved(sq)[1] == GENERAL
+    wrong = {  # an off-by-one in the range, a shifted index, a wrong closed form
+        "range": (sp.Sum(binom(m, k) * binom(n, r - k), (k, 0, r - 1)), binom(m + n, r),
+                  lambda a, b, c: (sum(comb(a, v) * comb(b, c - v) for v in range(c)), comb(a + b, c))),
+        "shift": (sp.Sum(binom(m, k) * binom(n, r + 1 - k), (k, 0, r)), binom(m + n, r),
+                  lambda a, b, c: (sum(comb(a, v) * comb(b, c + 1 - v) for v in range(c + 1)),
+                                   comb(a + b, c))),
+        "closed": (sp.Sum(binom(m, k) * binom(n, r - k), (k, 0, r)), binom(m + n + 1, r),
+                   lambda a, b, c: (sum(comb(a, v) * comb(b, c - v) for v in range(c + 1)),
+                                    comb(a + b + 1, c))),
+    }
+    for name, (lhs, rhs, exact) in wrong.items():
+        assert any(x != y for x, y in (exact(a, b, c) for a in range(3) for b in range(3)
+                                       for c in range(3))), name  # false, by exact integers
+        st = vm(lhs, rhs)
+        assert check(st, cert).level != GENERAL, name
+        assert proved(st)[1] != GENERAL, name
