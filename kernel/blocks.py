@@ -103,7 +103,8 @@ def _no_diffs(t: Term) -> Term:
 def _beta(fs: list[Term], t: Term) -> list[Term]:
     """The factors of one piece of ``int_0^1 ... dx`` with the integral carried out: the
     factors without ``x`` stay, and ``x^a (1-x)^b B_k1^m1(x) ...`` (``a``, ``b`` and the
-    indices free of ``x``) becomes the Beta integral ``("ibern", a, b, k1, m1, ...)``."""
+    indices free of ``x``) becomes the Beta integral ``("ibern", a, b, k1, m1, ...)``; a written
+    exponent that is not a number ``>= 0`` brings the factor ``e!/e!``, defined where ``e >= 0``."""
     x = t[2]
     if t[3] != ("num", Fraction(0)) or t[4] != ("num", Fraction(1)):
         raise Unsupported("an integral with symbolic bounds or not over [0, 1]")
@@ -120,10 +121,15 @@ def _beta(fs: list[Term], t: Term) -> list[Term]:
         base, e = (f[1], f[2]) if f[0] == "pow" else (f, one)
         if x in free(e):
             raise Unsupported("an exponent that depends on the integration variable")
-        if base == ("sym", x):
-            a = ("add", (a, e))
-        elif base in one_minus:
-            b = ("add", (b, e))
+        if base in one_minus or base == ("sym", x):
+            if not (e[0] == "num" and e[1].denominator == 1 and e[1] >= 0):
+                # each written power needs its own exponent >= 0 (x^(n-1) x is undefined at
+                # x = 0 for n = 0, though the sum n is not): e!/e! is 1 just where e >= 0
+                rest += [("fact", e), ("pow", ("fact", e), ("num", Fraction(-1)))]
+            if base == ("sym", x):
+                a = ("add", (a, e))
+            else:
+                b = ("add", (b, e))
         elif base[0] == "bern" and e[0] == "num" and e[1].denominator == 1 and 1 <= e[1] <= 4 \
                 and base[3] == ("sym", x) and x not in free(base[1]) | free(base[2]):
             berns += [base[1], base[2]] * int(e[1])

@@ -57,7 +57,7 @@ from typing import Any
 
 from . import polytope as P
 from .blocks import Blocks
-from .evaluate import RF, Evaluator, Excluded, RealDomain, sample_value
+from .evaluate import RF, Evaluator, Excluded, RealDomain, nonzero_on, sample_value
 from .normal import LeafFail, NeedSplit, _has_point, affine, subst
 from .terms import (
     Term,
@@ -203,9 +203,9 @@ def _at(st: Statement, env: dict[str, int], ev: Evaluator) -> tuple[bool, dict[s
                           "region is known where they differ")
     for k in range(60):  # a rational point where the two rational functions differ
         pt = {x: Fraction(((7 * k + 3 * j) % 23) + 1, 29 + k) for j, x in enumerate(names)}
-        for x, d in st.reals:
-            if d[0] == "interval":
-                pt[x] = d[1] + (d[2] - d[1]) * Fraction((5 * k + 2) % 17 + 1, 19)
+        for j, (x, d) in enumerate(st.reals):
+            if d[0] == "interval":  # two variables of one interval take different values
+                pt[x] = d[1] + (d[2] - d[1]) * Fraction((5 * k + 7 * j + 2) % 17 + 1, 19)
             if d[0] == "triangle":  # each coordinate in (0, 1/2]: the pair is in the triangle
                 pt[x] = Fraction((5 * k + 3 * len(x)) % 17 + 1, 36)
         va, vb = sample_value(a, names, pt), sample_value(b, names, pt)
@@ -582,6 +582,10 @@ def check_ideal(st: Statement, cofactors: list[Any], then: Any = None) -> Judgem
     cs = [validate(from_json(c)) for c in cofactors]
     if len(cs) != len(st.rels):
         return fail("one cofactor per relation")
+    empty = _no_zero(st)
+    if empty is not None:
+        return fail(f"the relation {empty} = 0 has no solution on the domain: a claim under it "
+                    "would be about nothing (never vacuous)")
     if st.ints:
         if then is None:
             return fail("relations with index symbols: the reduced statement needs a certificate")
@@ -605,6 +609,22 @@ def check_ideal(st: Statement, cofactors: list[Any], then: Any = None) -> Judgem
         return fail("lhs - rhs - sum(c_k r_k) is not 0")
     return _j(GENERAL, f"lhs - rhs = sum of {len(cs)} cofactor(s) times the relations, exactly over Q",
               checked=("all values on the relations",))
+
+
+def _no_zero(st: Statement) -> str | None:
+    """A relation without index symbols that is nonzero on the whole domain (``1``, ``x - 5``
+    with ``x`` in [0, 1]), shown so by :func:`nonzero_on`; None if there is none."""
+    ev = Evaluator(st.real_domains(), st.hyps)
+    for r in st.rels:
+        if free(r) & set(st.ints):
+            continue
+        try:
+            (v,) = ev.values([r], {})
+            nonzero_on(v.num, ev.names, ev.domains, "the relation", ev.hyp_polys)
+        except (Undefined, Unsupported, Excluded, LeafFail):
+            continue
+        return show(r)
+    return None
 
 
 def check_refute(st: Statement, point: dict[str, Any]) -> Judgement:
@@ -719,7 +739,7 @@ def check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] |
     ``seconds`` is the budget of a top-level fixed check (its judgement's ``max_n`` is reached).
     A statement whose index domain has no integer point is never proved (never vacuous)."""
     j = _check(st, cert, premises, seconds)
-    if j.level == GENERAL and st is not None and st.ints:
+    if j.level == GENERAL and st is not None and (st.ints or st.cons):  # -1 >= 0: no point
         try:
             inhabited = _inhabited(st)
         except (Unsupported, LeafFail):

@@ -219,7 +219,11 @@ class Normalizer:
                     self._defined(t[1], -1 if e[1] < 0 else 1)
                 self.walk(t[1], m * int(e[1]))
                 return
-            self._power(t[1], P.scale(affine(e, self.ints), m))
+            ef = affine(e, self.ints)
+            if any(c.denominator != 1 for c in ef[0].values()) or ef[1].denominator != 1:
+                # tested before an outer power multiplies it: (x^(1/2))^2 is not x
+                raise LeafFail(f"an exponent {P.show(ef)} that is not integral")
+            self._power(t[1], P.scale(ef, m))
             return
         if tag in ("sym", "add"):
             fs = free(t)

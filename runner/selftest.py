@@ -53,6 +53,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import enum
+import itertools
 import json
 import random
 import sys
@@ -520,7 +521,7 @@ def truth_check(owner: Any, claim: Claim, rng: random.Random, check_n: int = 6
             pts: list[dict] = []
             vs = owner.region.variables
             corners = ([(0, 0), (1, 0), (0, 1)] if isinstance(owner.region, Simplex)
-                       else [c for c in __import__("itertools").product((0, 1), repeat=len(vs))])
+                       else list(itertools.product((0, 1), repeat=len(vs))))
             pts += [dict(zip(vs, map(sp.Integer, c), strict=True)) for c in corners]
             for _ in range(200):
                 p = [_rat(rng, 0, 89) for _ in vs]

@@ -20,14 +20,14 @@ from typing import Any
 
 import sympy as sp
 
-from casteljau.model.claim import Interval, Positive, Real
+from casteljau.model.claim import Interval, Positive, Real, Weights
 from casteljau.model.outcome import FAILED, NA, PROVED, REFUTED, NumericOutcome, Outcome
 from casteljau.strategies import numcheck
 from casteljau.symbolic.positivity import coeff_ok, nonneg_box
 
 
 def _domain_value(dom: Any, rng: random.Random) -> sp.Rational:
-    if isinstance(dom, Positive):
+    if isinstance(dom, Positive | Weights):
         return sp.Rational(rng.randint(1, 400), rng.randint(1, 97))
     if isinstance(dom, Interval):
         lo, hi = sp.Rational(str(dom.lo)), sp.Rational(str(dom.hi))

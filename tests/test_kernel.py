@@ -11,6 +11,7 @@ import sympy as sp
 
 from casteljau.kernel import FIXED, GENERAL, NONE, REFUTED, Judgement, Statement, check, from_sympy
 from casteljau.kernel import polytope as P
+from casteljau.kernel.terms import to_json
 from casteljau.strategies import kernel_bridge as kb
 
 n, i, j = sp.symbols("n i j", integer=True)
@@ -847,3 +848,48 @@ def test_forgeries_of_a_fourth_review_are_rejected():
     # t/t = 1 on [0, 0] with t != 0: nothing is claimed, nothing is proved
     st = Statement(tt, q(1), (), (), (("t", ("interval", Fraction(0), Fraction(0))),), (T,))
     assert check(st, {"kind": "exact"}).level == NONE
+
+
+def test_forgeries_of_a_fifth_review_are_rejected():
+    """A fifth review: the exponents of a Beta integral's written powers are each checked (not
+    only their sum), an exponent is integral before an outer power multiplies it, a domain
+    with no point is refused without index symbols too, and so is a relation that is nonzero
+    on the whole domain.  The honest forms are still proved."""
+
+    def q(a):
+        return ("num", Fraction(a))
+
+    N, X = ("sym", "n"), ("sym", "x")
+    leaf = {"kind": "cover", "trees": {"": ["leaf"]}}
+    # int_0^1 x^(n-1) x dx = 1/(n+1): x^(-1) at x = 0 for n = 0, though x^(n-1) x is x^n
+    lhs = ("int", ("mul", (("pow", X, ("add", (N, q(-1)))), X)), "x", q(0), q(1))
+    st = Statement(lhs, ("pow", ("add", (N, q(1))), q(-1)), ("n",), (N,))
+    assert check(st, leaf).level != GENERAL
+    assert kb.general(st, 20)[1].level == REFUTED
+    st1 = Statement(lhs, ("pow", ("add", (N, q(1))), q(-1)), ("n",), (("add", (N, q(-1))),))
+    assert kb.general(st1, 20)[1].level == GENERAL  # for n >= 1 it is true
+    i, n, x = sp.Symbol("i", integer=True), sp.Symbol("n", integer=True), sp.Symbol("x")
+    beta = Statement(from_sympy(sp.Integral(x**i * (1 - x) ** (n - i), (x, 0, 1))),
+                     from_sympy(sp.factorial(i) * sp.factorial(n - i) / sp.factorial(n + 1)),
+                     ("n", "i"), (from_sympy(i), from_sympy(n - i)))
+    assert kb.general(beta, 30)[1].level == GENERAL
+    # (x^(1/2))^2 = x on [-2, -1]: no real square root there
+    dom = (("x", ("interval", Fraction(-2), Fraction(-1))),)
+    st = Statement(("pow", ("pow", X, q(Fraction(1, 2))), q(2)), X, ("n",), (N,), dom)
+    assert check(st, leaf).level != GENERAL
+    st = Statement(("pow", ("pow", X, ("mul", (q(Fraction(1, 2)), N))), q(2)), ("pow", X, N),
+                   ("n",), (N,), dom)
+    assert check(st, leaf).level != GENERAL
+    # 0 = 1 on the constraint -1 >= 0 (no index symbols): about nothing
+    assert check(Statement(q(0), q(1), (), (q(-1),)), leaf).level != GENERAL
+    assert check(Statement(q(1), q(1), (), (q(1),)), leaf).level == GENERAL
+    # 0 = 1 under x - 5 = 0 with x in [0, 1], or under 1 = 0: no point satisfies the relation
+    xm5 = ("add", (X, q(-5)))
+    st = Statement(q(0), q(1), (), (), (("x", I01),), (), (xm5,))
+    forged = {"kind": "ideal", "cofactors": [to_json(("mul", (q(-1), ("pow", xm5, q(-1)))))]}
+    assert check(st, forged).level != GENERAL
+    st = Statement(q(0), q(1), ("n",), (N,), (), (), (q(1),))
+    assert check(st, {"kind": "ideal", "cofactors": [to_json(q(-1))], "then": leaf}).level != GENERAL
+    xh = ("add", (X, q(Fraction(-1, 2))))
+    st = Statement(("mul", (xh, xh)), q(0), (), (), (("x", I01),), (), (xh,))
+    assert check(st, {"kind": "ideal", "cofactors": [to_json(xh)]}).level == GENERAL

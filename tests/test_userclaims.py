@@ -616,9 +616,121 @@ def test_readings_a_lecturer_means() -> None:
     ('lhs = "b[0] + 1"\nrhs = "b[0] + 1"', "or of a point and a number"),
     ('lhs = "blossom(b, 0, (t, 1), (t, -1))"\nrhs = "0"', "a negative degree or multiplicity"),
     ('lhs = "n"\nrhs = "n"\nassume = ["2**n > i"]', "not affine in the integer symbols"),
+    # a seventh review: misplaced points, bad orders and bounds, what cannot load
+    ('lhs = "B(0, 1, b[0])"\nrhs = "0"', "the variable of a Bernstein polynomial"),
+    ('lhs = "Integral(1, (t, 0, b[0]))"\nrhs = "b[0]"', "a point as a bound of an integral"),
+    ('lhs = "subs(t**2, t, b[0])"\nrhs = "0"', "a point as the value a real variable takes"),
+    ('lhs = "b[0] - b[0]"\nrhs = "c[0] - c[0]"', "points of different dimensions"),
+    ('lhs = "diff(t, t, -1)"\nrhs = "0"', "a derivative of negative order"),
+    ("latex = '\\frac{d^{-1}}{dt^{-1}} t = 0'", "a derivative of negative order"),
+    ('lhs = "' + "+".join(["t"] * 600) + '"\nrhs = "600*t"', "nested too deeply"),
+    ('lhs = "Sum(t**j, (j, 0, 10**7))"\nrhs = "0"', "a sum of 10000001 terms"),
+    ('lhs = "factorial(10**7)"\nrhs = "0"', "the factorial of 10000000"),
+    ('lhs = "factorial(factorial(10))"\nrhs = "0"', "the factorial of 3628800"),
+    ('lhs = "2**(10**9)"\nrhs = "0"', "the exponent 1000000000"),
+    ('lhs = "binomial(10**7, 10**6)"\nrhs = "0"', "the binomial coefficient"),
 ])
 def test_more_misuses_are_file_errors(claim: str, message: str) -> None:
     text = HEAD + 'c = { type = "points", dim = 3 }\n[[claim]]\nid = "a"\n' + claim + "\n"
     with pytest.raises(uc.ClaimFileError) as info:
         uc.loads(text, "x.claims.toml")
     assert message in str(info.value) and str(info.value).startswith("x.claims.toml:")
+
+
+@pytest.mark.parametrize("decl, message", [
+    ('undefined = { type = "real", min = "0", max = "1" }', "reserved, it names a part of a counterexample"),
+    ('lhs = { type = "integer", min = "0" }', "reserved"),
+    ('x = { type = "real", min = "0", max = "1/0" }', "must be a rational number"),
+])
+def test_bad_declarations_of_a_seventh_review(decl: str, message: str) -> None:
+    text = HEAD + decl + '\n[[claim]]\nid = "a"\nlhs = "t"\nrhs = "t"\n'
+    with pytest.raises(uc.ClaimFileError) as info:
+        uc.loads(text, "x.claims.toml")
+    assert message in str(info.value)
+
+
+SEVENTH = HEAD + """u = { type = "real", min = "0", max = "1" }
+v = { type = "real", min = "0", max = "1" }
+w = { type = "weights" }
+k = { type = "integer", min = "n + 1", max = "n + 1" }
+[[claim]]
+id = "ne-tiny"
+lhs = "0"
+rhs = "(n + 1)/10**60"
+relation = "!="
+[[claim]]
+id = "ne-one"
+latex = '-1 \\neq 0'
+[[claim]]
+id = "ne-two-reals"
+lhs = "u - v"
+rhs = "2"
+relation = "!="
+[[claim]]
+id = "ne-sign-changes"
+lhs = "t - 1/3"
+rhs = "1/2"
+relation = "!="
+expect = "refuted"
+[[claim]]
+id = "ne-holds"
+lhs = "(t - 1/3)**2"
+rhs = "-1/2"
+relation = "!="
+expect = "proved_general"
+[[claim]]
+id = "ne-zero"
+lhs = "t - 1/3"
+rhs = "0"
+relation = "!="
+expect = "refuted"
+[[claim]]
+id = "ff-project"
+lhs = "ff(t, -1) + 10**(-60)"
+rhs = "1"
+relation = ">"
+[[claim]]
+id = "empty-product"
+lhs = "Product(2, (j, i+3, i))*t + 10**(-60)"
+rhs = "t"
+relation = ">"
+[[claim]]
+id = "weights-positive"
+lhs = "w[0]*t"
+rhs = "0"
+relation = ">="
+[[claim]]
+id = "weights-refuted"
+lhs = "w[0]*t - 1"
+rhs = "0"
+relation = ">="
+expect = "refuted"
+[[claim]]
+id = "blossom-negative-multiplicity"
+lhs = "blossom(b, n, (u, k), (v, n - k))"
+rhs = "0"
+expect = "refuted"
+[[claim]]
+id = "two-reals-of-one-interval"
+lhs = "u*(1 - v)"
+rhs = "v*(1 - u)"
+expect = "refuted"
+"""
+
+
+def test_relations_and_definitions_of_a_seventh_review() -> None:
+    """``!=`` fails only where the sides are equal, never where their difference is negative;
+    a relation's counterexample is evaluated by the kernel (the project's ``ff``, the empty
+    product, weights > 0), never by SymPy; a blossom with a multiplicity that is negative on
+    the domain is undefined, not an empty sum; two reals of one interval are refuted at
+    different values.  The verdicts below are the honest ones: the true relations that no
+    certificate reaches stay unproved, never refuted."""
+    res = check(SEVENTH)
+    true_unproved = ("ne-tiny", "ne-one", "ne-two-reals", "ff-project", "empty-product",
+                     "weights-positive")
+    for cid in true_unproved:  # true: never refuted (nor a conflict)
+        assert res[f"m:{cid}"].verdict.value in ("UNKNOWN", "NUMERIC_ONLY"), (
+            cid, res[f"m:{cid}"].verdict, res[f"m:{cid}"].message)
+    for cid, r in res.items():
+        if cid.split(":")[1] not in true_unproved:
+            assert r.ok, (cid, r.verdict, r.message)

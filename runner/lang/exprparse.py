@@ -797,6 +797,9 @@ def _run(which: str, text: str, start: str = "start") -> Any:
         raise ParseError(msg, exc.pos_in_stream) from None
     except lark.exceptions.UnexpectedEOF:
         raise ParseError("unexpected end of the formula", len(text)) from None
+    except RecursionError:  # lark's transformer recurses once per operator of a chain
+        raise ParseError("the formula is nested too deeply to read (a chain of some hundred "
+                         "operators): write it with a Sum or split it", 0) from None
     except lark.exceptions.UnexpectedToken as exc:
         tok = exc.token
         if tok.type == "$END":

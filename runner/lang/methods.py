@@ -11,7 +11,10 @@ from typing import Any
 
 import sympy as sp
 
-from casteljau.model.claim import Interval
+from casteljau.kernel import from_sympy
+from casteljau.kernel.evaluate import Evaluator, Excluded, sample_value
+from casteljau.kernel.terms import Undefined, Unsupported, free
+from casteljau.model.claim import Interval, Weights
 from casteljau.model.outcome import FAILED, PROVED, REFUTED, NumericOutcome, Outcome
 from casteljau.runner.lang.numeric_side import numeric_check, simple_points
 from casteljau.strategies import numcheck
@@ -110,11 +113,14 @@ class UserPolyIdentity(_NumericMixin, PolyIdentity):
                       claim)
 
 
-def _near_minima(claim: Any, d: sp.Expr, env: dict[str, Any]) -> list[dict[str, Any]]:
+def _near_minima(claim: Any, d: sp.Expr, env: dict[str, Any], zeros: bool = False
+                 ) -> list[dict[str, Any]]:
     """Rational points near the interior minima of ``d`` in its one interval variable (the
-    other symbols at ``env``): roots of the derivative, rounded to 2, 4, ... 16 digits."""
+    other symbols at ``env``): roots of the derivative, rounded to 2, 4, ... 16 digits; with
+    ``zeros``, the roots of ``d`` itself (where ``!=`` fails)."""
     out: list[dict[str, Any]] = []
-    boxes = {s: dom for s, dom in claim.symbols.items() if isinstance(dom, Interval)}
+    boxes = {s: dom for s, dom in claim.symbols.items() if isinstance(dom, Interval)
+             and s in sp.sympify(d).free_symbols}  # the interval variable of d, if one
     if len(boxes) != 1:
         return out
     (x, dom), = boxes.items()
@@ -122,10 +128,12 @@ def _near_minima(claim: Any, d: sp.Expr, env: dict[str, Any]) -> list[dict[str, 
              if s != x and str(s) in env and not isinstance(env[str(s)], tuple)}
     try:
         num = sp.numer(sp.together(unfold(_doit_numeric_sums(sp.sympify(d).subs(fixed))).doit()))
-        roots = sp.Poly(sp.diff(num, x), x).real_roots() if num.has(x) else []
+        roots = sp.Poly(num if zeros else sp.diff(num, x), x).real_roots() if num.has(x) else []
     except (sp.PolynomialError, ValueError, TypeError, NotImplementedError):
         return out
     lo, hi = sp.Rational(str(dom.lo)), sp.Rational(str(dom.hi))
+    if zeros and num.has(x):  # the rational zeros exactly
+        out += [{**env, str(x): q} for q in sp.Poly(num, x).ground_roots() if lo <= q <= hi]
     for r in roots[:12]:
         for digits in (2, 4, 8, 16):
             q = sp.Rational(round(sp.Float(r.evalf(digits + 5)) * 10**digits), 10**digits)
@@ -134,57 +142,92 @@ def _near_minima(claim: Any, d: sp.Expr, env: dict[str, Any]) -> list[dict[str, 
     return out
 
 
+def _exact_value(term: Any, env: dict[str, Any], weights: tuple[str, ...], rng: random.Random
+                 ) -> tuple[Fraction, dict[str, str]] | None:
+    """The kernel's exact value of ``term`` at ``env`` (integers and rationals; each real a
+    one-point interval, so every divisor is checked there), with the project's conventions
+    (an empty sum or product, ``ff``, ``rf``, binomials), and each weight ``w[j]`` a positive
+    rational drawn from ``rng``; None where a value is undefined or the kernel cannot read it.
+    Also the weights' values, for the counterexample."""
+    ints = {k: v for k, v in env.items() if isinstance(v, int)}
+    reals: dict[str, Any] = {k: ("interval", v, v) for k, v in env.items()
+                             if isinstance(v, Fraction)}
+    reals.update({w: ("weights",) for w in weights})
+    ev = Evaluator(reals)
+    try:
+        (v,) = ev.values([term], ints)
+    except (Undefined, Unsupported, Excluded, ValueError, ZeroDivisionError, TypeError):
+        return None
+    drawn = {a: Fraction(rng.randint(1, 97), rng.randint(1, 97)) for a in ev.names if "[" in a}
+    point = {**{k: v for k, v in env.items() if isinstance(v, Fraction)}, **drawn}
+    val = sample_value(v, ev.names, point)
+    return None if val is None else (val, {a: str(q) for a, q in drawn.items()})
+
+
 def _relation_refuted(claim: Any, d: sp.Expr, strict: bool, seed: int,
-                      sides: tuple[Any, Any] | None = None) -> Outcome | None:
+                      sides: tuple[Any, Any] | None = None, nonzero: bool = False
+                      ) -> Outcome | None:
     """REFUTED where the difference ``d`` of a relation's sides is exactly ``< 0`` (``<= 0``
-    if strict) at a sample point (exact rationals: the simple fractions ``0, 1, 1/2, 1/3 ...``
-    of each interval first, then seeded samples, then points near the minima of ``d`` in the
-    interval variable), else None.  The counterexample gives both sides' values."""
+    if strict; ``= 0`` for ``!=``, the ``nonzero`` relation) at a sample point (exact rationals:
+    the simple fractions ``0, 1, 1/2, 1/3 ...`` of each interval first, then seeded samples,
+    then points near the minima of ``d`` in the interval variable), else None.  Values are the
+    kernel's (:func:`_exact_value`), never SymPy's evaluation.  The counterexample gives both
+    sides' values."""
     rng = random.Random(f"{seed}:{claim.id}")
     envs = simple_points(claim, numcheck.samples(claim.symbols, rng, 40,
                                                  conditions=claim.extra.get("conditions", ())))
-    envs += [p for env in envs[:3] for p in _near_minima(claim, d, env)]
-
-    def value(e: Any, pt: dict[Any, Any]) -> Any:
-        return sp.sympify(unfold(_doit_numeric_sums(sp.sympify(e).subs(pt)))).doit()
-
+    envs += [p for env in envs[:3] for p in _near_minima(claim, d, env, zeros=nonzero)]
+    try:
+        term = from_sympy(sp.sympify(d))
+        side_terms = tuple(from_sympy(sp.sympify(s)) for s in sides) if sides else ()
+    except (Unsupported, ValueError, TypeError):
+        return None
+    names = free(term)
+    weights = tuple(str(s) for s, dom in claim.symbols.items() if isinstance(dom, Weights))
     for env in envs:
-        pt = {s: sp.Rational(str(env[str(s)])) for s in sp.sympify(d).free_symbols
-              if str(s) in env and not isinstance(env[str(s)], tuple)}
-        try:
-            val = value(d, pt)
-        except (ValueError, TypeError, ZeroDivisionError):
+        env = {k: (v if isinstance(v, int | Fraction) else Fraction(str(v)))
+               for k, v in env.items() if k in names and not isinstance(v, tuple)}
+        seed_w = repr(sorted((k, str(v)) for k, v in env.items()))
+        got = _exact_value(term, env, weights, random.Random(seed_w))
+        if got is None:
             continue
-        if val.is_Rational and (val < 0 or strict and val == 0):
-            cex: dict[str, Any] = {str(k): str(v) for k, v in pt.items()}
-            try:
-                a, b = (value(s, pt) for s in sides) if sides else (None, None)
-            except (ValueError, TypeError, ZeroDivisionError):
-                a = b = None
-            if a is not None and a.is_Rational and b.is_Rational:
-                cex.update({"lhs": str(a), "rhs": str(b)})
+        val, drawn = got
+        if val == 0 if nonzero else (val < 0 or strict and val == 0):
+            cex: dict[str, Any] = {**{k: str(v) for k, v in env.items()}, **drawn}
+            ab = [_exact_value(s, env, weights, random.Random(seed_w)) for s in side_terms]
+            if len(ab) == 2 and None not in ab:
+                cex.update({"lhs": str(ab[0][0]), "rhs": str(ab[1][0])})
             else:
                 cex["difference"] = str(val)
-            return Outcome(REFUTED, "exact evaluation over Q at a sample point",
-                           "the relation fails there", counterexample=cex)
+            return Outcome(REFUTED, "exact evaluation over Q at a sample point (the kernel's "
+                           "evaluator)", "the relation fails there", counterexample=cex)
     return None
 
 
 class _RelationMixin(_NumericMixin):
-    """A relation's exact check: a failing sample point refutes it; else the method's own."""
+    """A relation's exact check: a sample point where it fails by the kernel's values refutes
+    it; else the method's own check, which may support it but never refutes."""
 
     def exact(self, claim: Any, max_n: int, rng: random.Random) -> Outcome:
         d = self.expression() if hasattr(self, "expression") else self.expr
+        nonzero = getattr(self, "relation", None) == "!="
         out = _guard(lambda: _relation_refuted(claim, d, getattr(self, "strict", False),
-                                               rng.randrange(10**9), getattr(self, "sides", None)),
+                                               rng.randrange(10**9), getattr(self, "sides", None),
+                                               nonzero),
                      "exact evaluation", claim)
         if out is not None:
             if out.status == REFUTED:
                 self.refuting = ({k: v for k, v in (out.counterexample or {}).items()
                                   if k not in ("lhs", "rhs", "difference")},)
             return out
-        return _guard(lambda: super(_RelationMixin, self).exact(claim, max_n, rng),
-                      "exact evaluation", claim)
+        own = _guard(lambda: super(_RelationMixin, self).exact(claim, max_n, rng),
+                     "exact evaluation", claim)
+        if own.status == REFUTED:  # SymPy's values (its ff, rf, Karr products) refute nothing
+            return Outcome(FAILED, own.method, "", "a point the method's own evaluation finds "
+                           "is no refutation: only the kernel's values at a sample point refute a "
+                           "relation, and they found none" + (" (for '!=': a zero of the "
+                                                              "difference)" if nonzero else ""))
+        return own
 
 
 class UserSign(_RelationMixin, Sign):

@@ -29,9 +29,11 @@ bad domain) are a :class:`ClaimFileError`: one line ``FILE:LINE:COLUMN: what is 
 
 from __future__ import annotations
 
+import math
 import re
 import tomllib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields, is_dataclass
+from fractions import Fraction
 from pathlib import Path
 from typing import Any
 
@@ -88,7 +90,78 @@ EXPECT: dict[str, tuple[Verdict, tuple[str, ...]]] = {
     "numeric_only": (Verdict.NUMERIC_ONLY, ("NUMERIC_ONLY",)),
 }
 _NAME = re.compile(r"[A-Za-z][A-Za-z0-9]*\Z")
+#: the keys a counterexample has beside the point's coordinates (a verdict reads them): a symbol
+#: so named would be taken for one
+COUNTEREXAMPLE_KEYS = ("lhs", "rhs", "undefined", "difference", "value", "note")
 _ID = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.\-]*\Z")
+
+
+#: the largest exponent of a number, factorial argument or number of terms of a sum (or product)
+#: with number bounds that a formula may spell: each is evaluated exactly while the file loads
+_LIMIT = 10_000
+
+
+class _TooLarge(Exception):
+    def __init__(self, node: Any, why: str) -> None:
+        super().__init__(why)
+        self.node, self.why = node, why
+
+
+def _constant(x: Any) -> Fraction | None:
+    """The value of ``x`` if it is a number formula (None otherwise), raising :class:`_TooLarge`
+    where a part of it is too large to evaluate while the file loads: a power of a number with an
+    exponent, a factorial of a number or a binomial ``C(a, b)`` with ``min(b, a - b)``, or a sum
+    or product with number bounds of more than ``_LIMIT`` terms (``Sum(t**j, (j, 0, 10**7))``,
+    ``factorial(10**7)``, ``2**(10**9)``).  Every sub-formula is visited."""
+    if isinstance(x, ep.Num):
+        return x.value
+    kids = [getattr(x, f.name) for f in fields(x)] if is_dataclass(x) \
+        else []
+    vals = []
+    for kid in kids:
+        for y in (kid if isinstance(kid, tuple) else (kid,)):
+            vals.append(_constant(y) if is_dataclass(y) else None)
+    if isinstance(x, ep.Neg):
+        return None if vals[0] is None else -vals[0]
+    if isinstance(x, ep.Add | ep.Mul) and None not in vals:
+        out = Fraction(0 if isinstance(x, ep.Add) else 1)
+        for v in vals:
+            out = out + v if isinstance(x, ep.Add) else out * v
+        return out
+    if isinstance(x, ep.Div):
+        a, b = vals[0], vals[1]
+        return None if a is None or b is None or b == 0 else a / b
+    if isinstance(x, ep.Pow):
+        a, e = vals[0], vals[1]
+        if e is not None and e.denominator == 1 and abs(e) > _LIMIT and (
+                a is None or abs(a) != 1 and a != 0):
+            if a is not None:
+                raise _TooLarge(x, f"a power of a number with the exponent {e}")
+            return None
+        if a is None or e is None or e.denominator != 1 or a == 0 and e < 0:
+            return None
+        if max(a.numerator.bit_length(), a.denominator.bit_length()) * abs(e) > 64 * _LIMIT:
+            raise _TooLarge(x, f"a power of a number with {abs(e)} times its digits")
+        return a ** int(e)
+    if isinstance(x, ep.Call) and x.name in ("factorial", "binomial"):
+        vals = [_constant(a) for a in x.args]
+        if x.name == "factorial" and vals[0] is not None and vals[0] > _LIMIT:
+            raise _TooLarge(x, f"the factorial of {vals[0]}")
+        if x.name == "binomial" and None not in vals[:2] and min(
+                abs(vals[1]), abs(vals[0] - vals[1])) > _LIMIT:
+            raise _TooLarge(x, f"the binomial coefficient C({vals[0]}, {vals[1]})")
+        ints = [v for v in vals if v is not None and v.denominator == 1 and v >= 0]
+        if x.name == "factorial" and len(ints) == 1:  # factorial(factorial(10)) is seen
+            return Fraction(math.factorial(int(ints[0])))
+        if x.name == "binomial" and len(ints) == 2 and ints[1] <= ints[0]:
+            return Fraction(math.comb(int(ints[0]), int(ints[1])))
+        return None
+    if isinstance(x, ep.Sum | ep.Product):
+        lo, hi = _constant(x.lo), _constant(x.hi)
+        if lo is not None and hi is not None and hi - lo + 1 > _LIMIT:
+            raise _TooLarge(x, f"a {'sum' if isinstance(x, ep.Sum) else 'product'} of "
+                               f"{hi - lo + 1} terms")
+    return None
 
 
 class ClaimFileError(ValueError):
@@ -369,6 +442,10 @@ class _Builder:
             if not _NAME.fullmatch(name) or name in ep.FUNCTIONS or name in ("Sum", "sum"):
                 raise self.fail(self.loc.key(*path), f"bad symbol name '{name}' (a letter, then "
                                                      "letters or digits; not a function name)")
+            if name in COUNTEREXAMPLE_KEYS:
+                raise self.fail(self.loc.key(*path), f"bad symbol name '{name}': reserved, it "
+                                                     "names a part of a counterexample ("
+                                                     + ", ".join(COUNTEREXAMPLE_KEYS) + ")")
             if not isinstance(spec, dict):
                 raise self.fail(self.loc.value(*path), f"symbol '{name}' must be an inline table "
                                                        "like { type = \"real\" }")
@@ -410,7 +487,11 @@ class _Builder:
             if ep.free_names(ast) or any(isinstance(x, ep.Call | ep.Index | ep.Sum) for x in ep.walk(ast)):
                 raise self.fail(where, f"bad domain for '{name}': {key} of a real symbol must be a "
                                        "rational number")
-            return ep.to_sympy(ast, {})
+            value = ep.to_sympy(ast, {})
+            if not value.is_Rational:  # 1/0, 0/0, 2**(1/2)
+                raise self.fail(where, f"bad domain for '{name}': {key} of a real symbol must be a "
+                                       f"rational number, not {value}")
+            return value
         for s in ep.free_names(ast):
             other = symbols.get(s.name)
             if other is None:
@@ -722,6 +803,11 @@ class _Builder:
                                 f"ambiguous 'd': with the symbol d declared ({kind('d')}) this "
                                 f"reads as {what}; write \\mathrm{{d}} for the differential, "
                                 "or rename the symbol d")
+            for _, order in (x.wrt if isinstance(x, ep.Diff) else ()):
+                if isinstance(order, ep.Num) and order.value < 0 or isinstance(
+                        order, ep.Neg) and isinstance(order.arg, ep.Num) and order.arg.value > 0:
+                    raise self.fail(self.loc.string(path, k, ep.first_pos(order)),
+                                    f"a derivative of negative order {ep.show(order)}")
             pairs = ([(v, "a derivative") for v, _ in x.wrt] if isinstance(x, ep.Diff) else
                      [(x.var, "an integral")] if isinstance(x, ep.Integral) else
                      [(x.var, "a substitution")] if isinstance(x, ep.At) else [])
@@ -762,6 +848,12 @@ class _Builder:
                 raise self.fail(at(s), f"'{s.name}' is a family of points: index it, {s.name}[j]")
 
         self._check_kinds(ast, path, k)
+        try:
+            _constant(ast)
+        except _TooLarge as exc:
+            raise self.fail(self.loc.string(path, k, ep.first_pos(exc.node)),
+                            f"{exc.why}: too large to evaluate exactly (at most "
+                            f"{_LIMIT:,})") from None
 
         # binomial/factorial arguments, B(i, n, t)'s index and degree, subscripts and summation
         # bounds must be integer expressions: a real symbol there is a file error, not an ERROR
@@ -817,6 +909,13 @@ class _Builder:
             elif isinstance(x, ep.Call) and x.name not in ("bernstein", "delta") and any(
                     self._is_point(a) for a in x.args):
                 bad = f"a point inside {x.name}"
+            elif isinstance(x, ep.Call) and x.name == "bernstein" and any(
+                    self._is_point(a) for a in x.args):
+                bad = "a point as an index or the variable of a Bernstein polynomial"
+            elif isinstance(x, ep.Integral) and (self._is_point(x.lo) or self._is_point(x.hi)):
+                bad = "a point as a bound of an integral"
+            elif isinstance(x, ep.At) and self._is_point(x.value):
+                bad = "a point as the value a real variable takes"
             elif isinstance(x, ep.Rel) and (self._is_point(x.lhs) or self._is_point(x.rhs)):
                 bad = "a condition on a point"
             elif isinstance(x, ep.Add) and len({self._dims(a) for a in x.terms
@@ -828,8 +927,12 @@ class _Builder:
                                 "points)")
 
     def _check_sides(self, st_lhs: Any, st_rhs: Any, where: tuple[int, int]) -> None:
-        """An equation of a point and a number (other than 0) is a file error."""
+        """An equation of a point and a number (other than 0), or of points of different
+        dimensions, is a file error."""
         lp, rp = self._is_point(st_lhs), self._is_point(st_rhs)
+        if lp and rp and self._dims(st_lhs) != self._dims(st_rhs):
+            raise self.fail(where, f"the sides are points of different dimensions "
+                                   f"({self._dims(st_lhs)} and {self._dims(st_rhs)})")
         other = st_rhs if lp else st_lhs
         if lp != rp and not (isinstance(other, ep.Num) and other.value == 0):
             raise self.fail(where, f"the {'left' if lp else 'right'} side is a point and the "
@@ -967,7 +1070,7 @@ class _Builder:
             strategy = UserNumericOnly(d, strict, "no sign certificate applies: it needs one real symbol in "
                                        "[0, 1] (the others positive), and with indices a "
                                        "non-strict relation")
-        strategy.sides = (lhs, rhs)
+        strategy.sides, strategy.relation = (lhs, rhs), st.rel
         statement = {"<=": sp.Le, "<": sp.Lt, ">=": sp.Ge, ">": sp.Gt, "!=": sp.Ne}[st.rel](
             lhs, rhs, evaluate=False)
         title = st.title or st.label

@@ -86,7 +86,8 @@ def expand_vocabulary(node: Any) -> Any:
     * ``hodograph(b, n, t)`` = ``n sum_{j=0}^{n-1} (b_{j+1} - b_j) B_j^{n-1}(t)``;
     * ``elevate(b, n, j)`` = ``j/(n+1) b_{j-1} + (1 - j/(n+1)) b_j`` (degree elevation);
     * ``blossom(b, n, t1, (t2, k), ...)`` = ``sum b_{i1 + i2 + ...} B_{i1}^{1}(t1) B_{i2}^{k}(t2) ...``
-      (the multiplicities add up to ``n``);
+      (the multiplicities add up to ``n``), times ``k!/k!`` for each degree or multiplicity
+      ``k`` that is not a number: undefined where ``k < 0`` (a literal one is a file error);
     * ``Btri(i, j, k, u, v, w)`` = ``binom(i+j+k, i) binom(j+k, j) u^i v^j w^k`` where
       ``i, j, k >= 0``, and 0 where an index is negative (as ``B_i^n``, convention (3.4)): the
       powers are written ``B_i^i(u) = u^i``.
@@ -132,6 +133,9 @@ def expand_vocabulary(node: Any) -> Any:
                          *(B(v, k, t) for v, (t, k) in zip(names, pairs, strict=True))))
         for v, (_, k) in reversed(list(zip(names, pairs, strict=True))):
             body = Sum(body, v, Num(Fraction(0)), k)
+        for k in (a[1], *a[3::2]):  # a negative number of arguments: no blossom (never 0)
+            if not isinstance(k, Num):
+                body = Mul((Div(Call("factorial", (k,)), Call("factorial", (k,))), body))
         return body
 
     return rebuild(node, one_call)
