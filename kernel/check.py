@@ -35,10 +35,11 @@ The kernel checks, with exact arithmetic only, a certificate of one of these kin
     and ``G(lo) - G(hi+1) = rhs``; or, when ``lhs`` is not one sum, the sums of ``lhs - rhs`` over
     one range merged (:func:`merged`: coefficients defined everywhere) and ``G(lo) - G(hi+1) + rest
     = 0``.
-``{"kind": "induction", "var": n, "from": a, "p"?: term, "q"?: term, "base": cert, "step": cert}``
-    with ``f = lhs - rhs``: ``f = 0`` at ``n = a`` and ``p f(n+1) = q f(n)`` for ``n >= a``, where
-    the domain is ``n >= a`` over the constraints without ``n``, ``p >= 1`` is affine and ``q``
-    defined everywhere (:func:`inducted`); both parts proved for all values.
+``{"kind": "induction", "var": n, "from": a, "p"?: term, "q"?: term, "base": cert | [...], "step": cert}``
+    with ``f = lhs - rhs``: ``f = 0`` at ``n = a`` (with ``m`` base certificates, at ``n = a,
+    ..., a + m - 1``) and ``p f(n+1) = q f(n)`` for ``n >= a + m - 1``, where the domain is
+    ``n >= a`` over the constraints without ``n``, ``p >= 1`` is affine and ``q`` defined where
+    the step is taken (:func:`inducted`); every part proved for all values.
 ``{"kind": "all", "parts": [...]}``
     a conjunction: the weakest part decides.
 ``{"kind": "instances", "range": text, "parts": [{"at": {...}, "statement": ..., "cert"?}]}``
@@ -504,14 +505,17 @@ def telescoped(st: Statement, G: Term) -> tuple[Statement, Statement]:
 
 
 def inducted(st: Statement, var: str, start: Term, p: Term = ("num", Fraction(1)),
-             q: Term = ("num", Fraction(1))) -> tuple[Statement, Statement]:
+             q: Term = ("num", Fraction(1)), bases: int = 1) -> tuple[list[Statement], Statement]:
     """The base and the step of an induction on the integer ``var`` from ``start`` (affine in the
     other integers, integer-valued): with ``f = lhs - rhs``, the base ``f = 0`` at ``var = start``
     and the step ``p f(var + 1) = q f(var)`` for ``var >= start``, written
     ``p lhs(var+1) + q rhs = p rhs(var+1) + q lhs``.  ``p`` is affine in the integers and ``>= 1``
     on the domain, ``q`` defined everywhere (:func:`_total`), so ``f(start) = 0`` gives
     ``f = 0`` for every ``var >= start``.  The domain must be ``var >= start`` over the
-    constraints without ``var`` (each other constraint on ``var`` implied by these)."""
+    constraints without ``var`` (each other constraint on ``var`` implied by these).  With
+    ``bases = m``, the bases are ``var = start, ..., start + m - 1`` and the step (``p >= 1``)
+    is needed from ``var >= start + m - 1`` on only (``n f(n+1) = 2 (n+1) f(n)`` from ``n = 1``,
+    ``n = 0`` a base of its own)."""
     if st.rels or st.lets:
         raise Unsupported("an induction needs a statement without relations or definitions")
     ints = frozenset(st.ints)
@@ -527,20 +531,28 @@ def inducted(st: Statement, var: str, start: Term, p: Term = ("num", Fraction(1)
         raise Unsupported("a start or a multiplier p that is not affine in the integers") from exc
     if any(c.denominator != 1 for c in (*a[0].values(), a[1])):
         raise Unsupported("a start that is not integer-valued")
+    if isinstance(bases, bool) or not isinstance(bases, int) or not 1 <= bases <= 8:
+        raise Unsupported("the number of bases is 1 to 8")
     cell = st.cell()
     low = P.add(P.lin({var: 1}), P.scale(a, -1))
     keep = [c for c, f in zip(st.cons, cell.ineqs, strict=True) if not f[0].get(var)]
     dom = P.Cell(st.ints, tuple(f for f in cell.ineqs if not f[0].get(var)) + (low,))
     if not cell.implies(low) or not all(dom.implies(f) for f in cell.ineqs):
         raise Unsupported(f"the domain is not {var} >= {show(start)} over the other constraints")
-    if not dom.implies(P.add(pf, P.lin(const=-1))) or not _total(q, dom):
-        raise Unsupported("the multiplier p is not shown >= 1, or q defined, on the domain")
+    last = add(start, num(bases - 1))  # the step is taken from here on
+    on = P.Cell(st.ints, tuple(f for f in cell.ineqs if not f[0].get(var))
+                + (P.add(low, P.lin(const=1 - bases)),))
+    if not on.implies(P.add(pf, P.lin(const=-1))) or not _total(q, on):
+        raise Unsupported("the multiplier p is not shown >= 1, or q defined, where the step is "
+                          "taken")
     up = {var: add(("sym", var), num(1))}
-    base = Statement(subst(st.lhs, {var: start}), subst(st.rhs, {var: start}),
-                     tuple(x for x in st.ints if x != var), tuple(keep), st.reals, st.hyps)
+    base = [Statement(subst(st.lhs, {var: add(start, num(j))}),
+                      subst(st.rhs, {var: add(start, num(j))}),
+                      tuple(x for x in st.ints if x != var), tuple(keep), st.reals, st.hyps)
+            for j in range(bases)]
     step = Statement(add(mul(p, subst(st.lhs, up)), mul(q, st.rhs)),
                      add(mul(p, subst(st.rhs, up)), mul(q, st.lhs)), st.ints,
-                     (*keep, add(("sym", var), neg(start))), st.reals, st.hyps)
+                     (*keep, add(("sym", var), neg(last))), st.reals, st.hyps)
     return base, step
 
 
@@ -895,15 +907,20 @@ def _check(st: Statement | None, cert: dict[str, Any], premises: dict[str, str] 
                 return fail("an induction certificate needs a statement")
             one = to_json(num(1))
             start = validate(from_json(cert["from"]))
-            base, step = inducted(st, str(cert["var"]), start,
-                                  validate(from_json(cert.get("p", one))),
-                                  validate(from_json(cert.get("q", one))))
-            js = [check(base, cert.get("base"), premises), check(step, cert.get("step"), premises)]
+            given = cert.get("base")
+            bcerts = given if isinstance(given, list) else [given]
+            bases, step = inducted(st, str(cert["var"]), start,
+                                   validate(from_json(cert.get("p", one))),
+                                   validate(from_json(cert.get("q", one))), len(bcerts))
+            js = [*(check(b, c, premises) for b, c in zip(bases, bcerts, strict=True)),
+                  check(step, cert.get("step"), premises)]
+            names = [f"base {k}" for k in range(len(bases))] + ["step"]
             if not all(x.level == GENERAL for x in js):
                 return fail("induction: " + "; ".join(f"{w}: {x.detail}" for w, x in zip(
-                    ("base", "step"), js, strict=True) if x.level != GENERAL))
-            return _j(GENERAL, f"induction on {cert['var']} from {show(start)}: the base "
-                      "and the step, each by its certificate", checked=js[1].checked,
+                    names, js, strict=True) if x.level != GENERAL))
+            return _j(GENERAL, f"induction on {cert['var']} from {show(start)}: the base"
+                      f"{'s' if len(bases) > 1 else ''} and the step, each by its certificate",
+                      checked=js[-1].checked,
                       assumed=tuple(a for x in js for a in x.assumed))
         if kind == "instances":
             parts = cert.get("parts") or []

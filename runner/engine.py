@@ -416,7 +416,10 @@ def _method_of(cert: Any) -> str:
     """The kernel's method for all n, named from the certificate's kind."""
     kind = cert.get("kind") if isinstance(cert, dict) else None
     if kind == "induction":
-        return (f"induction on {cert.get('var')} (the base: {_method_of(cert.get('base'))}; the "
+        base = cert.get("base")
+        first = base[0] if isinstance(base, list) and base else base
+        many = f"{len(base)} bases, the first" if isinstance(base, list) and len(base) > 1 else "the base"
+        return (f"induction on {cert.get('var')} ({many}: {_method_of(first)}; the "
                 f"step: {_method_of(cert.get('step'))})")
     if kind == "peel":
         return "end terms split off the sums, then " + _method_of(cert.get("then"))

@@ -302,20 +302,29 @@ def induction_certificate(st: Statement, seconds: float, depth: int = 0) -> dict
                 left = seconds - (time.monotonic() - t0)
                 if left <= 0:
                     return None
-                try:
-                    base, step = inducted(st, var, start, p, q)
-                except (Unsupported, LeafFail):
+                for m in (1, 2, 3):  # m bases where p >= 1 only from start + m - 1 (p = n)
+                    try:
+                        bases, step = inducted(st, var, start, p, q, m)
+                        break
+                    except (Unsupported, LeafFail):
+                        continue
+                else:
                     continue
                 step_cert = telescoping_step(step, left / 2)
                 if step_cert is None:
                     continue
-                base_cert, j = general(base, max(left / 2, 1.0), induct=depth + 1)
-                if base_cert is None or not j.proved:
-                    base_cert = _singletons_peeled(base, max(left / 2, 1.0))
-                if base_cert is None:
-                    continue
-                cert = {"kind": "induction", "var": var, "from": to_json(start), "p": to_json(p),
-                        "q": to_json(q), "base": base_cert, "step": step_cert}
-                if check(st, cert).proved:
-                    return cert
+                base_certs = []
+                for base in bases:
+                    base_cert, j = general(base, max(left / (2 * m), 1.0), induct=depth + 1)
+                    if base_cert is None or not j.proved:
+                        base_cert = _singletons_peeled(base, max(left / (2 * m), 1.0))
+                    if base_cert is None:
+                        break
+                    base_certs.append(base_cert)
+                else:
+                    cert = {"kind": "induction", "var": var, "from": to_json(start),
+                            "p": to_json(p), "q": to_json(q),
+                            "base": base_certs[0] if m == 1 else base_certs, "step": step_cert}
+                    if check(st, cert).proved:
+                        return cert
     return None

@@ -9,7 +9,7 @@ from math import comb
 import sympy as sp
 
 from casteljau.kernel import GENERAL, REFUTED, Statement, check, inducted, merged
-from casteljau.kernel.terms import Unsupported, to_json
+from casteljau.kernel.terms import Unsupported, from_json, to_json
 from casteljau.model.claim import IndexRange, Interval, Natural, Real
 from casteljau.strategies import kernel_bridge as kb
 from casteljau.strategies.induction import induction_certificate
@@ -240,3 +240,21 @@ def test_vandermonde_and_the_sum_of_squares_by_induction():
         st = vm(lhs, rhs)
         assert check(st, cert).level != GENERAL, name
         assert proved(st)[1] != GENERAL, name
+
+
+def test_two_bases_where_the_multiplier_is_zero_at_the_start():
+    """``sum_k k C(n, k) = n 2^(n-1)`` for every ``n >= 0``: ``n f(n+1) = 2 (n+1) f(n)`` says
+    nothing at ``n = 0``, so ``n = 0`` and ``n = 1`` are bases and the step starts at 1.  One base
+    is not enough (``f(1)`` is not implied), nor is a false value at ``n = 0``."""
+    st = st_of(sp.Sum(k * binom(n, k), (k, 0, n)), n * 2 ** (n - 1))
+    cert, level = proved(st)
+    assert level == GENERAL and cert["kind"] == "induction" and len(cert["base"]) == 2
+    assert check(st, {**cert, "base": cert["base"][0]}).level != GENERAL
+    bases, step = inducted(st, "n", ("num", Fraction(0)), ("sym", "n"),
+                           from_json(cert["q"]), 2)
+    assert len(bases) == 2 and step.cons[-1] == ("add", (("sym", "n"), ("mul", (
+        ("num", Fraction(-1)), ("add", (("num", Fraction(0)), ("num", Fraction(1))))))))
+    # n 2^(n-1) + 0^n differs at n = 0 only: the same multipliers, never proved
+    bad = st_of(sp.Sum(k * binom(n, k), (k, 0, n)), n * 2 ** (n - 1) + 0**n)
+    assert check(bad, cert).level != GENERAL
+    assert proved(bad)[1] != GENERAL

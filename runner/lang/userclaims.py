@@ -1232,6 +1232,17 @@ def domain_text(claim: Claim) -> str:
     return ", ".join(parts + list(claim.extra.get("assume", ())))
 
 
+def _first_clause(text: str) -> str:
+    """``text`` up to its first ", " outside parentheses (a method's name without its details;
+    an induction's "(the base: ...; the step: ...)" is kept whole)."""
+    depth = 0
+    for k, ch in enumerate(text):
+        depth += {"(": 1, ")": -1}.get(ch, 0)
+        if depth == 0 and text.startswith(", ", k):
+            return text[:k]
+    return text
+
+
 def localize(claim: Claim, rec: dict[str, Any]) -> str:
     """One line: where (``unity: step 2 -> 3``), the verdict, and for a failure the
     counterexample with both sides' values and the difference."""
@@ -1245,7 +1256,7 @@ def localize(claim: Claim, rec: dict[str, Any]) -> str:
         text += f" (expected {rec['expected_verdict']})"
     if rec["verdict"] in ("PROVED_GENERAL", "PROVED_FIXED"):  # how, and on what domain
         rng = rec.get("fixed_range") if rec["verdict"] == "PROVED_FIXED" else None
-        method = (rec.get("method") or "proved").split(", ")[0].replace(" ( > 0)", "")
+        method = _first_clause(rec.get("method") or "proved").replace(" ( > 0)", "")
         text += f"; {method}" + (f" ({', '.join(rng)})" if rng else "")
         text += f"; on {domain_text(claim)}" if domain_text(claim) else ""
     cex = rec.get("counterexample")
