@@ -734,3 +734,18 @@ def test_relations_and_definitions_of_a_seventh_review() -> None:
     for cid, r in res.items():
         if cid.split(":")[1] not in true_unproved:
             assert r.ok, (cid, r.verdict, r.message)
+
+
+def test_a_leading_minus_before_a_bernstein_polynomial() -> None:
+    """``-B_i^n(t)`` is minus the Bernstein polynomial (it was an undeclared ``B``)."""
+    text = HEAD + """[[claim]]
+id = "minus"
+latex = '-B_i^n(t) = -\\binom{n}{i} t^i (1-t)^{n-i}'
+[[claim]]
+id = "minus-wrong"
+latex = '-B_i^n(t) = \\binom{n}{i} t^i (1-t)^{n-i}'
+expect = "refuted"
+"""
+    res = check(text)
+    assert res["m:minus"].verdict.value == "PROVED_GENERAL", res["m:minus"].message
+    assert res["m:minus-wrong"].ok, res["m:minus-wrong"].message

@@ -36,7 +36,9 @@ def resolve(node: Any, is_integer: Any, bernstein_b: bool = True) -> Any:
     LaTeX ``B_i^n(t)`` -- read as ``B[i]**n`` times ``t`` -- is the Bernstein polynomial, and so
     is ``B_{i,n}(t)``."""
 
-    def bern_factor(f: Any) -> Any:  # B_i^n or B_{i,n}
+    def bern_factor(f: Any) -> Any:  # B_i^n or B_{i,n} (or -B_i^n: a leading minus)
+        if isinstance(f, Neg):
+            return bern_factor(f.arg)
         if isinstance(f, Pow) and isinstance(f.base, Index) and f.base.base.name == "B" \
                 and len(f.base.subscripts) == 1:
             return f.base.subscripts[0], f.exp
@@ -54,9 +56,10 @@ def resolve(node: Any, is_integer: Any, bernstein_b: bool = True) -> Any:
                 if hit is not None and k + 1 < len(fs):
                     arg = fs[k + 1]
                     if isinstance(arg, Pow) and arg.paren:  # B_i^n(t)^2: (B_i^n(t))^2
-                        out.append(Pow(Call("bernstein", (hit[0], hit[1], arg.base)), arg.exp))
+                        got: Any = Pow(Call("bernstein", (hit[0], hit[1], arg.base)), arg.exp)
                     else:
-                        out.append(Call("bernstein", (hit[0], hit[1], arg)))
+                        got = Call("bernstein", (hit[0], hit[1], arg))
+                    out.append(Neg(got) if isinstance(fs[k], Neg) else got)
                     k += 2
                     continue
                 out.append(fs[k])
