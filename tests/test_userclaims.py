@@ -629,6 +629,7 @@ def test_readings_a_lecturer_means() -> None:
     ('lhs = "factorial(factorial(10))"\nrhs = "0"', "the factorial of 3628800"),
     ('lhs = "2**(10**9)"\nrhs = "0"', "the exponent 1000000000"),
     ('lhs = "binomial(10**7, 10**6)"\nrhs = "0"', "the binomial coefficient"),
+    ("latex = 't = t = t'", "a chain a = b = c is a derivation"),
 ])
 def test_more_misuses_are_file_errors(claim: str, message: str) -> None:
     text = HEAD + 'c = { type = "points", dim = 3 }\n[[claim]]\nid = "a"\n' + claim + "\n"

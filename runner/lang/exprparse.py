@@ -829,7 +829,13 @@ RELATIONS = {"=": "=", "==": "=", "<=": "<=", "\\le": "<=", "\\leq": "<=", ">=":
 def parse_latex_relation(text: str) -> tuple[Any, str, Any, int, int]:
     """Parse a LaTeX claim ``lhs REL rhs`` (``=``, ``\\le``, ``<``, ``\\neq`` ...): both sides, the
     canonical relation (:data:`RELATIONS`), and the offset and length of the relation sign."""
-    out = _run("latex", text, start="equation")
+    try:
+        out = _run("latex", text, start="equation")
+    except ParseError as exc:
+        if exc.message == "unexpected '='":  # a = b = c: each step equal to the next
+            raise ParseError("a chain a = b = c is a derivation: write it as a [[derivation]] "
+                             "with steps = ['a', 'b', 'c']", exc.pos) from None
+        raise
     tok = out[3]
     return out[1], RELATIONS[str(tok)], out[2], tok.start_pos or 0, len(str(tok))
 
