@@ -142,13 +142,14 @@ class NonnegProduct:
                        "certificates)", "; ".join(lines))
 
     def kernel_cert(self, claim: Any, which: str) -> tuple[None, dict[str, Any]]:
-        """The kernel's certificate: the unfolded product, factor by factor (for both methods)."""
+        """The kernel's certificate: the product as the claim writes it, factor by factor (for
+        both methods; never rewritten first, so nothing the claim writes is cancelled away)."""
         from casteljau.kernel import from_sympy
         from casteljau.kernel.terms import to_json
 
         d = self.domain
         return None, {"kind": "sign-product", "var": str(self.var),
-                      "expr": to_json(from_sympy(unfold(self.expr))),
+                      "expr": to_json(from_sympy(sp.sympify(self.expr))),
                       "ints": [str(v) for v in d.variables],
                       "cons": [to_json(from_sympy(sp.sympify(c)))
                                for c in (*d.ineqs, *d.eqs, *(-e for e in d.eqs))]}

@@ -630,6 +630,8 @@ def test_readings_a_lecturer_means() -> None:
     ('lhs = "2**(10**9)"\nrhs = "0"', "the exponent 1000000000"),
     ('lhs = "binomial(10**7, 10**6)"\nrhs = "0"', "the binomial coefficient"),
     ("latex = 't = t = t'", "a chain a = b = c is a derivation"),
+    ('lhs = "Sum(Sum(1, (l, 1, 5000)), (j, 1, 5000))"\nrhs = "25000000"', "25000000 terms in all"),
+    ('lhs = "' + "(1+" * 250 + "t" + ")" * 250 + '"\nrhs = "250 + t"', "nested more than 120"),
 ])
 def test_more_misuses_are_file_errors(claim: str, message: str) -> None:
     text = HEAD + 'c = { type = "points", dim = 3 }\n[[claim]]\nid = "a"\n' + claim + "\n"
@@ -712,6 +714,18 @@ lhs = "blossom(b, n, (u, k), (v, n - k))"
 rhs = "0"
 expect = "refuted"
 [[claim]]
+id = "undefined-relation"
+lhs = "B(i, n, t) + factorial(i - 1)"
+rhs = "factorial(i - 1)"
+relation = ">="
+expect = "refuted"
+[[claim]]
+id = "undefined-relation-power"
+lhs = "B(i, n, t) + 0**(i - 1)"
+rhs = "0**(i - 1)"
+relation = ">="
+expect = "refuted"
+[[claim]]
 id = "two-reals-of-one-interval"
 lhs = "u*(1 - v)"
 rhs = "v*(1 - u)"
@@ -724,7 +738,8 @@ def test_relations_and_definitions_of_a_seventh_review() -> None:
     a relation's counterexample is evaluated by the kernel (the project's ``ff``, the empty
     product, weights > 0), never by SymPy; a blossom with a multiplicity that is negative on
     the domain is undefined, not an empty sum; two reals of one interval are refuted at
-    different values.  The verdicts below are the honest ones: the true relations that no
+    different values; a relation undefined at a point of its domain is refuted there (its
+    certificate carries the difference as written, nothing cancelled).  The verdicts below are the honest ones: the true relations that no
     certificate reaches stay unproved, never refuted."""
     res = check(SEVENTH)
     true_unproved = ("ne-tiny", "ne-one", "ne-two-reals", "ff-project", "empty-product",

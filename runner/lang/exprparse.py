@@ -832,7 +832,7 @@ def parse_latex_relation(text: str) -> tuple[Any, str, Any, int, int]:
     try:
         out = _run("latex", text, start="equation")
     except ParseError as exc:
-        if exc.message == "unexpected '='":  # a = b = c: each step equal to the next
+        if exc.message == "unexpected '='" and text.count("=") > 1:  # a = b = c: a chain
             raise ParseError("a chain a = b = c is a derivation: write it as a [[derivation]] "
                              "with steps = ['a', 'b', 'c']", exc.pos) from None
         raise

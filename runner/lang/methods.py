@@ -143,12 +143,12 @@ def _near_minima(claim: Any, d: sp.Expr, env: dict[str, Any], zeros: bool = Fals
 
 
 def _exact_value(term: Any, env: dict[str, Any], weights: tuple[str, ...], rng: random.Random
-                 ) -> tuple[Fraction, dict[str, str]] | None:
+                 ) -> tuple[Fraction | Undefined, dict[str, str]] | None:
     """The kernel's exact value of ``term`` at ``env`` (integers and rationals; each real a
     one-point interval, so every divisor is checked there), with the project's conventions
     (an empty sum or product, ``ff``, ``rf``, binomials), and each weight ``w[j]`` a positive
-    rational drawn from ``rng``; None where a value is undefined or the kernel cannot read it.
-    Also the weights' values, for the counterexample."""
+    rational drawn from ``rng``; the kernel's :class:`Undefined` where it is undefined there,
+    None where the kernel cannot read it.  Also the weights' values, for the counterexample."""
     ints = {k: v for k, v in env.items() if isinstance(v, int)}
     reals: dict[str, Any] = {k: ("interval", v, v) for k, v in env.items()
                              if isinstance(v, Fraction)}
@@ -156,7 +156,9 @@ def _exact_value(term: Any, env: dict[str, Any], weights: tuple[str, ...], rng: 
     ev = Evaluator(reals)
     try:
         (v,) = ev.values([term], ints)
-    except (Undefined, Unsupported, Excluded, ValueError, ZeroDivisionError, TypeError):
+    except Undefined as exc:  # undefined at the point: the relation does not hold there
+        return exc, {}
+    except (Unsupported, Excluded, ValueError, ZeroDivisionError, TypeError):
         return None
     drawn = {a: Fraction(rng.randint(1, 97), rng.randint(1, 97)) for a in ev.names if "[" in a}
     point = {**{k: v for k, v in env.items() if isinstance(v, Fraction)}, **drawn}
@@ -192,10 +194,15 @@ def _relation_refuted(claim: Any, d: sp.Expr, strict: bool, seed: int,
         if got is None:
             continue
         val, drawn = got
+        if isinstance(val, Undefined):  # never equal, never of a sign: the relation fails
+            return Outcome(REFUTED, "exact evaluation at a sample point (the kernel's evaluator)",
+                           "a side is undefined there", counterexample={
+                               **{k: str(v) for k, v in env.items()}, "undefined": str(val)})
         if val == 0 if nonzero else (val < 0 or strict and val == 0):
             cex: dict[str, Any] = {**{k: str(v) for k, v in env.items()}, **drawn}
             ab = [_exact_value(s, env, weights, random.Random(seed_w)) for s in side_terms]
-            if len(ab) == 2 and None not in ab:
+            if len(ab) == 2 and None not in ab and not any(isinstance(x[0], Undefined)
+                                                           for x in ab):
                 cex.update({"lhs": str(ab[0][0]), "rhs": str(ab[1][0])})
             else:
                 cex["difference"] = str(val)

@@ -102,9 +102,38 @@ _LIMIT = 10_000
 
 
 class _TooLarge(Exception):
-    def __init__(self, node: Any, why: str) -> None:
+    def __init__(self, node: Any, why: str, size: bool = True) -> None:
+        why += f": too large to evaluate exactly (at most {_LIMIT:,})" if size else ""
         super().__init__(why)
         self.node, self.why = node, why
+
+
+#: the deepest nesting of a formula (the provers and the kernel recurse once per level)
+_DEPTH = 120
+
+
+def _expansion(x: Any, depth: int = 0) -> int:
+    """How many terms the sums and products with number bounds of ``x`` expand to (nested ones
+    multiply), raising :class:`_TooLarge` above ``_LIMIT``, or where ``x`` nests deeper than
+    ``_DEPTH``."""
+    if depth > _DEPTH:
+        raise _TooLarge(x, f"a formula nested more than {_DEPTH} levels deep (the provers "
+                           "recurse once per level): write it with a Sum or split it", False)
+    if not is_dataclass(x):
+        return 0
+    inner = 0
+    for f in fields(x):
+        kid = getattr(x, f.name)
+        for y in (kid if isinstance(kid, tuple) else (kid,)):
+            for z in (y if isinstance(y, tuple) else (y,)):
+                inner += _expansion(z, depth + 1)
+    if isinstance(x, ep.Sum | ep.Product):
+        lo, hi = _constant(x.lo), _constant(x.hi)
+        if lo is not None and hi is not None:
+            inner = max(hi - lo + 1, 0) * max(_expansion(x.body, depth + 1), 1)
+    if inner > _LIMIT:
+        raise _TooLarge(x, f"sums with number bounds of {inner} terms in all")
+    return int(inner)
 
 
 def _constant(x: Any) -> Fraction | None:
@@ -850,10 +879,9 @@ class _Builder:
         self._check_kinds(ast, path, k)
         try:
             _constant(ast)
+            _expansion(ast)
         except _TooLarge as exc:
-            raise self.fail(self.loc.string(path, k, ep.first_pos(exc.node)),
-                            f"{exc.why}: too large to evaluate exactly (at most "
-                            f"{_LIMIT:,})") from None
+            raise self.fail(self.loc.string(path, k, ep.first_pos(exc.node)), exc.why) from None
 
         # binomial/factorial arguments, B(i, n, t)'s index and degree, subscripts and summation
         # bounds must be integer expressions: a real symbol there is a file error, not an ERROR
