@@ -739,8 +739,9 @@ def test_relations_and_definitions_of_a_seventh_review() -> None:
     product, weights > 0), never by SymPy; a blossom with a multiplicity that is negative on
     the domain is undefined, not an empty sum; two reals of one interval are refuted at
     different values; a relation undefined at a point of its domain is refuted there (its
-    certificate carries the difference as written, nothing cancelled).  The verdicts below are the honest ones: the true relations that no
-    certificate reaches stay unproved, never refuted."""
+    certificate carries the difference as written, nothing cancelled).  The verdicts below are
+    the honest ones: the true relations that no certificate reaches stay unproved, never
+    refuted."""
     res = check(SEVENTH)
     true_unproved = ("ne-tiny", "ne-one", "ne-two-reals", "ff-project", "empty-product",
                      "weights-positive")

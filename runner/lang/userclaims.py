@@ -29,11 +29,9 @@ bad domain) are a :class:`ClaimFileError`: one line ``FILE:LINE:COLUMN: what is 
 
 from __future__ import annotations
 
-import math
 import re
 import tomllib
-from dataclasses import dataclass, field, fields, is_dataclass
-from fractions import Fraction
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -66,6 +64,7 @@ from casteljau.runner.lang.methods import (
     _doit_numeric_sums,
 )
 from casteljau.runner.lang.numeric_side import _Encoding
+from casteljau.runner.lang.sizes import TooLarge, check_sizes
 from casteljau.symbolic.functions import unfold
 from casteljau.symbolic.linear import LinearDomain
 
@@ -90,107 +89,9 @@ EXPECT: dict[str, tuple[Verdict, tuple[str, ...]]] = {
     "numeric_only": (Verdict.NUMERIC_ONLY, ("NUMERIC_ONLY",)),
 }
 _NAME = re.compile(r"[A-Za-z][A-Za-z0-9]*\Z")
-#: the keys a counterexample has beside the point's coordinates (a verdict reads them): a symbol
-#: so named would be taken for one
+#: the keys a counterexample has beside a point's coordinates: a symbol so named would be one
 COUNTEREXAMPLE_KEYS = ("lhs", "rhs", "undefined", "difference", "value", "note")
 _ID = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.\-]*\Z")
-
-
-#: the largest exponent of a number, factorial argument or number of terms of a sum (or product)
-#: with number bounds that a formula may spell: each is evaluated exactly while the file loads
-_LIMIT = 10_000
-
-
-class _TooLarge(Exception):
-    def __init__(self, node: Any, why: str, size: bool = True) -> None:
-        why += f": too large to evaluate exactly (at most {_LIMIT:,})" if size else ""
-        super().__init__(why)
-        self.node, self.why = node, why
-
-
-#: the deepest nesting of a formula (the provers and the kernel recurse once per level)
-_DEPTH = 120
-
-
-def _expansion(x: Any, depth: int = 0) -> int:
-    """How many terms the sums and products with number bounds of ``x`` expand to (nested ones
-    multiply), raising :class:`_TooLarge` above ``_LIMIT``, or where ``x`` nests deeper than
-    ``_DEPTH``."""
-    if depth > _DEPTH:
-        raise _TooLarge(x, f"a formula nested more than {_DEPTH} levels deep (the provers "
-                           "recurse once per level): write it with a Sum or split it", False)
-    if not is_dataclass(x):
-        return 0
-    inner = 0
-    for f in fields(x):
-        kid = getattr(x, f.name)
-        for y in (kid if isinstance(kid, tuple) else (kid,)):
-            for z in (y if isinstance(y, tuple) else (y,)):
-                inner += _expansion(z, depth + 1)
-    if isinstance(x, ep.Sum | ep.Product):
-        lo, hi = _constant(x.lo), _constant(x.hi)
-        if lo is not None and hi is not None:
-            inner = max(hi - lo + 1, 0) * max(_expansion(x.body, depth + 1), 1)
-    if inner > _LIMIT:
-        raise _TooLarge(x, f"sums with number bounds of {inner} terms in all")
-    return int(inner)
-
-
-def _constant(x: Any) -> Fraction | None:
-    """The value of ``x`` if it is a number formula (None otherwise), raising :class:`_TooLarge`
-    where a part of it is too large to evaluate while the file loads: a power of a number with an
-    exponent, a factorial of a number or a binomial ``C(a, b)`` with ``min(b, a - b)``, or a sum
-    or product with number bounds of more than ``_LIMIT`` terms (``Sum(t**j, (j, 0, 10**7))``,
-    ``factorial(10**7)``, ``2**(10**9)``).  Every sub-formula is visited."""
-    if isinstance(x, ep.Num):
-        return x.value
-    kids = [getattr(x, f.name) for f in fields(x)] if is_dataclass(x) \
-        else []
-    vals = []
-    for kid in kids:
-        for y in (kid if isinstance(kid, tuple) else (kid,)):
-            vals.append(_constant(y) if is_dataclass(y) else None)
-    if isinstance(x, ep.Neg):
-        return None if vals[0] is None else -vals[0]
-    if isinstance(x, ep.Add | ep.Mul) and None not in vals:
-        out = Fraction(0 if isinstance(x, ep.Add) else 1)
-        for v in vals:
-            out = out + v if isinstance(x, ep.Add) else out * v
-        return out
-    if isinstance(x, ep.Div):
-        a, b = vals[0], vals[1]
-        return None if a is None or b is None or b == 0 else a / b
-    if isinstance(x, ep.Pow):
-        a, e = vals[0], vals[1]
-        if e is not None and e.denominator == 1 and abs(e) > _LIMIT and (
-                a is None or abs(a) != 1 and a != 0):
-            if a is not None:
-                raise _TooLarge(x, f"a power of a number with the exponent {e}")
-            return None
-        if a is None or e is None or e.denominator != 1 or a == 0 and e < 0:
-            return None
-        if max(a.numerator.bit_length(), a.denominator.bit_length()) * abs(e) > 64 * _LIMIT:
-            raise _TooLarge(x, f"a power of a number with {abs(e)} times its digits")
-        return a ** int(e)
-    if isinstance(x, ep.Call) and x.name in ("factorial", "binomial"):
-        vals = [_constant(a) for a in x.args]
-        if x.name == "factorial" and vals[0] is not None and vals[0] > _LIMIT:
-            raise _TooLarge(x, f"the factorial of {vals[0]}")
-        if x.name == "binomial" and None not in vals[:2] and min(
-                abs(vals[1]), abs(vals[0] - vals[1])) > _LIMIT:
-            raise _TooLarge(x, f"the binomial coefficient C({vals[0]}, {vals[1]})")
-        ints = [v for v in vals if v is not None and v.denominator == 1 and v >= 0]
-        if x.name == "factorial" and len(ints) == 1:  # factorial(factorial(10)) is seen
-            return Fraction(math.factorial(int(ints[0])))
-        if x.name == "binomial" and len(ints) == 2 and ints[1] <= ints[0]:
-            return Fraction(math.comb(int(ints[0]), int(ints[1])))
-        return None
-    if isinstance(x, ep.Sum | ep.Product):
-        lo, hi = _constant(x.lo), _constant(x.hi)
-        if lo is not None and hi is not None and hi - lo + 1 > _LIMIT:
-            raise _TooLarge(x, f"a {'sum' if isinstance(x, ep.Sum) else 'product'} of "
-                               f"{hi - lo + 1} terms")
-    return None
 
 
 class ClaimFileError(ValueError):
@@ -878,9 +779,8 @@ class _Builder:
 
         self._check_kinds(ast, path, k)
         try:
-            _constant(ast)
-            _expansion(ast)
-        except _TooLarge as exc:
+            check_sizes(ast)
+        except TooLarge as exc:
             raise self.fail(self.loc.string(path, k, ep.first_pos(exc.node)), exc.why) from None
 
         # binomial/factorial arguments, B(i, n, t)'s index and degree, subscripts and summation
