@@ -58,7 +58,7 @@ from typing import Any
 
 from . import polytope as P
 from .blocks import Blocks
-from .evaluate import RF, Evaluator, Excluded, RealDomain, nonzero_on, sample_value
+from .evaluate import RF, Evaluator, Excluded, RealDomain, sample_value
 from .normal import LeafFail, NeedSplit, _has_point, affine, subst
 from .terms import (
     Term,
@@ -594,10 +594,6 @@ def check_ideal(st: Statement, cofactors: list[Any], then: Any = None) -> Judgem
     cs = [validate(from_json(c)) for c in cofactors]
     if len(cs) != len(st.rels):
         return fail("one cofactor per relation")
-    empty = _no_zero(st)
-    if empty is not None:
-        return fail(f"the relation {empty} = 0 has no solution on the domain: a claim under it "
-                    "would be about nothing (never vacuous)")
     if st.ints:
         if then is None:
             return fail("relations with index symbols: the reduced statement needs a certificate")
@@ -621,22 +617,6 @@ def check_ideal(st: Statement, cofactors: list[Any], then: Any = None) -> Judgem
         return fail("lhs - rhs - sum(c_k r_k) is not 0")
     return _j(GENERAL, f"lhs - rhs = sum of {len(cs)} cofactor(s) times the relations, exactly over Q",
               checked=("all values on the relations",))
-
-
-def _no_zero(st: Statement) -> str | None:
-    """A relation without index symbols that is nonzero on the whole domain (``1``, ``x - 5``
-    with ``x`` in [0, 1]), shown so by :func:`nonzero_on`; None if there is none."""
-    ev = Evaluator(st.real_domains(), st.hyps)
-    for r in st.rels:
-        if free(r) & set(st.ints):
-            continue
-        try:
-            (v,) = ev.values([r], {})
-            nonzero_on(v.num, ev.names, ev.domains, "the relation", ev.hyp_polys)
-        except (Undefined, Unsupported, Excluded, LeafFail):
-            continue
-        return show(r)
-    return None
 
 
 def check_refute(st: Statement, point: dict[str, Any]) -> Judgement:

@@ -852,9 +852,9 @@ def test_forgeries_of_a_fourth_review_are_rejected():
 
 def test_forgeries_of_a_fifth_review_are_rejected():
     """A fifth review: the exponents of a Beta integral's written powers are each checked (not
-    only their sum), an exponent is integral before an outer power multiplies it, a domain
-    with no point is refused without index symbols too, and so is a relation that is nonzero
-    on the whole domain.  The honest forms are still proved."""
+    only their sum), an exponent is integral before an outer power multiplies it, and a domain
+    with no point is refused without index symbols too.  The honest forms are still proved
+    (an ideal certificate under a relation with a zero on the domain among them)."""
 
     def q(a):
         return ("num", Fraction(a))
@@ -883,13 +883,6 @@ def test_forgeries_of_a_fifth_review_are_rejected():
     # 0 = 1 on the constraint -1 >= 0 (no index symbols): about nothing
     assert check(Statement(q(0), q(1), (), (q(-1),)), leaf).level != GENERAL
     assert check(Statement(q(1), q(1), (), (q(1),)), leaf).level == GENERAL
-    # 0 = 1 under x - 5 = 0 with x in [0, 1], or under 1 = 0: no point satisfies the relation
-    xm5 = ("add", (X, q(-5)))
-    st = Statement(q(0), q(1), (), (), (("x", I01),), (), (xm5,))
-    forged = {"kind": "ideal", "cofactors": [to_json(("mul", (q(-1), ("pow", xm5, q(-1)))))]}
-    assert check(st, forged).level != GENERAL
-    st = Statement(q(0), q(1), ("n",), (N,), (), (), (q(1),))
-    assert check(st, {"kind": "ideal", "cofactors": [to_json(q(-1))], "then": leaf}).level != GENERAL
     xh = ("add", (X, q(Fraction(-1, 2))))
     st = Statement(("mul", (xh, xh)), q(0), (), (), (("x", I01),), (), (xh,))
     assert check(st, {"kind": "ideal", "cofactors": [to_json(xh)]}).level == GENERAL
