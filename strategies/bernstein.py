@@ -166,7 +166,8 @@ class NonnegProduct:
                 if v < 0:
                     return Outcome(REFUTED, "exact evaluation", counterexample={
                         **{str(k): w for k, w in env.items()}, str(self.var): str(x), "value": str(v)})
-        return Outcome(PROVED, "exact evaluation over Q", f"{len(pts)} index points x 13 values")
+        return Outcome(PROVED, "exact evaluation over Q at sampled points",
+                       f"{len(pts)} index points x 13 values of {self.var}", sampled=True)
 
     def numeric(self, claim: Any, digits: int, seed: int) -> NumericOutcome:
         return numcheck.check(claim, digits, seed)

@@ -624,7 +624,7 @@ def test_readings_a_lecturer_means() -> None:
     ('lhs = "diff(t, t, -1)"\nrhs = "0"', "a derivative of negative order"),
     ("latex = '\\frac{d^{-1}}{dt^{-1}} t = 0'", "a derivative of negative order"),
     ('lhs = "' + "+".join(["t"] * 600) + '"\nrhs = "600*t"', "nested too deeply"),
-    ('lhs = "Sum(t**j, (j, 0, 10**7))"\nrhs = "0"', "a sum of 10000001 terms"),
+    ('lhs = "Sum(t**j, (j, 0, 10**7))"\nrhs = "0"', "sums with number bounds of 10000001 terms"),
     ('lhs = "factorial(10**7)"\nrhs = "0"', "the factorial of 10000000"),
     ('lhs = "factorial(factorial(10))"\nrhs = "0"', "the factorial of 3628800"),
     ('lhs = "2**(10**9)"\nrhs = "0"', "the exponent 1000000000"),

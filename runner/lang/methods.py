@@ -142,7 +142,8 @@ def _near_minima(claim: Any, d: sp.Expr, env: dict[str, Any], zeros: bool = Fals
     return out
 
 
-def _exact_value(term: Any, env: dict[str, Any], weights: tuple[str, ...], rng: random.Random
+def _exact_value(term: Any, env: dict[str, Any], weights: tuple[str, ...], rng: random.Random,
+                 given: dict[str, str] | None = None
                  ) -> tuple[Fraction | Undefined, dict[str, str]] | None:
     """The kernel's exact value of ``term`` at ``env`` (integers and rationals; each real a
     one-point interval, so every divisor is checked there), with the project's conventions
@@ -160,7 +161,10 @@ def _exact_value(term: Any, env: dict[str, Any], weights: tuple[str, ...], rng: 
         return exc, {}
     except (Unsupported, Excluded, ValueError, ZeroDivisionError, TypeError):
         return None
-    drawn = {a: Fraction(rng.randint(1, 97), rng.randint(1, 97)) for a in ev.names if "[" in a}
+    given = given or {}  # the weights drawn for the difference, again for each side
+    drawn = {a: Fraction(given[a]) if a in given else Fraction(rng.randint(1, 97),
+                                                                rng.randint(1, 97))
+             for a in ev.names if "[" in a}
     point = {**{k: v for k, v in env.items() if isinstance(v, Fraction)}, **drawn}
     val = sample_value(v, ev.names, point)
     return None if val is None else (val, {a: str(q) for a, q in drawn.items()})
@@ -200,7 +204,8 @@ def _relation_refuted(claim: Any, d: sp.Expr, strict: bool, seed: int,
                                **{k: str(v) for k, v in env.items()}, "undefined": str(val)})
         if val == 0 if nonzero else (val < 0 or strict and val == 0):
             cex: dict[str, Any] = {**{k: str(v) for k, v in env.items()}, **drawn}
-            ab = [_exact_value(s, env, weights, random.Random(seed_w)) for s in side_terms]
+            ab = [_exact_value(s, env, weights, random.Random(seed_w), drawn)
+                  for s in side_terms]
             if len(ab) == 2 and None not in ab and not any(isinstance(x[0], Undefined)
                                                            for x in ab):
                 cex.update({"lhs": str(ab[0][0]), "rhs": str(ab[1][0])})
